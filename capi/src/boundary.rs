@@ -1,0 +1,105 @@
+//! The FFI boundary: the thread-local current context, and the wrapper every
+//! gl* entry point goes through. No panic crosses this line: a panic inside
+//! softgl is caught, recorded as GL_INVALID_OPERATION (the context may be in
+//! an unknown state, but the host process lives) and a default is returned.
+
+use std::cell::Cell;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::osmesa::OsmesaContext;
+use sgl::{Context, Error};
+
+thread_local! {
+    /// The context current on this thread (OSMesa semantics: one per thread).
+    static CURRENT: Cell<*mut OsmesaContext> = const { Cell::new(std::ptr::null_mut()) };
+}
+
+pub(crate) fn current_ptr() -> *mut OsmesaContext {
+    CURRENT.with(|c| c.get())
+}
+
+pub(crate) fn set_current(p: *mut OsmesaContext) {
+    CURRENT.with(|c| c.set(p))
+}
+
+/// Runs `f` on the current GL context. With no current context nothing
+/// happens and `default` is returned (GL: commands without a context have
+/// no effect).
+#[inline]
+pub(crate) fn with_ctx<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
+    let p = current_ptr();
+    if p.is_null() {
+        return default;
+    }
+    // SAFETY: `p` was set by OSMesaMakeCurrent on this thread from a live
+    // context; OSMesaDestroyContext clears it before freeing. GL calls do not
+    // nest, so this is the only live reference.
+    let osm = unsafe { &mut *p };
+    let Some(ctx) = osm.gl.as_mut() else {
+        return default;
+    };
+    match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
+        Ok(r) => r,
+        Err(_) => {
+            ctx.record_error(Error::InvalidOperation);
+            default
+        }
+    }
+}
+
+/// Runs a fallible command and records its error in the sticky GL error flag.
+#[inline]
+pub(crate) fn run(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
+    with_ctx((), |c| {
+        if let Err(e) = f(c) {
+            c.record_error(e)
+        }
+    })
+}
+
+/// Like [`run`] for commands that return a value; `default` on error.
+#[inline]
+pub(crate) fn run_ret<R: Copy>(default: R, f: impl FnOnce(&mut Context) -> Result<R, Error>) -> R {
+    with_ctx(default, |c| match f(c) {
+        Ok(v) => v,
+        Err(e) => {
+            c.record_error(e);
+            default
+        }
+    })
+}
+
+/// What every not-yet-implemented entry point does: GL_INVALID_OPERATION
+/// (never a silent success). The README's feature table lists these.
+#[cold]
+pub(crate) fn missing() {
+    with_ctx((), |c| c.record_error(Error::InvalidOperation))
+}
+
+/// Builds a slice from a C pointer; NULL gives None.
+///
+/// # Safety
+/// `p` must be NULL or point to `n` readable `T`s.
+#[inline]
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: caller's contract.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// Mutable variant of [`slice`].
+///
+/// # Safety
+/// `p` must be NULL or point to `n` writable `T`s.
+#[inline]
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: caller's contract.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}

@@ -1,0 +1,106 @@
+//! Immediate mode (GL 1.5 §2.6–2.7): glBegin/glEnd, glVertex, the current
+//! colour, normal and texture coordinates, glRect.
+
+use crate::context::Context;
+use crate::enums::Primitive;
+use crate::error::{Error, GlResult};
+use crate::tnl::Vertex;
+
+impl Context {
+    /// glBegin. GL_INVALID_OPERATION when a glBegin is already open.
+    pub fn begin(&mut self, mode: Primitive) -> GlResult {
+        if self.begin.is_some() {
+            return Err(Error::InvalidOperation);
+        }
+        self.begin = Some(mode);
+        self.verts.clear();
+        Ok(())
+    }
+
+    /// glEnd: draws the vertices since glBegin. GL_INVALID_OPERATION
+    /// without an open glBegin.
+    pub fn end(&mut self) -> GlResult {
+        let Some(mode) = self.begin.take() else {
+            return Err(Error::InvalidOperation);
+        };
+        let verts = std::mem::take(&mut self.verts);
+        self.draw_vertices(mode, &verts);
+        self.verts = verts;
+        self.verts.clear();
+        Ok(())
+    }
+
+    /// glVertex4f. Outside glBegin/glEnd a vertex has no effect (the spec
+    /// leaves it undefined; Mesa ignores it too).
+    pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.begin.is_some() {
+            self.verts.push(Vertex { obj: [x, y, z, w], color: self.st.current.color });
+        }
+    }
+
+    /// glColor4f: the current colour (GL 1.5 §2.7).
+    pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.st.current.color = [r, g, b, a];
+    }
+
+    /// The current colour.
+    pub fn current_color(&self) -> [f32; 4] {
+        self.st.current.color
+    }
+
+    /// glNormal3f: the current normal.
+    pub fn normal(&mut self, x: f32, y: f32, z: f32) {
+        self.st.current.normal = [x, y, z];
+    }
+
+    /// glTexCoord4f: texture coordinates of unit 0.
+    pub fn tex_coord(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        self.st.current.texcoord[0] = [s, t, r, q];
+    }
+
+    /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) (GL 1.5 §2.10).
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.begin(Primitive::Polygon)?;
+        self.vertex(x1, y1, 0.0, 1.0);
+        self.vertex(x2, y1, 0.0, 1.0);
+        self.vertex(x2, y2, 0.0, 1.0);
+        self.vertex(x1, y2, 0.0, 1.0);
+        self.end()
+    }
+}
+
+/// Conversions of integer colour components to float (GL 1.5 table 2.9),
+/// with Mesa's arithmetic so that colours match llvmpipe exactly.
+pub mod convert {
+    /// GLubyte → [0,1]: c / 255.
+    #[inline]
+    pub fn ubyte(c: u8) -> f32 {
+        c as f32 / 255.0
+    }
+    /// GLbyte → [-1,1]: (2c + 1) / 255.
+    #[inline]
+    pub fn byte(c: i8) -> f32 {
+        (2.0 * c as f32 + 1.0) * (1.0 / 255.0)
+    }
+    /// GLushort → [0,1].
+    #[inline]
+    pub fn ushort(c: u16) -> f32 {
+        c as f32 * (1.0 / 65535.0)
+    }
+    /// GLshort → [-1,1].
+    #[inline]
+    pub fn short(c: i16) -> f32 {
+        (2.0 * c as f32 + 1.0) * (1.0 / 65535.0)
+    }
+    /// GLuint → [0,1].
+    #[inline]
+    pub fn uint(c: u32) -> f32 {
+        (c as f64 * (1.0 / 4_294_967_295.0)) as f32
+    }
+    /// GLint → [-1,1].
+    #[inline]
+    pub fn int(c: i32) -> f32 {
+        ((2.0 * c as f64 + 1.0) * (1.0 / 4_294_967_295.0)) as f32
+    }
+}

@@ -1,0 +1,220 @@
+//! State queries (GL 1.5 §6.1): glGet{Boolean,Integer,Float,Double}v,
+//! glIsEnabled, glGetString, with the conversions of §6.1.2.
+
+use crate::context::Context;
+use crate::enums::{Cap, HintMode, MatrixMode, StringName};
+use crate::error::{Error, GlResult};
+use crate::gl::*;
+use crate::math::Mat4;
+use crate::state::PixelStore;
+
+/// How a queried value converts between the four glGet types (GL 1.5 §6.1.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GetKind {
+    Bool,
+    Int,
+    Enum,
+    Float,
+    /// Colours, normals, depth range and clear depth: mapped linearly to
+    /// the full integer range by glGetIntegerv.
+    Normalized,
+}
+
+/// glGetString values.
+pub const VENDOR: &str = "softgl\0";
+pub const RENDERER: &str = "softgl tiled software rasterizer\0";
+pub const VERSION: &str = "1.5 softgl 0.1.0\0";
+/// No extensions are implemented yet.
+pub const EXTENSIONS: &str = "\0";
+
+impl Context {
+    /// glGetString (the string has a trailing NUL for the C ABI).
+    pub fn get_string(&self, name: StringName) -> GlResult<&'static str> {
+        self.outside_begin_end()?;
+        Ok(match name {
+            StringName::Vendor => VENDOR,
+            StringName::Renderer => RENDERER,
+            StringName::Version => VERSION,
+            StringName::Extensions => EXTENSIONS,
+        })
+    }
+
+    /// glIsEnabled. Valid capabilities softgl does not implement cannot be
+    /// enabled, so they report false; unknown values are GL_INVALID_ENUM.
+    pub fn is_enabled_raw(&self, cap: u32) -> GlResult<bool> {
+        self.outside_begin_end()?;
+        match Cap::try_from(cap) {
+            Ok(c) => Ok(self.is_enabled(c)),
+            Err(Error::InvalidOperation) => Ok(false),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The value(s) of `pname` as doubles, with their conversion kind.
+    pub fn get(&self, pname: u32) -> GlResult<(GetKind, Vec<f64>)> {
+        use GetKind::*;
+        self.outside_begin_end()?;
+        let st = &self.st;
+        let b = |v: bool| if v { 1.0 } else { 0.0 };
+        let e = |v: u32| v as f64;
+        let f4 = |v: [f32; 4]| v.iter().map(|&x| x as f64).collect::<Vec<_>>();
+        let mat = |m: &Mat4| m.0.iter().map(|&x| x as f64).collect::<Vec<_>>();
+        let hint = |h: HintMode| h.gl() as f64;
+        let t = &st.transform;
+        if let Some(v) = pixel_store_get(&st.pack, &st.unpack, pname) {
+            return Ok(v);
+        }
+        if let Ok(cap) = Cap::try_from(pname) {
+            return Ok((Bool, vec![b(self.is_enabled(cap))]));
+        }
+        Ok(match pname {
+            GL_CURRENT_COLOR => (Normalized, f4(st.current.color)),
+            GL_CURRENT_NORMAL => (Normalized, st.current.normal.iter().map(|&x| x as f64).collect()),
+            GL_CURRENT_TEXTURE_COORDS => (Float, f4(st.current.texcoord[0])),
+            GL_CURRENT_INDEX => (Float, vec![st.current.index as f64]),
+            GL_EDGE_FLAG => (Bool, vec![b(st.current.edge_flag)]),
+            GL_MATRIX_MODE => (Enum, vec![e(t.mode.gl())]),
+            GL_MODELVIEW_MATRIX => (Float, mat(t.modelview.top())),
+            GL_PROJECTION_MATRIX => (Float, mat(t.projection.top())),
+            GL_TEXTURE_MATRIX => (Float, mat(t.texture[t.active_texture].top())),
+            GL_TRANSPOSE_MODELVIEW_MATRIX => (Float, mat(&t.modelview.top().transpose())),
+            GL_TRANSPOSE_PROJECTION_MATRIX => (Float, mat(&t.projection.top().transpose())),
+            GL_TRANSPOSE_TEXTURE_MATRIX => (Float, mat(&t.texture[t.active_texture].top().transpose())),
+            GL_MODELVIEW_STACK_DEPTH => (Int, vec![t.modelview.stack.len() as f64]),
+            GL_PROJECTION_STACK_DEPTH => (Int, vec![t.projection.stack.len() as f64]),
+            GL_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[t.active_texture].stack.len() as f64]),
+            GL_MAX_MODELVIEW_STACK_DEPTH => (Int, vec![t.modelview.max as f64]),
+            GL_MAX_PROJECTION_STACK_DEPTH => (Int, vec![t.projection.max as f64]),
+            GL_MAX_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[0].max as f64]),
+            GL_VIEWPORT => {
+                let v = &st.viewport;
+                (Int, vec![v.x as f64, v.y as f64, v.w as f64, v.h as f64])
+            }
+            GL_DEPTH_RANGE => (Normalized, vec![st.viewport.near, st.viewport.far]),
+            GL_MAX_VIEWPORT_DIMS => (Int, vec![crate::state::MAX_VIEWPORT_DIM as f64; 2]),
+            GL_CULL_FACE_MODE => (Enum, vec![e(st.polygon.cull_face.gl())]),
+            GL_FRONT_FACE => (Enum, vec![e(st.polygon.front_face.gl())]),
+            GL_SHADE_MODEL => (Enum, vec![e(st.polygon.shade_model.gl())]),
+            GL_DEPTH_FUNC => (Enum, vec![e(st.depth.func.gl())]),
+            GL_DEPTH_WRITEMASK => (Bool, vec![b(st.depth.mask)]),
+            GL_DEPTH_CLEAR_VALUE => (Normalized, vec![st.depth.clear]),
+            GL_COLOR_CLEAR_VALUE => (Normalized, f4(st.color.clear)),
+            GL_COLOR_WRITEMASK => (Bool, st.color.mask.iter().map(|&m| b(m)).collect()),
+            GL_INDEX_CLEAR_VALUE => (Float, vec![st.color.clear_index as f64]),
+            GL_BLEND_SRC => (Enum, vec![e(st.color.blend_src.gl())]),
+            GL_BLEND_DST => (Enum, vec![e(st.color.blend_dst.gl())]),
+            GL_STENCIL_CLEAR_VALUE => (Int, vec![st.stencil.clear as f64]),
+            GL_SCISSOR_BOX => {
+                let s = &st.scissor;
+                (Int, vec![s.x as f64, s.y as f64, s.w as f64, s.h as f64])
+            }
+            GL_PERSPECTIVE_CORRECTION_HINT => (Enum, vec![hint(st.hints.perspective_correction)]),
+            GL_POINT_SMOOTH_HINT => (Enum, vec![hint(st.hints.point_smooth)]),
+            GL_LINE_SMOOTH_HINT => (Enum, vec![hint(st.hints.line_smooth)]),
+            GL_POLYGON_SMOOTH_HINT => (Enum, vec![hint(st.hints.polygon_smooth)]),
+            GL_FOG_HINT => (Enum, vec![hint(st.hints.fog)]),
+            GL_GENERATE_MIPMAP_HINT => (Enum, vec![hint(st.hints.generate_mipmap)]),
+            GL_TEXTURE_COMPRESSION_HINT => (Enum, vec![hint(st.hints.texture_compression)]),
+            GL_POINT_SIZE => (Float, vec![st.raster.point_size as f64]),
+            GL_LINE_WIDTH => (Float, vec![st.raster.line_width as f64]),
+            GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => (Float, vec![1.0, 1.0]),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => (Int, vec![8.0]),
+            GL_DEPTH_BITS => (Int, vec![self.fb.depth_bits as f64]),
+            GL_STENCIL_BITS => (Int, vec![self.fb.stencil_bits as f64]),
+            // No accumulation buffer exists yet.
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => (Int, vec![0.0]),
+            GL_INDEX_BITS | GL_AUX_BUFFERS => (Int, vec![0.0]),
+            GL_SUBPIXEL_BITS => (Int, vec![8.0]),
+            GL_RGBA_MODE => (Bool, vec![1.0]),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => (Bool, vec![0.0]),
+            GL_DRAW_BUFFER | GL_READ_BUFFER => (Enum, vec![e(GL_FRONT)]),
+            _ => return Err(Error::InvalidEnum),
+        })
+    }
+
+    /// glGetBooleanv: non-zero is true.
+    pub fn get_booleans(&self, pname: u32) -> GlResult<Vec<bool>> {
+        let (_, v) = self.get(pname)?;
+        Ok(v.iter().map(|&x| x != 0.0).collect())
+    }
+
+    /// glGetIntegerv: floats round to nearest; normalized values map
+    /// [-1,1] linearly onto the integer range (GL 1.5 §6.1.2).
+    pub fn get_integers(&self, pname: u32) -> GlResult<Vec<i32>> {
+        let (k, v) = self.get(pname)?;
+        Ok(v.iter()
+            .map(|&x| match k {
+                GetKind::Normalized => {
+                    let y = (x * 2_147_483_647.5 - 0.5).round();
+                    y.clamp(i32::MIN as f64, i32::MAX as f64) as i32
+                }
+                _ => x.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32,
+            })
+            .collect())
+    }
+
+    /// glGetFloatv.
+    pub fn get_floats(&self, pname: u32) -> GlResult<Vec<f32>> {
+        Ok(self.get(pname)?.1.iter().map(|&x| x as f32).collect())
+    }
+
+    /// glGetDoublev.
+    pub fn get_doubles(&self, pname: u32) -> GlResult<Vec<f64>> {
+        Ok(self.get(pname)?.1)
+    }
+
+    /// Number of values glGet returns for `pname` (for the C ABI's buffers).
+    pub fn get_count(&self, pname: u32) -> Option<usize> {
+        self.get(pname).ok().map(|(_, v)| v.len())
+    }
+
+    /// The matrix stack depth for `mode` (1 = only the current matrix).
+    pub fn matrix_stack_depth(&self, mode: MatrixMode) -> usize {
+        let t = &self.st.transform;
+        match mode {
+            MatrixMode::Modelview => t.modelview.stack.len(),
+            MatrixMode::Projection => t.projection.stack.len(),
+            MatrixMode::Texture => t.texture[t.active_texture].stack.len(),
+        }
+    }
+}
+
+fn pixel_store_get(pack: &PixelStore, unpack: &PixelStore, pname: u32) -> Option<(GetKind, Vec<f64>)> {
+    use GetKind::*;
+    let one = |ps: &PixelStore, which: u32| -> (GetKind, Vec<f64>) {
+        match which {
+            0 => (Bool, vec![ps.swap_bytes as u8 as f64]),
+            1 => (Bool, vec![ps.lsb_first as u8 as f64]),
+            2 => (Int, vec![ps.row_length as f64]),
+            3 => (Int, vec![ps.image_height as f64]),
+            4 => (Int, vec![ps.skip_rows as f64]),
+            5 => (Int, vec![ps.skip_pixels as f64]),
+            6 => (Int, vec![ps.skip_images as f64]),
+            _ => (Int, vec![ps.alignment as f64]),
+        }
+    };
+    let packs = [
+        GL_PACK_SWAP_BYTES,
+        GL_PACK_LSB_FIRST,
+        GL_PACK_ROW_LENGTH,
+        GL_PACK_IMAGE_HEIGHT,
+        GL_PACK_SKIP_ROWS,
+        GL_PACK_SKIP_PIXELS,
+        GL_PACK_SKIP_IMAGES,
+        GL_PACK_ALIGNMENT,
+    ];
+    let unpacks = [
+        GL_UNPACK_SWAP_BYTES,
+        GL_UNPACK_LSB_FIRST,
+        GL_UNPACK_ROW_LENGTH,
+        GL_UNPACK_IMAGE_HEIGHT,
+        GL_UNPACK_SKIP_ROWS,
+        GL_UNPACK_SKIP_PIXELS,
+        GL_UNPACK_SKIP_IMAGES,
+        GL_UNPACK_ALIGNMENT,
+    ];
+    if let Some(i) = packs.iter().position(|&p| p == pname) {
+        return Some(one(pack, i as u32));
+    }
+    unpacks.iter().position(|&p| p == pname).map(|i| one(unpack, i as u32))
+}

@@ -1,0 +1,12 @@
+//! GL commands, one file per area of the specification. Each command
+//! validates everything first and changes state only when it succeeds.
+
+mod begin_end;
+mod get;
+mod matrix;
+mod pixels;
+mod raster_state;
+
+pub use get::GetKind;
+pub use pixels::BufferFormat;
+pub use begin_end::convert;

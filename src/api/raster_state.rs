@@ -1,0 +1,242 @@
+//! State commands of this milestone: glEnable/glDisable, glViewport,
+//! glDepthRange, glDepthFunc/Mask, glColorMask, glScissor, glCullFace,
+//! glFrontFace, glShadeModel, glBlendFunc, glHint, glClear*, glFinish, glFlush.
+
+use crate::context::Context;
+use crate::enums::*;
+use crate::error::{Error, GlResult};
+use crate::framebuffer::pack_rgba;
+use crate::gl::*;
+use crate::math::{unorm24, unorm8};
+use crate::raster::Clear;
+use crate::state::MAX_VIEWPORT_DIM;
+
+impl Context {
+    fn set_cap(&mut self, cap: Cap, on: bool) -> GlResult {
+        self.outside_begin_end()?;
+        let e = &mut self.st.enables;
+        match cap {
+            Cap::DepthTest => e.depth_test = on,
+            Cap::CullFace => e.cull_face = on,
+            Cap::ScissorTest => e.scissor_test = on,
+            Cap::Blend => e.blend = on,
+            Cap::Dither => e.dither = on,
+        }
+        Ok(())
+    }
+
+    /// glEnable.
+    pub fn enable(&mut self, cap: Cap) -> GlResult {
+        self.set_cap(cap, true)
+    }
+
+    /// glDisable.
+    pub fn disable(&mut self, cap: Cap) -> GlResult {
+        self.set_cap(cap, false)
+    }
+
+    /// glIsEnabled for an implemented capability.
+    pub fn is_enabled(&self, cap: Cap) -> bool {
+        let e = &self.st.enables;
+        match cap {
+            Cap::DepthTest => e.depth_test,
+            Cap::CullFace => e.cull_face,
+            Cap::ScissorTest => e.scissor_test,
+            Cap::Blend => e.blend,
+            Cap::Dither => e.dither,
+        }
+    }
+
+    /// glViewport: GL_INVALID_VALUE for a negative width or height; sizes
+    /// are clamped to GL_MAX_VIEWPORT_DIMS (GL 1.5 §2.11.1).
+    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if w < 0 || h < 0 {
+            return Err(Error::InvalidValue);
+        }
+        let v = &mut self.st.viewport;
+        v.x = x;
+        v.y = y;
+        v.w = w.min(MAX_VIEWPORT_DIM);
+        v.h = h.min(MAX_VIEWPORT_DIM);
+        Ok(())
+    }
+
+    /// glDepthRange: both values clamped to [0,1].
+    pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.viewport.near = near.clamp(0.0, 1.0);
+        self.st.viewport.far = far.clamp(0.0, 1.0);
+        Ok(())
+    }
+
+    /// glDepthFunc.
+    pub fn depth_func(&mut self, f: CompareFunc) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.depth.func = f;
+        Ok(())
+    }
+
+    /// glDepthMask.
+    pub fn depth_mask(&mut self, on: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.depth.mask = on;
+        Ok(())
+    }
+
+    /// glColorMask.
+    pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.color.mask = [r, g, b, a];
+        Ok(())
+    }
+
+    /// glScissor: GL_INVALID_VALUE for a negative width or height.
+    pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if w < 0 || h < 0 {
+            return Err(Error::InvalidValue);
+        }
+        self.st.scissor = crate::state::Scissor { x, y, w, h };
+        Ok(())
+    }
+
+    /// glCullFace.
+    pub fn cull_face(&mut self, f: Face) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.polygon.cull_face = f;
+        Ok(())
+    }
+
+    /// glFrontFace.
+    pub fn front_face(&mut self, f: FrontFace) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.polygon.front_face = f;
+        Ok(())
+    }
+
+    /// glShadeModel.
+    pub fn shade_model(&mut self, m: ShadeModel) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.polygon.shade_model = m;
+        Ok(())
+    }
+
+    /// glBlendFunc (GL 1.5 §4.1.8). GL_SRC_ALPHA_SATURATE is a source
+    /// factor only; the constant-colour factors need glBlendColor, which is
+    /// not implemented yet (GL_INVALID_OPERATION rather than a silent
+    /// wrong blend).
+    pub fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) -> GlResult {
+        self.outside_begin_end()?;
+        let constant = |f: BlendFactor| {
+            matches!(
+                f,
+                BlendFactor::ConstantColor
+                    | BlendFactor::OneMinusConstantColor
+                    | BlendFactor::ConstantAlpha
+                    | BlendFactor::OneMinusConstantAlpha
+            )
+        };
+        if dst == BlendFactor::SrcAlphaSaturate {
+            return Err(Error::InvalidEnum);
+        }
+        if constant(src) || constant(dst) {
+            return Err(Error::InvalidOperation);
+        }
+        self.st.color.blend_src = src;
+        self.st.color.blend_dst = dst;
+        Ok(())
+    }
+
+    /// glHint.
+    pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> GlResult {
+        self.outside_begin_end()?;
+        let h = &mut self.st.hints;
+        match target {
+            HintTarget::PerspectiveCorrection => h.perspective_correction = mode,
+            HintTarget::PointSmooth => h.point_smooth = mode,
+            HintTarget::LineSmooth => h.line_smooth = mode,
+            HintTarget::PolygonSmooth => h.polygon_smooth = mode,
+            HintTarget::Fog => h.fog = mode,
+            HintTarget::GenerateMipmap => h.generate_mipmap = mode,
+            HintTarget::TextureCompression => h.texture_compression = mode,
+        }
+        Ok(())
+    }
+
+    /// glClearColor: values clamped to [0,1] (GL 1.5 §4.2.3).
+    pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.begin.is_some() {
+            self.record_error(Error::InvalidOperation);
+            return;
+        }
+        self.st.color.clear = [r, g, b, a].map(|c| c.clamp(0.0, 1.0));
+    }
+
+    /// glClearDepth: clamped to [0,1].
+    pub fn clear_depth(&mut self, d: f64) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.depth.clear = d.clamp(0.0, 1.0);
+        Ok(())
+    }
+
+    /// glClearStencil.
+    pub fn clear_stencil(&mut self, s: i32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.stencil.clear = s;
+        Ok(())
+    }
+
+    /// glClearIndex (stored; softgl contexts are RGBA).
+    pub fn clear_index(&mut self, c: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.color.clear_index = c;
+        Ok(())
+    }
+
+    /// glClear: GL_INVALID_VALUE for bits other than colour, depth, stencil
+    /// and accumulation. Honours the scissor and the write masks.
+    pub fn clear(&mut self, mask: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        if mask & !all != 0 {
+            return Err(Error::InvalidValue);
+        }
+        let fs = self.frag_state();
+        let color = if mask & GL_COLOR_BUFFER_BIT != 0 && fs.color_mask != 0 {
+            Some((pack_rgba(self.st.color.clear.map(unorm8)), fs.color_mask))
+        } else {
+            None
+        };
+        let depth = if mask & GL_DEPTH_BUFFER_BIT != 0 && self.fb.depth_bits > 0 && self.st.depth.mask {
+            Some(unorm24(self.st.depth.clear as f32))
+        } else {
+            None
+        };
+        let stencil = if mask & GL_STENCIL_BUFFER_BIT != 0 && self.fb.stencil_bits > 0 {
+            Some(((self.st.stencil.clear & 0xff) as u8, 0xff))
+        } else {
+            None
+        };
+        if color.is_none() && depth.is_none() && stencil.is_none() {
+            return Ok(());
+        }
+        let rect = self.draw_rect(false);
+        self.scene.add_clear(Clear { rect, color, depth, stencil });
+        self.maybe_flush();
+        Ok(())
+    }
+
+    /// glFlush: softgl completes the drawing (OSMesa makes the image
+    /// visible in the caller's buffer at this point).
+    pub fn flush(&mut self) -> GlResult {
+        self.outside_begin_end()?;
+        self.flush_scene();
+        Ok(())
+    }
+
+    /// glFinish.
+    pub fn finish(&mut self) -> GlResult {
+        self.flush()
+    }
+}

@@ -1,0 +1,284 @@
+//! The GL context: all state, the framebuffer, the binned scene, and the
+//! plumbing every command shares (errors, begin/end, derived state, flush).
+//! The commands themselves live in `api/`, one file per area of the spec.
+
+use crate::enums::Primitive;
+use crate::error::{Error, GlResult};
+use crate::framebuffer::Framebuffer;
+use crate::prim::PrimState;
+use crate::raster::fragment::FragState;
+use crate::raster::setup::Rect;
+use crate::raster::{self, Scene};
+use crate::state::State;
+use crate::tnl::{ClipVert, Vertex};
+
+/// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
+pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
+
+/// Configuration of a context's buffers and rasterizer.
+#[derive(Clone, Debug)]
+pub struct ContextBuilder {
+    width: i32,
+    height: i32,
+    depth_bits: u32,
+    stencil_bits: u32,
+    accum_bits: u32,
+    threads: Option<usize>,
+    tile_size: i32,
+}
+
+impl ContextBuilder {
+    /// Depth buffer bits: 0 for none; 16, 24 and 32 all give the 24-bit
+    /// buffer Mesa's llvmpipe gives (FINDINGS §3.1).
+    pub fn depth_bits(mut self, bits: u32) -> Self {
+        self.depth_bits = bits;
+        self
+    }
+    /// Stencil bits: 0 or 8.
+    pub fn stencil_bits(mut self, bits: u32) -> Self {
+        self.stencil_bits = bits;
+        self
+    }
+    /// Accumulation buffer bits per channel (recorded; the accumulation
+    /// buffer itself is not implemented yet).
+    pub fn accum_bits(mut self, bits: u32) -> Self {
+        self.accum_bits = bits;
+        self
+    }
+    /// Rasterizer threads (default: `SOFTGL_THREADS`, else all cores).
+    pub fn threads(mut self, n: usize) -> Self {
+        self.threads = Some(n.max(1));
+        self
+    }
+    /// Tile side in pixels, a power of two in 8..=256 (default 64). The
+    /// image does not depend on it.
+    pub fn tile_size(mut self, n: u32) -> Self {
+        self.tile_size = n.clamp(8, 256).next_power_of_two() as i32;
+        self
+    }
+    /// Creates the context; `Err(InvalidValue)` for a size outside
+    /// 1..=16384, `Err(OutOfMemory)` if the buffers cannot be allocated.
+    pub fn build(self) -> GlResult<Context> {
+        if !(1..=MAX_SIZE).contains(&self.width) || !(1..=MAX_SIZE).contains(&self.height) {
+            return Err(Error::InvalidValue);
+        }
+        let depth_bits = if self.depth_bits > 0 { 24 } else { 0 };
+        let stencil_bits = if self.stencil_bits > 0 { 8 } else { 0 };
+        let fb = Framebuffer::new(self.width, self.height, self.tile_size, depth_bits, stencil_bits)?;
+        let threads = self.threads.unwrap_or_else(default_threads);
+        Ok(Context {
+            st: State::new(self.width, self.height),
+            error: None,
+            scene: Scene::new(&fb),
+            fb,
+            threads,
+            accum_bits: self.accum_bits,
+            begin: None,
+            verts: Vec::new(),
+            clip_verts: Vec::new(),
+        })
+    }
+}
+
+fn default_threads() -> usize {
+    if let Some(n) = std::env::var("SOFTGL_THREADS").ok().and_then(|s| s.trim().parse::<usize>().ok()) {
+        return n.clamp(1, 256);
+    }
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+}
+
+/// A GL 1.5 rendering context with its own framebuffer.
+///
+/// ```
+/// use softgl::{Context, Primitive};
+/// let mut gl = Context::builder(64, 64).depth_bits(24).build().unwrap();
+/// gl.clear_color(0.0, 0.0, 0.0, 1.0);
+/// gl.clear(softgl::gl::GL_COLOR_BUFFER_BIT).unwrap();
+/// gl.begin(Primitive::Triangles).unwrap();
+/// gl.color(1.0, 0.0, 0.0, 1.0);
+/// gl.vertex(-1.0, -1.0, 0.0, 1.0);
+/// gl.vertex(1.0, -1.0, 0.0, 1.0);
+/// gl.vertex(0.0, 1.0, 0.0, 1.0);
+/// gl.end().unwrap();
+/// let img = gl.read_image();
+/// assert_eq!(img.get_pixel(32, 40).0, [255, 0, 0, 255]);
+/// ```
+pub struct Context {
+    pub(crate) st: State,
+    pub(crate) error: Option<Error>,
+    pub(crate) fb: Framebuffer,
+    pub(crate) scene: Scene,
+    pub(crate) threads: usize,
+    pub(crate) accum_bits: u32,
+    /// The open glBegin, if any.
+    pub(crate) begin: Option<Primitive>,
+    pub(crate) verts: Vec<Vertex>,
+    clip_verts: Vec<ClipVert>,
+}
+
+impl Context {
+    /// Starts configuring a context whose framebuffer is `width × height`.
+    pub fn builder(width: u32, height: u32) -> ContextBuilder {
+        ContextBuilder {
+            width: width.min(i32::MAX as u32) as i32,
+            height: height.min(i32::MAX as u32) as i32,
+            depth_bits: 24,
+            stencil_bits: 8,
+            accum_bits: 0,
+            threads: None,
+            tile_size: 64,
+        }
+    }
+
+    /// Framebuffer width in pixels.
+    pub fn width(&self) -> u32 {
+        self.fb.width as u32
+    }
+
+    /// Framebuffer height in pixels.
+    pub fn height(&self) -> u32 {
+        self.fb.height as u32
+    }
+
+    /// Rasterizer threads in use.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Depth bits of the framebuffer (0 or 24).
+    pub fn depth_bits(&self) -> u32 {
+        self.fb.depth_bits
+    }
+
+    /// Stencil bits of the framebuffer (0 or 8).
+    pub fn stencil_bits(&self) -> u32 {
+        self.fb.stencil_bits
+    }
+
+    /// Accumulation bits requested at creation.
+    pub fn accum_bits(&self) -> u32 {
+        self.accum_bits
+    }
+
+    /// Records `e` in the sticky error flag unless an error is already
+    /// pending (GL 1.5 §2.5).
+    pub fn record_error(&mut self, e: Error) {
+        if self.error.is_none() {
+            self.error = Some(e);
+        }
+    }
+
+    /// glGetError: returns and clears the pending error.
+    pub fn get_error(&mut self) -> Option<Error> {
+        self.error.take()
+    }
+
+    /// True between glBegin and glEnd.
+    pub fn in_begin_end(&self) -> bool {
+        self.begin.is_some()
+    }
+
+    /// Most commands are illegal between glBegin and glEnd (GL 1.5 §2.6.3).
+    #[inline]
+    pub(crate) fn outside_begin_end(&self) -> GlResult {
+        if self.begin.is_some() {
+            Err(Error::InvalidOperation)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Resizes the framebuffer (OSMesaMakeCurrent with a new buffer size).
+    /// Pending drawing is finished first; contents are not kept.
+    pub fn resize(&mut self, width: u32, height: u32) -> GlResult {
+        let (w, h) = (width as i32, height as i32);
+        if !(1..=MAX_SIZE).contains(&w) || !(1..=MAX_SIZE).contains(&h) || width > MAX_SIZE as u32 {
+            return Err(Error::InvalidValue);
+        }
+        if w == self.fb.width && h == self.fb.height {
+            return Ok(());
+        }
+        self.flush_scene();
+        let fb = Framebuffer::new(w, h, self.fb.tile_size, self.fb.depth_bits, self.fb.stencil_bits)?;
+        self.scene = Scene::new(&fb);
+        self.fb = fb;
+        Ok(())
+    }
+
+    /// Rasterizes everything binned so far.
+    pub(crate) fn flush_scene(&mut self) {
+        if !self.scene.is_empty() {
+            raster::execute(&self.scene, &self.fb, self.threads);
+            self.scene.reset();
+        }
+    }
+
+    /// Flushes when the scene has grown large, bounding its memory.
+    pub(crate) fn maybe_flush(&mut self) {
+        if self.scene.cmd_count >= raster::FLUSH_THRESHOLD {
+            self.flush_scene();
+        }
+    }
+
+    /// The pixel rectangle drawing may touch: framebuffer ∩ scissor (raster
+    /// coordinates). `viewport` also intersects the viewport rectangle.
+    pub(crate) fn draw_rect(&self, viewport: bool) -> Rect {
+        let fb = Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height };
+        let h = self.fb.height;
+        let gl_rect = |x: i32, y: i32, w: i32, hh: i32| Rect {
+            x0: x,
+            x1: x.saturating_add(w),
+            y0: h - y.saturating_add(hh),
+            y1: h - y,
+        };
+        let mut r = fb;
+        if viewport {
+            let v = &self.st.viewport;
+            r = r.intersect(&gl_rect(v.x, v.y, v.w, v.h));
+        }
+        if self.st.enables.scissor_test {
+            let s = &self.st.scissor;
+            r = r.intersect(&gl_rect(s.x, s.y, s.w, s.h));
+        }
+        r
+    }
+
+    /// The per-fragment state snapshot for the current GL state.
+    pub(crate) fn frag_state(&self) -> FragState {
+        let c = &self.st.color;
+        let mask = (0..4).fold(0u32, |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m });
+        let has_depth = self.fb.depth_bits > 0;
+        FragState {
+            depth_test: self.st.enables.depth_test && has_depth,
+            depth_func: self.st.depth.func,
+            depth_write: self.st.depth.mask,
+            color_mask: mask,
+            blend: if self.st.enables.blend { Some((c.blend_src, c.blend_dst)) } else { None },
+        }
+    }
+
+    /// Transforms, assembles, clips, sets up and bins `verts` drawn as `mode`.
+    pub(crate) fn draw_vertices(&mut self, mode: Primitive, verts: &[Vertex]) {
+        let t = &self.st.transform;
+        let mvp = crate::prim::mvp(t.projection.top(), t.modelview.top());
+        let mut cv = std::mem::take(&mut self.clip_verts);
+        crate::tnl::transform(&mvp, verts, &mut cv);
+        let v = &self.st.viewport;
+        let p = &self.st.polygon;
+        let ps = PrimState {
+            viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
+            depth_range: [v.near as f32, v.far as f32],
+            fb_h: self.fb.height,
+            clip: self.draw_rect(true),
+            cull: if self.st.enables.cull_face { Some(p.cull_face) } else { None },
+            front_face: p.front_face,
+            flat: p.shade_model == crate::enums::ShadeModel::Flat,
+            frag: self.frag_state(),
+        };
+        if !ps.clip.is_empty() {
+            crate::prim::Assembler::new(&ps, &mut self.scene).run(mode, &cv);
+        }
+        self.clip_verts = cv;
+        self.maybe_flush();
+    }
+}

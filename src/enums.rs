@@ -1,0 +1,205 @@
+//! GLenum → typed Rust enums. Decoding an unknown value gives
+//! `Error::InvalidEnum`; the core never handles a raw GLenum past this point.
+
+use crate::error::Error;
+use crate::gl::*;
+
+macro_rules! gl_enum {
+    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $v:ident = $c:ident),+ $(,)? }) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name { $($(#[$vm])* $v),+ }
+        impl TryFrom<u32> for $name {
+            type Error = Error;
+            fn try_from(v: u32) -> Result<Self, Error> {
+                match v { $($c => Ok($name::$v),)+ _ => Err(Error::InvalidEnum) }
+            }
+        }
+        impl $name {
+            /// The GLenum value.
+            pub fn gl(self) -> u32 { match self { $($name::$v => $c),+ } }
+        }
+    };
+}
+
+gl_enum!(
+    /// glBegin modes (GL 1.5 §2.6.1).
+    Primitive {
+        Points = GL_POINTS, Lines = GL_LINES, LineLoop = GL_LINE_LOOP, LineStrip = GL_LINE_STRIP,
+        Triangles = GL_TRIANGLES, TriangleStrip = GL_TRIANGLE_STRIP, TriangleFan = GL_TRIANGLE_FAN,
+        Quads = GL_QUADS, QuadStrip = GL_QUAD_STRIP, Polygon = GL_POLYGON,
+    }
+);
+
+gl_enum!(
+    /// glMatrixMode (GL 1.5 §2.11.2). GL_COLOR belongs to the imaging subset, which softgl lacks.
+    MatrixMode { Modelview = GL_MODELVIEW, Projection = GL_PROJECTION, Texture = GL_TEXTURE }
+);
+
+gl_enum!(
+    /// Comparison functions of the depth, alpha and stencil tests.
+    CompareFunc {
+        Never = GL_NEVER, Less = GL_LESS, Equal = GL_EQUAL, Lequal = GL_LEQUAL,
+        Greater = GL_GREATER, Notequal = GL_NOTEQUAL, Gequal = GL_GEQUAL, Always = GL_ALWAYS,
+    }
+);
+
+impl CompareFunc {
+    #[inline]
+    pub(crate) fn test<T: PartialOrd>(self, incoming: T, stored: T) -> bool {
+        match self {
+            CompareFunc::Never => false,
+            CompareFunc::Less => incoming < stored,
+            CompareFunc::Equal => incoming == stored,
+            CompareFunc::Lequal => incoming <= stored,
+            CompareFunc::Greater => incoming > stored,
+            CompareFunc::Notequal => incoming != stored,
+            CompareFunc::Gequal => incoming >= stored,
+            CompareFunc::Always => true,
+        }
+    }
+}
+
+gl_enum!(
+    /// A face selector (glCullFace, glMaterial, glPolygonMode).
+    Face { Front = GL_FRONT, Back = GL_BACK, FrontAndBack = GL_FRONT_AND_BACK }
+);
+
+gl_enum!(
+    /// glFrontFace.
+    FrontFace { Cw = GL_CW, Ccw = GL_CCW }
+);
+
+gl_enum!(
+    /// glShadeModel.
+    ShadeModel { Flat = GL_FLAT, Smooth = GL_SMOOTH }
+);
+
+gl_enum!(
+    /// Blend factors (GL 1.5 §4.1.8, table 4.2). The constant-colour factors
+    /// decode, and glBlendFunc rejects them until glBlendColor exists.
+    BlendFactor {
+        Zero = GL_ZERO, One = GL_ONE, SrcColor = GL_SRC_COLOR, OneMinusSrcColor = GL_ONE_MINUS_SRC_COLOR,
+        DstColor = GL_DST_COLOR, OneMinusDstColor = GL_ONE_MINUS_DST_COLOR,
+        SrcAlpha = GL_SRC_ALPHA, OneMinusSrcAlpha = GL_ONE_MINUS_SRC_ALPHA,
+        DstAlpha = GL_DST_ALPHA, OneMinusDstAlpha = GL_ONE_MINUS_DST_ALPHA,
+        SrcAlphaSaturate = GL_SRC_ALPHA_SATURATE,
+        ConstantColor = GL_CONSTANT_COLOR, OneMinusConstantColor = GL_ONE_MINUS_CONSTANT_COLOR,
+        ConstantAlpha = GL_CONSTANT_ALPHA, OneMinusConstantAlpha = GL_ONE_MINUS_CONSTANT_ALPHA,
+    }
+);
+
+gl_enum!(
+    /// glHint targets.
+    HintTarget {
+        PerspectiveCorrection = GL_PERSPECTIVE_CORRECTION_HINT, PointSmooth = GL_POINT_SMOOTH_HINT,
+        LineSmooth = GL_LINE_SMOOTH_HINT, PolygonSmooth = GL_POLYGON_SMOOTH_HINT, Fog = GL_FOG_HINT,
+        GenerateMipmap = GL_GENERATE_MIPMAP_HINT, TextureCompression = GL_TEXTURE_COMPRESSION_HINT,
+    }
+);
+
+gl_enum!(
+    /// glHint modes.
+    HintMode { DontCare = GL_DONT_CARE, Fastest = GL_FASTEST, Nicest = GL_NICEST }
+);
+
+gl_enum!(
+    /// Client pixel formats (GL 1.5 table 3.6).
+    PixelFormat {
+        ColorIndex = GL_COLOR_INDEX, StencilIndex = GL_STENCIL_INDEX, DepthComponent = GL_DEPTH_COMPONENT,
+        Red = GL_RED, Green = GL_GREEN, Blue = GL_BLUE, Alpha = GL_ALPHA, Rgb = GL_RGB, Rgba = GL_RGBA,
+        Bgr = GL_BGR, Bgra = GL_BGRA, Luminance = GL_LUMINANCE, LuminanceAlpha = GL_LUMINANCE_ALPHA,
+    }
+);
+
+gl_enum!(
+    /// Client pixel types (GL 1.5 table 3.5), packed types included.
+    PixelType {
+        UnsignedByte = GL_UNSIGNED_BYTE, Byte = GL_BYTE, Bitmap = GL_BITMAP,
+        UnsignedShort = GL_UNSIGNED_SHORT, Short = GL_SHORT, UnsignedInt = GL_UNSIGNED_INT,
+        Int = GL_INT, Float = GL_FLOAT,
+        UnsignedByte332 = GL_UNSIGNED_BYTE_3_3_2, UnsignedByte233Rev = GL_UNSIGNED_BYTE_2_3_3_REV,
+        UnsignedShort565 = GL_UNSIGNED_SHORT_5_6_5, UnsignedShort565Rev = GL_UNSIGNED_SHORT_5_6_5_REV,
+        UnsignedShort4444 = GL_UNSIGNED_SHORT_4_4_4_4, UnsignedShort4444Rev = GL_UNSIGNED_SHORT_4_4_4_4_REV,
+        UnsignedShort5551 = GL_UNSIGNED_SHORT_5_5_5_1, UnsignedShort1555Rev = GL_UNSIGNED_SHORT_1_5_5_5_REV,
+        UnsignedInt8888 = GL_UNSIGNED_INT_8_8_8_8, UnsignedInt8888Rev = GL_UNSIGNED_INT_8_8_8_8_REV,
+        UnsignedInt1010102 = GL_UNSIGNED_INT_10_10_10_2, UnsignedInt2101010Rev = GL_UNSIGNED_INT_2_10_10_10_REV,
+    }
+);
+
+gl_enum!(
+    /// glGetString names.
+    StringName { Vendor = GL_VENDOR, Renderer = GL_RENDERER, Version = GL_VERSION, Extensions = GL_EXTENSIONS }
+);
+
+/// Capabilities of glEnable/glDisable/glIsEnabled that softgl implements.
+/// Other valid GL 1.5 capabilities are recognised by
+/// [`Cap::is_known_unimplemented`] and answered with GL_INVALID_OPERATION.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Cap {
+    DepthTest,
+    CullFace,
+    ScissorTest,
+    Blend,
+    Dither,
+}
+
+impl TryFrom<u32> for Cap {
+    type Error = Error;
+    fn try_from(v: u32) -> Result<Self, Error> {
+        Ok(match v {
+            GL_DEPTH_TEST => Cap::DepthTest,
+            GL_CULL_FACE => Cap::CullFace,
+            GL_SCISSOR_TEST => Cap::ScissorTest,
+            GL_BLEND => Cap::Blend,
+            GL_DITHER => Cap::Dither,
+            _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
+            _ => return Err(Error::InvalidEnum),
+        })
+    }
+}
+
+impl Cap {
+    /// A GL 1.5 capability that softgl does not implement yet: enabling it
+    /// would silently do nothing, so it is refused with GL_INVALID_OPERATION.
+    pub fn is_known_unimplemented(v: u32) -> bool {
+        matches!(
+            v,
+            GL_ALPHA_TEST
+                | GL_AUTO_NORMAL
+                | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
+                | GL_COLOR_LOGIC_OP
+                | GL_COLOR_MATERIAL
+                | GL_COLOR_SUM
+                | GL_FOG
+                | GL_INDEX_LOGIC_OP
+                | GL_LIGHT0..=GL_LIGHT7
+                | GL_LIGHTING
+                | GL_LINE_SMOOTH
+                | GL_LINE_STIPPLE
+                | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
+                | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
+                | GL_MULTISAMPLE
+                | GL_NORMALIZE
+                | GL_POINT_SMOOTH
+                | GL_POLYGON_OFFSET_FILL
+                | GL_POLYGON_OFFSET_LINE
+                | GL_POLYGON_OFFSET_POINT
+                | GL_POLYGON_SMOOTH
+                | GL_POLYGON_STIPPLE
+                | GL_RESCALE_NORMAL
+                | GL_SAMPLE_ALPHA_TO_COVERAGE
+                | GL_SAMPLE_ALPHA_TO_ONE
+                | GL_SAMPLE_COVERAGE
+                | GL_STENCIL_TEST
+                | GL_TEXTURE_1D
+                | GL_TEXTURE_2D
+                | GL_TEXTURE_3D
+                | GL_TEXTURE_CUBE_MAP
+                | GL_TEXTURE_GEN_Q
+                | GL_TEXTURE_GEN_R
+                | GL_TEXTURE_GEN_S
+                | GL_TEXTURE_GEN_T
+        )
+    }
+}

@@ -1,0 +1,129 @@
+//! The framebuffer: colour (RGBA8), depth (Z24 in a u32) and stencil (S8),
+//! stored as tiles so that each rasterizer thread owns whole tiles.
+//!
+//! Coordinates here are *raster* coordinates: x to the right, y **down**
+//! from the top row of the buffer (llvmpipe's convention, FINDINGS §0.1).
+//! GL window row `g` (0 = bottom) is raster row `height − 1 − g`.
+
+use parking_lot::Mutex;
+
+/// One tile: a `w × h` block at raster position (`x0`, `y0`), row-major.
+pub struct Tile {
+    pub x0: i32,
+    pub y0: i32,
+    pub w: i32,
+    pub h: i32,
+    /// RGBA8, one `u32` per pixel holding the bytes r, g, b, a in memory order.
+    pub color: Vec<u32>,
+    /// 24-bit depth in the low bits (empty without a depth buffer).
+    pub depth: Vec<u32>,
+    /// 8-bit stencil (empty without a stencil buffer).
+    pub stencil: Vec<u8>,
+}
+
+impl Tile {
+    #[inline]
+    pub fn index(&self, x: i32, y: i32) -> usize {
+        ((y - self.y0) * self.w + (x - self.x0)) as usize
+    }
+}
+
+/// Packs RGBA8 bytes into the tile's colour word.
+#[inline]
+pub fn pack_rgba(c: [u8; 4]) -> u32 {
+    u32::from_le_bytes(c)
+}
+
+/// Unpacks a tile colour word into RGBA8 bytes.
+#[inline]
+pub fn unpack_rgba(v: u32) -> [u8; 4] {
+    v.to_le_bytes()
+}
+
+/// The buffers of a context.
+pub struct Framebuffer {
+    pub width: i32,
+    pub height: i32,
+    pub tile_size: i32,
+    pub tiles_x: i32,
+    pub tiles_y: i32,
+    pub tiles: Vec<Mutex<Tile>>,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+}
+
+impl Framebuffer {
+    /// Allocates the buffers; `Err` if the memory cannot be reserved.
+    pub fn new(width: i32, height: i32, tile_size: i32, depth_bits: u32, stencil_bits: u32) -> Result<Self, crate::Error> {
+        let tiles_x = (width + tile_size - 1) / tile_size;
+        let tiles_y = (height + tile_size - 1) / tile_size;
+        let mut tiles = Vec::new();
+        tiles.try_reserve((tiles_x * tiles_y) as usize).map_err(|_| crate::Error::OutOfMemory)?;
+        for ty in 0..tiles_y {
+            for tx in 0..tiles_x {
+                let x0 = tx * tile_size;
+                let y0 = ty * tile_size;
+                let w = tile_size.min(width - x0);
+                let h = tile_size.min(height - y0);
+                let n = (w * h) as usize;
+                let alloc = |on: bool| -> Result<usize, crate::Error> { Ok(if on { n } else { 0 }) };
+                let mut color = Vec::new();
+                color.try_reserve_exact(n).map_err(|_| crate::Error::OutOfMemory)?;
+                color.resize(n, 0u32);
+                let nd = alloc(depth_bits > 0)?;
+                let mut depth = Vec::new();
+                depth.try_reserve_exact(nd).map_err(|_| crate::Error::OutOfMemory)?;
+                depth.resize(nd, 0u32);
+                let ns = alloc(stencil_bits > 0)?;
+                let mut stencil = Vec::new();
+                stencil.try_reserve_exact(ns).map_err(|_| crate::Error::OutOfMemory)?;
+                stencil.resize(ns, 0u8);
+                tiles.push(Mutex::new(Tile { x0, y0, w, h, color, depth, stencil }));
+            }
+        }
+        Ok(Framebuffer { width, height, tile_size, tiles_x, tiles_y, tiles, depth_bits, stencil_bits })
+    }
+
+    /// Calls `f(raster_row, x0, pixels)` for every tile row segment
+    /// intersecting the rectangle [x, x+w) × [y, y+h) (raster coordinates).
+    pub fn for_each_span(&self, x: i32, y: i32, w: i32, h: i32, mut f: impl FnMut(&Tile, i32, i32, i32, usize)) {
+        let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
+        let (x, y) = (x.max(0), y.max(0));
+        if x >= x1 || y >= y1 {
+            return;
+        }
+        let ts = self.tile_size;
+        for ty in (y / ts)..=((y1 - 1) / ts) {
+            for tx in (x / ts)..=((x1 - 1) / ts) {
+                let tile = self.tiles[(ty * self.tiles_x + tx) as usize].lock();
+                let sx0 = x.max(tile.x0);
+                let sx1 = x1.min(tile.x0 + tile.w);
+                for row in y.max(tile.y0)..y1.min(tile.y0 + tile.h) {
+                    let i = tile.index(sx0, row);
+                    f(&tile, row, sx0, sx1 - sx0, i);
+                }
+            }
+        }
+    }
+
+    /// Mutable variant of [`Framebuffer::for_each_span`].
+    pub fn for_each_span_mut(&self, x: i32, y: i32, w: i32, h: i32, mut f: impl FnMut(&mut Tile, i32, i32, i32, usize)) {
+        let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
+        let (x, y) = (x.max(0), y.max(0));
+        if x >= x1 || y >= y1 {
+            return;
+        }
+        let ts = self.tile_size;
+        for ty in (y / ts)..=((y1 - 1) / ts) {
+            for tx in (x / ts)..=((x1 - 1) / ts) {
+                let mut tile = self.tiles[(ty * self.tiles_x + tx) as usize].lock();
+                let sx0 = x.max(tile.x0);
+                let sx1 = x1.min(tile.x0 + tile.w);
+                for row in y.max(tile.y0)..y1.min(tile.y0 + tile.h) {
+                    let i = tile.index(sx0, row);
+                    f(&mut tile, row, sx0, sx1 - sx0, i);
+                }
+            }
+        }
+    }
+}

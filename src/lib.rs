@@ -1,0 +1,28 @@
+//! softgl: a software implementation of the OpenGL 1.5 fixed-function
+//! pipeline. See README.md for the tour and ARCHITECTURE.md for the map.
+//!
+//! The Rust API is the `Context` type: build one, call GL commands as
+//! methods (typed enums in, `Result<_, Error>` out), read the image back.
+
+pub mod gl;
+
+mod api;
+mod context;
+mod enums;
+mod error;
+mod framebuffer;
+mod math;
+mod prim;
+mod raster;
+mod state;
+mod tnl;
+
+pub use api::{BufferFormat, GetKind};
+pub use context::{Context, ContextBuilder};
+pub use enums::*;
+pub use error::{Error, GlResult};
+
+/// Integer → float colour conversions of GL 1.5 table 2.9.
+pub mod convert {
+    pub use crate::api::convert::*;
+}

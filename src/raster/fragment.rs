@@ -1,0 +1,122 @@
+//! Per-fragment operations (GL 1.5 §4.1) in the spec's order, on 8-bit
+//! colours, as llvmpipe does them (FINDINGS §5): the immutable snapshot of
+//! the state they need, and the operations themselves.
+
+use crate::enums::{BlendFactor, CompareFunc};
+
+/// The state per-fragment operations need; captured when a primitive is
+/// binned, immutable while tiles are rasterized.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FragState {
+    /// Depth test enabled *and* a depth buffer present.
+    pub depth_test: bool,
+    pub depth_func: CompareFunc,
+    pub depth_write: bool,
+    /// Colour write mask as a byte mask over the packed RGBA word.
+    pub color_mask: u32,
+    pub blend: Option<(BlendFactor, BlendFactor)>,
+}
+
+/// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`
+/// with t = x·y (FINDINGS §5.1: 16 777 216 of 16 777 216 cases).
+#[inline]
+pub fn mul8(x: u32, y: u32) -> u32 {
+    let t = x * y;
+    (t + (t >> 8) + 128) >> 8
+}
+
+#[inline]
+fn factor(f: BlendFactor, s: [u8; 4], d: [u8; 4], ch: usize) -> u32 {
+    let (sc, dc, sa, da) = (s[ch] as u32, d[ch] as u32, s[3] as u32, d[3] as u32);
+    match f {
+        BlendFactor::Zero => 0,
+        BlendFactor::One => 255,
+        BlendFactor::SrcColor => sc,
+        BlendFactor::OneMinusSrcColor => 255 - sc,
+        BlendFactor::DstColor => dc,
+        BlendFactor::OneMinusDstColor => 255 - dc,
+        BlendFactor::SrcAlpha => sa,
+        BlendFactor::OneMinusSrcAlpha => 255 - sa,
+        BlendFactor::DstAlpha => da,
+        BlendFactor::OneMinusDstAlpha => 255 - da,
+        BlendFactor::SrcAlphaSaturate => {
+            if ch == 3 {
+                255
+            } else {
+                sa.min(255 - da)
+            }
+        }
+        // Rejected by glBlendFunc until glBlendColor exists.
+        BlendFactor::ConstantColor
+        | BlendFactor::OneMinusConstantColor
+        | BlendFactor::ConstantAlpha
+        | BlendFactor::OneMinusConstantAlpha => 0,
+    }
+}
+
+#[inline]
+fn term(x: u32, f: u32) -> u32 {
+    match f {
+        0 => 0,
+        255 => x,
+        _ => mul8(x, f),
+    }
+}
+
+/// GL_FUNC_ADD blending of `s` over `d` (GL 1.5 §4.1.8), saturating.
+#[inline]
+pub fn blend(src: BlendFactor, dst: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
+    let mut o = [0u8; 4];
+    for ch in 0..4 {
+        let v = term(s[ch] as u32, factor(src, s, d, ch)) + term(d[ch] as u32, factor(dst, s, d, ch));
+        o[ch] = v.min(255) as u8;
+    }
+    o
+}
+
+impl FragState {
+    /// Runs the depth test, blending and masked write of one fragment at
+    /// tile index `i`. `z` is the quantized 24-bit depth.
+    #[inline(always)]
+    pub fn apply(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
+        if self.depth_test {
+            let d = depth[i];
+            if !self.depth_func.test(z, d) {
+                return;
+            }
+            if self.depth_write {
+                depth[i] = z;
+            }
+        }
+        let dst = color[i];
+        let src = match self.blend {
+            None => u32::from_le_bytes(rgba),
+            Some((sf, df)) => u32::from_le_bytes(blend(sf, df, rgba, dst.to_le_bytes())),
+        };
+        color[i] = (src & self.color_mask) | (dst & !self.color_mask);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mul8_examples_from_findings() {
+        // s = 0..5, d = 191, a = 2 → 189 with SRC_ALPHA, ONE_MINUS_SRC_ALPHA.
+        for s in 0..=5u8 {
+            let o = blend(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, [s, 0, 0, 2], [191, 0, 0, 0]);
+            assert_eq!(o[0], 189);
+        }
+        assert_eq!(mul8(255, 255), 255);
+        for x in 0..=255 {
+            assert_eq!(mul8(x, 255), x);
+        }
+    }
+
+    #[test]
+    fn additive_saturates() {
+        let o = blend(BlendFactor::One, BlendFactor::One, [200, 10, 0, 255], [100, 10, 0, 0]);
+        assert_eq!(o, [255, 20, 0, 255]);
+    }
+}

@@ -1,0 +1,350 @@
+//! The tiled rasterizer (DESIGN.md: llvmpipe's lp_setup / lp_scene /
+//! lp_rast split). Primitives are set up and binned into per-tile command
+//! lists on the calling thread; at a flush, worker threads take whole tiles
+//! and run their commands in submission order, so the image is identical
+//! whatever the thread count or tile size.
+
+pub mod fragment;
+pub mod setup;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use crate::framebuffer::{Framebuffer, Tile};
+use crate::math::{unorm24, unorm8};
+use fragment::FragState;
+use setup::{Line, Point, Rect, Shade, Tri, NV};
+
+/// A glClear restricted to a rectangle (scissor) with its masks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clear {
+    pub rect: Rect,
+    /// Packed RGBA8 value and byte mask (colour mask), if clearing colour.
+    pub color: Option<(u32, u32)>,
+    pub depth: Option<u32>,
+    /// Value and write mask.
+    pub stencil: Option<(u8, u8)>,
+}
+
+/// One entry of a tile's command list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Cmd {
+    Clear(u32),
+    Tri(u32),
+    Line(u32),
+    Point(u32),
+}
+
+/// Everything binned since the last flush.
+pub struct Scene {
+    pub states: Vec<FragState>,
+    pub tris: Vec<Tri>,
+    pub lines: Vec<Line>,
+    pub points: Vec<Point>,
+    pub clears: Vec<Clear>,
+    pub bins: Vec<Vec<Cmd>>,
+    tiles_x: i32,
+    tiles_y: i32,
+    tile_size: i32,
+    fb_h: i32,
+    /// Commands binned since the last flush (all tiles).
+    pub cmd_count: usize,
+}
+
+/// Binned commands after which a scene is flushed to bound its memory.
+pub const FLUSH_THRESHOLD: usize = 1 << 20;
+
+impl Scene {
+    pub fn new(fb: &Framebuffer) -> Self {
+        Scene {
+            states: Vec::new(),
+            tris: Vec::new(),
+            lines: Vec::new(),
+            points: Vec::new(),
+            clears: Vec::new(),
+            bins: (0..fb.tiles_x * fb.tiles_y).map(|_| Vec::new()).collect(),
+            tiles_x: fb.tiles_x,
+            tiles_y: fb.tiles_y,
+            tile_size: fb.tile_size,
+            fb_h: fb.height,
+            cmd_count: 0,
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.cmd_count == 0
+    }
+
+    /// Empties the scene, keeping its allocations.
+    pub fn reset(&mut self) {
+        self.states.clear();
+        self.tris.clear();
+        self.lines.clear();
+        self.points.clear();
+        self.clears.clear();
+        for b in &mut self.bins {
+            b.clear();
+        }
+        self.cmd_count = 0;
+    }
+
+    /// The index of `st` in this scene, adding it if it differs from the last one.
+    pub fn state_index(&mut self, st: &FragState) -> u32 {
+        if self.states.last() != Some(st) {
+            self.states.push(*st);
+        }
+        (self.states.len() - 1) as u32
+    }
+
+    fn bin_rect(&mut self, r: &Rect, cmd: Cmd) {
+        let ts = self.tile_size;
+        let tx0 = (r.x0 / ts).max(0);
+        let ty0 = (r.y0 / ts).max(0);
+        let tx1 = ((r.x1 - 1) / ts).min(self.tiles_x - 1);
+        let ty1 = ((r.y1 - 1) / ts).min(self.tiles_y - 1);
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                self.bins[(ty * self.tiles_x + tx) as usize].push(cmd);
+                self.cmd_count += 1;
+            }
+        }
+    }
+
+    pub fn add_tri(&mut self, t: Tri) {
+        let idx = self.tris.len() as u32;
+        let bb = t.bbox;
+        self.tris.push(t);
+        self.bin_rect(&bb, Cmd::Tri(idx));
+    }
+
+    pub fn add_line(&mut self, l: Line) {
+        // Bounding rectangle in raster coordinates (one pixel of slack for
+        // the minor-axis rounding), clipped.
+        let h = self.fb_h as f32;
+        let xs = [l.p0[0], l.p1[0]];
+        let ys = [h - l.p0[1], h - l.p1[1]];
+        let r = Rect {
+            x0: xs[0].min(xs[1]).floor() as i32 - 1,
+            y0: ys[0].min(ys[1]).floor() as i32 - 1,
+            x1: xs[0].max(xs[1]).ceil() as i32 + 2,
+            y1: ys[0].max(ys[1]).ceil() as i32 + 2,
+        }
+        .intersect(&l.clip);
+        if r.is_empty() {
+            return;
+        }
+        let idx = self.lines.len() as u32;
+        self.lines.push(l);
+        self.bin_rect(&r, Cmd::Line(idx));
+    }
+
+    pub fn add_point(&mut self, p: Point) {
+        let idx = self.points.len() as u32;
+        let r = Rect { x0: p.x, y0: p.y, x1: p.x + 1, y1: p.y + 1 };
+        self.points.push(p);
+        self.bin_rect(&r, Cmd::Point(idx));
+    }
+
+    pub fn add_clear(&mut self, c: Clear) {
+        if c.rect.is_empty() {
+            return;
+        }
+        let idx = self.clears.len() as u32;
+        let r = c.rect;
+        self.clears.push(c);
+        self.bin_rect(&r, Cmd::Clear(idx));
+    }
+}
+
+/// Runs every tile's commands with `threads` threads (the caller's included).
+pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
+    if scene.is_empty() {
+        return;
+    }
+    let work: Vec<usize> = (0..scene.bins.len()).filter(|&i| !scene.bins[i].is_empty()).collect();
+    let next = AtomicUsize::new(0);
+    let fma = has_fma();
+    let worker = || loop {
+        let k = next.fetch_add(1, Ordering::Relaxed);
+        let Some(&t) = work.get(k) else { break };
+        let mut tile = fb.tiles[t].lock();
+        if fma {
+            // SAFETY: the CPU supports FMA (checked at run time above).
+            unsafe { run_tile_fma(scene, &mut tile, &scene.bins[t]) }
+        } else {
+            run_tile(scene, &mut tile, &scene.bins[t])
+        }
+    };
+    let n = threads.clamp(1, work.len().max(1));
+    if n == 1 {
+        worker();
+    } else {
+        std::thread::scope(|s| {
+            for _ in 1..n {
+                s.spawn(worker);
+            }
+            worker();
+        });
+    }
+}
+
+fn has_fma() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// [`run_tile`] compiled with hardware FMA, which the plane evaluation
+/// (`mul_add`) needs to be fast; results are identical either way.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+unsafe fn run_tile_fma(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
+    run_tile(scene, tile, bin)
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+unsafe fn run_tile_fma(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
+    run_tile(scene, tile, bin)
+}
+
+#[inline(always)]
+fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
+    for cmd in bin {
+        match *cmd {
+            Cmd::Clear(i) => clear_tile(&scene.clears[i as usize], tile),
+            Cmd::Tri(i) => {
+                let t = &scene.tris[i as usize];
+                raster_tri(t, &scene.states[t.state as usize], tile)
+            }
+            Cmd::Line(i) => {
+                let l = &scene.lines[i as usize];
+                raster_line(l, &scene.states[l.state as usize], tile, scene.fb_h)
+            }
+            Cmd::Point(i) => {
+                let p = &scene.points[i as usize];
+                let st = &scene.states[p.state as usize];
+                let idx = tile.index(p.x, p.y);
+                let Tile { color, depth, .. } = tile;
+                st.apply(color, depth, idx, unorm24(p.z), p.color);
+            }
+        }
+    }
+}
+
+fn tile_rect(tile: &Tile) -> Rect {
+    Rect { x0: tile.x0, y0: tile.y0, x1: tile.x0 + tile.w, y1: tile.y0 + tile.h }
+}
+
+fn clear_tile(c: &Clear, tile: &mut Tile) {
+    let r = c.rect.intersect(&tile_rect(tile));
+    if r.is_empty() {
+        return;
+    }
+    for y in r.y0..r.y1 {
+        let i0 = tile.index(r.x0, y);
+        let i1 = i0 + (r.x1 - r.x0) as usize;
+        if let Some((v, m)) = c.color {
+            for p in &mut tile.color[i0..i1] {
+                *p = (v & m) | (*p & !m);
+            }
+        }
+        if let (Some(z), false) = (c.depth, tile.depth.is_empty()) {
+            tile.depth[i0..i1].fill(z);
+        }
+        if let (Some((s, m)), false) = (c.stencil, tile.stencil.is_empty()) {
+            for p in &mut tile.stencil[i0..i1] {
+                *p = (s & m) | (*p & !m);
+            }
+        }
+    }
+}
+
+#[inline(always)]
+fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
+    let r = t.bbox.intersect(&tile_rect(tile));
+    if r.is_empty() {
+        return;
+    }
+    let [e0, e1, e2] = t.edges;
+    let Tile { color, depth, .. } = tile;
+    let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
+    for y in r.y0..r.y1 {
+        let mut v0 = e0.eval(r.x0, y);
+        let mut v1 = e1.eval(r.x0, y);
+        let mut v2 = e2.eval(r.x0, y);
+        let fy = y as f32;
+        let row = ((y - ty0) * tw - tx0) as isize;
+        for x in r.x0..r.x1 {
+            if (v0 | v1 | v2) >= 0 {
+                let fx = x as f32;
+                let z = unorm24(t.z.eval(fx, fy));
+                let rgba = match &t.shade {
+                    Shade::Flat(c) => *c,
+                    Shade::Smooth(p) => {
+                        let w = 1.0f32 / t.oow.eval(fx, fy);
+                        let mut c = [0u8; 4];
+                        for k in 0..NV {
+                            c[k] = unorm8(p[k].eval(fx, fy) * w);
+                        }
+                        c
+                    }
+                };
+                st.apply(color, depth, (row + x as isize) as usize, z, rgba);
+            }
+            v0 += e0.a;
+            v1 += e1.a;
+            v2 += e2.a;
+        }
+    }
+}
+
+fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
+    let clip = l.clip.intersect(&tile_rect(tile));
+    if clip.is_empty() {
+        return;
+    }
+    let dx = l.p1[0] - l.p0[0];
+    let dy = l.p1[1] - l.p0[1];
+    // Major-axis pixel range that can land in this tile.
+    let (lo, hi) = if l.x_major {
+        (clip.x0, clip.x1 - 1)
+    } else {
+        // GL row j ↔ raster row fb_h − 1 − j.
+        (fb_h - clip.y1, fb_h - 1 - clip.y0)
+    };
+    let (first, last) = (l.first.max(lo), l.last.min(hi));
+    let Tile { color, depth, .. } = tile;
+    for i in first..=last {
+        let c = i as f32 + 0.5;
+        let (t, x, gy) = if l.x_major {
+            let t = (c - l.p0[0]) / dx;
+            let yl = l.p0[1] + t * dy;
+            // Parallelogram fill rule: the bottom edge is in unless the
+            // line rises (FINDINGS §4.2, (0.5,0.5)→(8.5,3.5)).
+            let row = if dy * dx > 0.0 { yl.floor() } else { yl.ceil() - 1.0 };
+            (t, i, row as i32)
+        } else {
+            let t = (c - l.p0[1]) / dy;
+            let xl = l.p0[0] + t * dx;
+            (t, (xl.ceil() - 1.0) as i32, i)
+        };
+        let y = fb_h - 1 - gy;
+        if x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1 {
+            continue;
+        }
+        let z = unorm24(l.z[0] + t * (l.z[1] - l.z[0]));
+        let rgba = match l.flat {
+            Some(c) => c,
+            None => {
+                let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
+                std::array::from_fn(|k| unorm8((l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w))
+            }
+        };
+        let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;
+        st.apply(color, depth, idx, z, rgba);
+    }
+}

@@ -1,0 +1,406 @@
+//! Primitive setup in llvmpipe's arithmetic (FINDINGS §0.1): vertices
+//! snapped to 1/256 px for coverage, fixed-point edge functions with the
+//! bottom-left fill rule, and float attribute planes from the unsnapped
+//! positions, perspective-correct through 1/w.
+
+use crate::math::rne;
+
+/// Number of interpolated attributes (RGBA colour).
+pub const NV: usize = 4;
+
+/// A vertex in raster space: x right, y down, pixel centres at +0.5.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WinVert {
+    pub x: f32,
+    pub y: f32,
+    /// Window z in [0,1] (before clamping).
+    pub z: f32,
+    /// 1 / w_clip.
+    pub oow: f32,
+    /// Attributes (colour), not yet divided by w.
+    pub v: [f32; NV],
+}
+
+/// An attribute plane: value at integer raster (x, y) =
+/// `fma(dady, y, fma(dadx, x, a0))` (origin at the centre of pixel (0,0)).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Plane {
+    pub a0: f32,
+    pub dadx: f32,
+    pub dady: f32,
+}
+
+impl Plane {
+    #[inline(always)]
+    pub fn eval(&self, x: f32, y: f32) -> f32 {
+        self.dady.mul_add(y, self.dadx.mul_add(x, self.a0))
+    }
+}
+
+/// Precomputed terms shared by every plane of one triangle (lp_make_plane).
+struct PlaneSetup {
+    x0c: f32,
+    y0c: f32,
+    dx01o: f32,
+    dy01o: f32,
+    dx20o: f32,
+    dy20o: f32,
+}
+
+impl PlaneSetup {
+    fn new(x: [f32; 3], y: [f32; 3]) -> Option<Self> {
+        let dx01 = x[0] - x[1];
+        let dy01 = y[0] - y[1];
+        let dx20 = x[2] - x[0];
+        let dy20 = y[2] - y[0];
+        let e = dx01 * dy20;
+        let f = dy01 * dx20;
+        let ooa = 1.0f32 / (e - f);
+        if !ooa.is_finite() {
+            return None;
+        }
+        Some(PlaneSetup {
+            x0c: x[0] - 0.5,
+            y0c: y[0] - 0.5,
+            dx01o: dx01 * ooa,
+            dy01o: dy01 * ooa,
+            dx20o: dx20 * ooa,
+            dy20o: dy20 * ooa,
+        })
+    }
+
+    fn plane(&self, a: [f32; 3]) -> Plane {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dadx = da01 * self.dy20o - da20 * self.dy01o;
+        let dady = da20 * self.dx01o - da01 * self.dx20o;
+        let s = dadx * self.x0c + dady * self.y0c;
+        Plane { a0: a[0] - s, dadx, dady }
+    }
+}
+
+/// One edge function E(x, y) = a·x + b·y + c over integer pixel indices;
+/// the pixel is inside the edge when E ≥ 0 (the fill rule is folded into c).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Edge {
+    pub a: i64,
+    pub b: i64,
+    pub c: i64,
+}
+
+impl Edge {
+    #[inline(always)]
+    pub fn eval(&self, x: i32, y: i32) -> i64 {
+        self.a * x as i64 + self.b * y as i64 + self.c
+    }
+}
+
+/// Inclusive-exclusive pixel rectangle in raster coordinates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl Rect {
+    pub fn intersect(&self, o: &Rect) -> Rect {
+        Rect { x0: self.x0.max(o.x0), y0: self.y0.max(o.y0), x1: self.x1.min(o.x1), y1: self.y1.min(o.y1) }
+    }
+    pub fn is_empty(&self) -> bool {
+        self.x0 >= self.x1 || self.y0 >= self.y1
+    }
+}
+
+/// How a triangle's colour is produced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shade {
+    /// Flat: one colour, already converted to RGBA8.
+    Flat([u8; 4]),
+    /// Smooth: planes of colour·(1/w), divided by the 1/w plane per pixel.
+    Smooth([Plane; NV]),
+}
+
+/// A set-up triangle, ready to rasterize in any tile.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tri {
+    pub edges: [Edge; 3],
+    pub bbox: Rect,
+    pub z: Plane,
+    pub oow: Plane,
+    pub shade: Shade,
+    pub state: u32,
+}
+
+/// Snap a raster coordinate to 1/256 px relative to the centre of pixel 0:
+/// `rne((v − 0.5)·256)` (FINDINGS §1.3).
+#[inline]
+pub fn snap(v: f32) -> i64 {
+    rne((v - 0.5) * 256.0) as i64
+}
+
+/// Largest |snapped coordinate| setup accepts (keeps edge products in i64).
+const MAX_FIXED: i64 = 1 << 28;
+
+/// The signed area (×2, in 1/256² px) of the snapped triangle with the
+/// formula llvmpipe uses; > 0 means counter-clockwise in GL window space.
+#[inline]
+pub fn snapped_area(v: &[WinVert; 3]) -> i64 {
+    let (x0, x1, x2) = (snap(v[0].x), snap(v[1].x), snap(v[2].x));
+    let (y0, y1, y2) = (snap(v[0].y), snap(v[1].y), snap(v[2].y));
+    (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
+}
+
+fn floor_div(a: i64, b: i64) -> i64 {
+    a.div_euclid(b)
+}
+
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
+}
+
+/// Sets up a triangle. `flat` is the provoking vertex's colour under
+/// GL_FLAT. Returns None for degenerate or fully clipped triangles.
+pub fn setup_tri(v: &[WinVert; 3], flat: Option<[f32; 4]>, clip: Rect, state: u32) -> Option<Tri> {
+    let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+    let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+    if sx.iter().chain(sy.iter()).any(|c| c.abs() > MAX_FIXED) {
+        return None;
+    }
+    let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
+    if area == 0 {
+        return None;
+    }
+    // Coverage: bounding box of the snapped vertices, pixel centres at
+    // multiples of 256.
+    let minx = *sx.iter().min().unwrap();
+    let maxx = *sx.iter().max().unwrap();
+    let miny = *sy.iter().min().unwrap();
+    let maxy = *sy.iter().max().unwrap();
+    let bb = Rect {
+        x0: ceil_div(minx, 256) as i32,
+        y0: ceil_div(miny, 256) as i32,
+        x1: floor_div(maxx, 256) as i32 + 1,
+        y1: floor_div(maxy, 256) as i32 + 1,
+    }
+    .intersect(&clip);
+    if bb.is_empty() {
+        return None;
+    }
+    // Edge i runs from vertex i to vertex i+1. Orient them so that the
+    // interior is positive (area > 0 ⇔ ccw in GL ⇔ this orientation).
+    let sign = if area > 0 { -1 } else { 1 };
+    let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let dx = sx[j] - sx[i];
+        let dy = sy[j] - sy[i];
+        // E(P) = dx·(P.y − Pi.y) − dy·(P.x − Pi.x), P in 1/256 units.
+        let a = -dy * sign;
+        let b = dx * sign;
+        let mut c = (dy * sx[i] - dx * sy[i]) * sign;
+        // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
+        // iff the interior lies on the +x side, or, for a horizontal edge,
+        // on the GL +y side (raster −y).
+        let tie_in = a > 0 || (a == 0 && b < 0);
+        if !tie_in {
+            c -= 1;
+        }
+        edges[i] = Edge { a: a * 256, b: b * 256, c };
+    }
+
+    // Attribute planes in setup order (v1, v0, v2 when the area is negative).
+    let ord = if area > 0 { [0, 1, 2] } else { [1, 0, 2] };
+    let x = ord.map(|i| v[i].x);
+    let y = ord.map(|i| v[i].y);
+    let ps = PlaneSetup::new(x, y)?;
+    let z = ps.plane(ord.map(|i| v[i].z));
+    let oow = ps.plane(ord.map(|i| v[i].oow));
+    let shade = match flat {
+        Some(c) => Shade::Flat(c.map(crate::math::unorm8)),
+        None => {
+            let mut planes = [Plane::default(); NV];
+            for (k, p) in planes.iter_mut().enumerate() {
+                *p = ps.plane(ord.map(|i| v[i].v[k] * v[i].oow));
+            }
+            Shade::Smooth(planes)
+        }
+    };
+    Some(Tri { edges, bbox: bb, z, oow, shade, state })
+}
+
+/// A set-up width-1 line (GL 1.5 §3.4.1, diamond exit), in GL window
+/// coordinates (y up) so that the tie rules read as in FINDINGS §4.2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Endpoints in GL window coordinates.
+    pub p0: [f32; 2],
+    pub p1: [f32; 2],
+    pub x_major: bool,
+    /// First and last major-axis pixel index (inclusive); empty if first > last.
+    pub first: i32,
+    pub last: i32,
+    pub z: [f32; 2],
+    pub oow: [f32; 2],
+    /// Colour·(1/w) at both ends, or the flat colour.
+    pub v: [[f32; NV]; 2],
+    pub flat: Option<[u8; 4]>,
+    pub clip: Rect,
+    pub state: u32,
+}
+
+/// Sets up a line between two raster-space vertices; `fb_h` converts to GL y.
+pub fn setup_line(a: &WinVert, b: &WinVert, flat: Option<[f32; 4]>, clip: Rect, fb_h: i32, state: u32) -> Option<Line> {
+    let h = fb_h as f32;
+    let p0 = [a.x, h - a.y];
+    let p1 = [b.x, h - b.y];
+    if !(p0.iter().chain(p1.iter()).all(|c| c.is_finite() && c.abs() < 1.0e6)) {
+        return None;
+    }
+    let dx = p1[0] - p0[0];
+    let dy = p1[1] - p0[1];
+    let x_major = dx.abs() >= dy.abs();
+    let (m0, m1) = if x_major { (p0[0], p1[0]) } else { (p0[1], p1[1]) };
+    if m0 == m1 {
+        return None;
+    }
+    // Diamond exit along the major axis (FINDINGS §4.2): going forward,
+    // pixel i is drawn iff m0 < i+1 ≤ m1; going backward iff m1 ≤ i < m0.
+    let (first, last) = if m1 > m0 {
+        (m0.floor() as i32, m1.floor() as i32 - 1)
+    } else {
+        (m1.ceil() as i32, m0.ceil() as i32 - 1)
+    };
+    if first > last {
+        return None;
+    }
+    let pv = |w: &WinVert| std::array::from_fn(|k| w.v[k] * w.oow);
+    Some(Line {
+        p0,
+        p1,
+        x_major,
+        first,
+        last,
+        z: [a.z, b.z],
+        oow: [a.oow, b.oow],
+        v: [pv(a), pv(b)],
+        flat: flat.map(|c| c.map(crate::math::unorm8)),
+        clip,
+        state,
+    })
+}
+
+/// A set-up point of integer size 1 (GL 1.5 §3.3): the pixel containing it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point {
+    /// Raster pixel.
+    pub x: i32,
+    pub y: i32,
+    pub z: f32,
+    pub color: [u8; 4],
+    pub state: u32,
+}
+
+/// Sets up a size-1 point at a raster-space vertex.
+pub fn setup_point(v: &WinVert, color: [f32; 4], clip: Rect, fb_h: i32, state: u32) -> Option<Point> {
+    if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs() > 1.0e6 || v.y.abs() > 1.0e6 {
+        return None;
+    }
+    let gx = v.x.floor() as i32;
+    let gy = (fb_h as f32 - v.y).floor() as i32;
+    let (x, y) = (gx, fb_h - 1 - gy);
+    if x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1 {
+        return None;
+    }
+    Some(Point { x, y, z: v.z, color: color.map(crate::math::unorm8), state })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wv(x: f32, y: f32) -> WinVert {
+        WinVert { x, y, z: 0.5, oow: 1.0, v: [1.0; NV] }
+    }
+
+    const BIG: Rect = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+
+    fn covered(t: &Tri) -> Vec<(i32, i32)> {
+        let mut v = Vec::new();
+        for y in t.bbox.y0..t.bbox.y1 {
+            for x in t.bbox.x0..t.bbox.x1 {
+                if t.edges.iter().all(|e| e.eval(x, y) >= 0) {
+                    v.push((x, y));
+                }
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn rect_with_edges_through_centres_takes_left_and_bottom() {
+        // GL rect [2.5, 6.5]² in a 16-high buffer: raster y = 16 − y.
+        let h = 16.0;
+        let q = [wv(2.5, h - 2.5), wv(6.5, h - 2.5), wv(6.5, h - 6.5), wv(2.5, h - 6.5)];
+        let mut px = Vec::new();
+        for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+            px.extend(covered(&setup_tri(&t, None, BIG, 0).unwrap()));
+        }
+        px.sort();
+        let before = px.len();
+        px.dedup();
+        assert_eq!(before, px.len(), "shared diagonal hit twice");
+        // GL x 2..5, y 2..5 → raster rows 16−1−5 ..= 16−1−2 = 10..=13.
+        let mut want = Vec::new();
+        for y in 10..=13 {
+            for x in 2..=5 {
+                want.push((x, y));
+            }
+        }
+        want.sort();
+        assert_eq!(px, want);
+    }
+
+    #[test]
+    fn both_windings_cover_the_same_pixels() {
+        let a = [wv(1.3, 2.7), wv(20.1, 5.5), wv(9.9, 30.2)];
+        let b = [a[0], a[2], a[1]];
+        assert_eq!(covered(&setup_tri(&a, None, BIG, 0).unwrap()), covered(&setup_tri(&b, None, BIG, 0).unwrap()));
+    }
+
+    #[test]
+    fn fan_has_no_gaps_or_double_hits() {
+        let c = wv(31.7, 32.2);
+        let n = 37;
+        let mut hits = std::collections::HashMap::new();
+        for i in 0..n {
+            let a0 = i as f32 / n as f32 * std::f32::consts::TAU;
+            let a1 = (i + 1) as f32 / n as f32 * std::f32::consts::TAU;
+            let p0 = wv(31.7 + 25.0 * a0.cos(), 32.2 + 25.0 * a0.sin());
+            let p1 = wv(31.7 + 25.0 * a1.cos(), 32.2 + 25.0 * a1.sin());
+            if let Some(t) = setup_tri(&[c, p0, p1], None, BIG, 0) {
+                for p in covered(&t) {
+                    *hits.entry(p).or_insert(0) += 1;
+                }
+            }
+        }
+        assert!(hits.values().all(|&n| n == 1));
+        // The disc's interior is covered.
+        assert!(hits.contains_key(&(31, 32)) && hits.contains_key(&(40, 40)));
+    }
+
+    #[test]
+    fn lines_follow_diamond_exit() {
+        let line = |x0: f32, x1: f32| setup_line(&wv(x0, 16.0 - 0.5), &wv(x1, 16.0 - 0.5), None, BIG, 16, 0).unwrap();
+        let l = line(0.5, 8.5);
+        assert_eq!((l.first, l.last), (0, 7));
+        let l = line(8.5, 0.5);
+        assert_eq!((l.first, l.last), (1, 8));
+        let l = line(8.0, 0.0);
+        assert_eq!((l.first, l.last), (0, 7));
+        let l = line(1.75, 5.75);
+        assert_eq!((l.first, l.last), (1, 4));
+        assert!(setup_line(&wv(3.2, 5.0), &wv(3.8, 5.0), None, BIG, 16, 0).is_none());
+    }
+}

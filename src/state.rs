@@ -1,0 +1,281 @@
+//! GL state, grouped as the spec's attribute groups (GL 1.5 §6.2, tables
+//! 6.5–6.31). Only state that softgl implements lives here; every field is
+//! reachable through glGet.
+
+use crate::enums::*;
+use crate::math::Mat4;
+
+/// Maximum depth of the modelview stack (GL_MAX_MODELVIEW_STACK_DEPTH, Mesa: 32).
+pub const MAX_MODELVIEW_DEPTH: usize = 32;
+/// GL_MAX_PROJECTION_STACK_DEPTH (Mesa: 32).
+pub const MAX_PROJECTION_DEPTH: usize = 32;
+/// GL_MAX_TEXTURE_STACK_DEPTH (Mesa: 10).
+pub const MAX_TEXTURE_DEPTH: usize = 10;
+/// GL_MAX_TEXTURE_UNITS (Mesa's fixed-function limit is 8).
+pub const MAX_TEXTURE_UNITS: usize = 8;
+/// GL_MAX_VIEWPORT_DIMS (as Mesa 22 llvmpipe reports).
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+
+/// Current values (the "current" group, table 6.5).
+#[derive(Clone, Debug)]
+pub struct Current {
+    pub color: [f32; 4],
+    pub normal: [f32; 3],
+    pub texcoord: [[f32; 4]; MAX_TEXTURE_UNITS],
+    pub index: f32,
+    pub edge_flag: bool,
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Current {
+            color: [1.0; 4],
+            normal: [0.0, 0.0, 1.0],
+            texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
+            index: 1.0,
+            edge_flag: true,
+        }
+    }
+}
+
+/// A matrix stack (GL 1.5 §2.11.2). `stack.last()` is the current matrix.
+#[derive(Clone, Debug)]
+pub struct MatrixStack {
+    pub stack: Vec<Mat4>,
+    pub max: usize,
+}
+
+impl MatrixStack {
+    pub fn new(max: usize) -> Self {
+        MatrixStack { stack: vec![Mat4::IDENTITY], max }
+    }
+    #[inline]
+    pub fn top(&self) -> &Mat4 {
+        self.stack.last().expect("matrix stack never empty")
+    }
+    #[inline]
+    pub fn top_mut(&mut self) -> &mut Mat4 {
+        self.stack.last_mut().expect("matrix stack never empty")
+    }
+}
+
+/// The transform group (table 6.7), plus the stacks themselves.
+#[derive(Clone, Debug)]
+pub struct Transform {
+    pub mode: MatrixMode,
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture: Vec<MatrixStack>,
+    /// GL_ACTIVE_TEXTURE index (selects the texture matrix stack).
+    pub active_texture: usize,
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Transform {
+            mode: MatrixMode::Modelview,
+            modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
+            projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
+            texture: (0..MAX_TEXTURE_UNITS).map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH)).collect(),
+            active_texture: 0,
+        }
+    }
+}
+
+/// Viewport and depth range (the viewport group, table 6.8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    pub x: i32,
+    pub y: i32,
+    pub w: i32,
+    pub h: i32,
+    pub near: f64,
+    pub far: f64,
+}
+
+/// Enables that softgl implements (table 6.x "enable" group).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Enables {
+    pub depth_test: bool,
+    pub cull_face: bool,
+    pub scissor_test: bool,
+    pub blend: bool,
+    pub dither: bool,
+}
+
+impl Default for Enables {
+    fn default() -> Self {
+        Enables { depth_test: false, cull_face: false, scissor_test: false, blend: false, dither: true }
+    }
+}
+
+/// Polygon group (table 6.12) and shading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Polygon {
+    pub cull_face: Face,
+    pub front_face: FrontFace,
+    pub shade_model: ShadeModel,
+}
+
+impl Default for Polygon {
+    fn default() -> Self {
+        Polygon { cull_face: Face::Back, front_face: FrontFace::Ccw, shade_model: ShadeModel::Smooth }
+    }
+}
+
+/// Depth buffer group (table 6.21, depth part).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Depth {
+    pub func: CompareFunc,
+    pub mask: bool,
+    pub clear: f64,
+}
+
+impl Default for Depth {
+    fn default() -> Self {
+        Depth { func: CompareFunc::Less, mask: true, clear: 1.0 }
+    }
+}
+
+/// Color-buffer group (table 6.21, colour part).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorBuffer {
+    pub clear: [f32; 4],
+    pub clear_index: f32,
+    pub mask: [bool; 4],
+    pub blend_src: BlendFactor,
+    pub blend_dst: BlendFactor,
+}
+
+impl Default for ColorBuffer {
+    fn default() -> Self {
+        ColorBuffer {
+            clear: [0.0; 4],
+            clear_index: 0.0,
+            mask: [true; 4],
+            blend_src: BlendFactor::One,
+            blend_dst: BlendFactor::Zero,
+        }
+    }
+}
+
+/// Stencil state that exists so far (clear value).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stencil {
+    pub clear: i32,
+}
+
+/// Scissor box.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Scissor {
+    pub x: i32,
+    pub y: i32,
+    pub w: i32,
+    pub h: i32,
+}
+
+/// Hints (table 6.30).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hints {
+    pub perspective_correction: HintMode,
+    pub point_smooth: HintMode,
+    pub line_smooth: HintMode,
+    pub polygon_smooth: HintMode,
+    pub fog: HintMode,
+    pub generate_mipmap: HintMode,
+    pub texture_compression: HintMode,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        let d = HintMode::DontCare;
+        Hints {
+            perspective_correction: d,
+            point_smooth: d,
+            line_smooth: d,
+            polygon_smooth: d,
+            fog: d,
+            generate_mipmap: d,
+            texture_compression: d,
+        }
+    }
+}
+
+/// glPixelStore parameters for one direction (pack or unpack), table 6.16.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    pub swap_bytes: bool,
+    pub lsb_first: bool,
+    pub row_length: i32,
+    pub image_height: i32,
+    pub skip_rows: i32,
+    pub skip_pixels: i32,
+    pub skip_images: i32,
+    pub alignment: i32,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        PixelStore {
+            swap_bytes: false,
+            lsb_first: false,
+            row_length: 0,
+            image_height: 0,
+            skip_rows: 0,
+            skip_pixels: 0,
+            skip_images: 0,
+            alignment: 4,
+        }
+    }
+}
+
+/// Point and line rasterization state that exists so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Raster {
+    pub point_size: f32,
+    pub line_width: f32,
+}
+
+impl Default for Raster {
+    fn default() -> Self {
+        Raster { point_size: 1.0, line_width: 1.0 }
+    }
+}
+
+/// All GL state of a context.
+#[derive(Clone, Debug)]
+pub struct State {
+    pub current: Current,
+    pub transform: Transform,
+    pub viewport: Viewport,
+    pub enables: Enables,
+    pub polygon: Polygon,
+    pub depth: Depth,
+    pub color: ColorBuffer,
+    pub stencil: Stencil,
+    pub scissor: Scissor,
+    pub hints: Hints,
+    pub pack: PixelStore,
+    pub unpack: PixelStore,
+    pub raster: Raster,
+}
+
+impl State {
+    pub fn new(width: i32, height: i32) -> Self {
+        State {
+            current: Current::default(),
+            transform: Transform::default(),
+            viewport: Viewport { x: 0, y: 0, w: width, h: height, near: 0.0, far: 1.0 },
+            enables: Enables::default(),
+            polygon: Polygon::default(),
+            depth: Depth::default(),
+            color: ColorBuffer::default(),
+            stencil: Stencil::default(),
+            scissor: Scissor { x: 0, y: 0, w: width, h: height },
+            hints: Hints::default(),
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+            raster: Raster::default(),
+        }
+    }
+}
