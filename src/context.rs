@@ -64,7 +64,13 @@ impl ContextBuilder {
         }
         let depth_bits = if self.depth_bits > 0 { 24 } else { 0 };
         let stencil_bits = if self.stencil_bits > 0 { 8 } else { 0 };
-        let fb = Framebuffer::new(self.width, self.height, self.tile_size, depth_bits, stencil_bits)?;
+        let fb = Framebuffer::new(
+            self.width,
+            self.height,
+            self.tile_size,
+            depth_bits,
+            stencil_bits,
+        )?;
         let threads = self.threads.unwrap_or_else(default_threads);
         Ok(Context {
             st: State::new(self.width, self.height),
@@ -81,10 +87,15 @@ impl ContextBuilder {
 }
 
 fn default_threads() -> usize {
-    if let Some(n) = std::env::var("SOFTGL_THREADS").ok().and_then(|s| s.trim().parse::<usize>().ok()) {
+    if let Some(n) = std::env::var("SOFTGL_THREADS")
+        .ok()
+        .and_then(|s| s.trim().parse::<usize>().ok())
+    {
         return n.clamp(1, 256);
     }
-    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
 }
 
 /// A GL 1.5 rendering context with its own framebuffer.
@@ -199,7 +210,13 @@ impl Context {
             return Ok(());
         }
         self.flush_scene();
-        let fb = Framebuffer::new(w, h, self.fb.tile_size, self.fb.depth_bits, self.fb.stencil_bits)?;
+        let fb = Framebuffer::new(
+            w,
+            h,
+            self.fb.tile_size,
+            self.fb.depth_bits,
+            self.fb.stencil_bits,
+        )?;
         self.scene = Scene::new(&fb);
         self.fb = fb;
         Ok(())
@@ -223,7 +240,12 @@ impl Context {
     /// The pixel rectangle drawing may touch: framebuffer ∩ scissor (raster
     /// coordinates). `viewport` also intersects the viewport rectangle.
     pub(crate) fn draw_rect(&self, viewport: bool) -> Rect {
-        let fb = Rect { x0: 0, y0: 0, x1: self.fb.width, y1: self.fb.height };
+        let fb = Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.fb.width,
+            y1: self.fb.height,
+        };
         let h = self.fb.height;
         let gl_rect = |x: i32, y: i32, w: i32, hh: i32| Rect {
             x0: x,
@@ -246,14 +268,21 @@ impl Context {
     /// The per-fragment state snapshot for the current GL state.
     pub(crate) fn frag_state(&self) -> FragState {
         let c = &self.st.color;
-        let mask = (0..4).fold(0u32, |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m });
+        let mask = (0..4).fold(
+            0u32,
+            |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m },
+        );
         let has_depth = self.fb.depth_bits > 0;
         FragState {
             depth_test: self.st.enables.depth_test && has_depth,
             depth_func: self.st.depth.func,
             depth_write: self.st.depth.mask,
             color_mask: mask,
-            blend: if self.st.enables.blend { Some((c.blend_src, c.blend_dst)) } else { None },
+            blend: if self.st.enables.blend {
+                Some((c.blend_src, c.blend_dst))
+            } else {
+                None
+            },
         }
     }
 
@@ -270,7 +299,11 @@ impl Context {
             depth_range: [v.near as f32, v.far as f32],
             fb_h: self.fb.height,
             clip: self.draw_rect(true),
-            cull: if self.st.enables.cull_face { Some(p.cull_face) } else { None },
+            cull: if self.st.enables.cull_face {
+                Some(p.cull_face)
+            } else {
+                None
+            },
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
             frag: self.frag_state(),

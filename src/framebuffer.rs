@@ -54,11 +54,19 @@ pub struct Framebuffer {
 
 impl Framebuffer {
     /// Allocates the buffers; `Err` if the memory cannot be reserved.
-    pub fn new(width: i32, height: i32, tile_size: i32, depth_bits: u32, stencil_bits: u32) -> Result<Self, crate::Error> {
+    pub fn new(
+        width: i32,
+        height: i32,
+        tile_size: i32,
+        depth_bits: u32,
+        stencil_bits: u32,
+    ) -> Result<Self, crate::Error> {
         let tiles_x = (width + tile_size - 1) / tile_size;
         let tiles_y = (height + tile_size - 1) / tile_size;
         let mut tiles = Vec::new();
-        tiles.try_reserve((tiles_x * tiles_y) as usize).map_err(|_| crate::Error::OutOfMemory)?;
+        tiles
+            .try_reserve((tiles_x * tiles_y) as usize)
+            .map_err(|_| crate::Error::OutOfMemory)?;
         for ty in 0..tiles_y {
             for tx in 0..tiles_x {
                 let x0 = tx * tile_size;
@@ -66,27 +74,58 @@ impl Framebuffer {
                 let w = tile_size.min(width - x0);
                 let h = tile_size.min(height - y0);
                 let n = (w * h) as usize;
-                let alloc = |on: bool| -> Result<usize, crate::Error> { Ok(if on { n } else { 0 }) };
+                let alloc =
+                    |on: bool| -> Result<usize, crate::Error> { Ok(if on { n } else { 0 }) };
                 let mut color = Vec::new();
-                color.try_reserve_exact(n).map_err(|_| crate::Error::OutOfMemory)?;
+                color
+                    .try_reserve_exact(n)
+                    .map_err(|_| crate::Error::OutOfMemory)?;
                 color.resize(n, 0u32);
                 let nd = alloc(depth_bits > 0)?;
                 let mut depth = Vec::new();
-                depth.try_reserve_exact(nd).map_err(|_| crate::Error::OutOfMemory)?;
+                depth
+                    .try_reserve_exact(nd)
+                    .map_err(|_| crate::Error::OutOfMemory)?;
                 depth.resize(nd, 0u32);
                 let ns = alloc(stencil_bits > 0)?;
                 let mut stencil = Vec::new();
-                stencil.try_reserve_exact(ns).map_err(|_| crate::Error::OutOfMemory)?;
+                stencil
+                    .try_reserve_exact(ns)
+                    .map_err(|_| crate::Error::OutOfMemory)?;
                 stencil.resize(ns, 0u8);
-                tiles.push(Mutex::new(Tile { x0, y0, w, h, color, depth, stencil }));
+                tiles.push(Mutex::new(Tile {
+                    x0,
+                    y0,
+                    w,
+                    h,
+                    color,
+                    depth,
+                    stencil,
+                }));
             }
         }
-        Ok(Framebuffer { width, height, tile_size, tiles_x, tiles_y, tiles, depth_bits, stencil_bits })
+        Ok(Framebuffer {
+            width,
+            height,
+            tile_size,
+            tiles_x,
+            tiles_y,
+            tiles,
+            depth_bits,
+            stencil_bits,
+        })
     }
 
     /// Calls `f(raster_row, x0, pixels)` for every tile row segment
     /// intersecting the rectangle [x, x+w) × [y, y+h) (raster coordinates).
-    pub fn for_each_span(&self, x: i32, y: i32, w: i32, h: i32, mut f: impl FnMut(&Tile, i32, i32, i32, usize)) {
+    pub fn for_each_span(
+        &self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        mut f: impl FnMut(&Tile, i32, i32, i32, usize),
+    ) {
         let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
         let (x, y) = (x.max(0), y.max(0));
         if x >= x1 || y >= y1 {
@@ -107,7 +146,14 @@ impl Framebuffer {
     }
 
     /// Mutable variant of [`Framebuffer::for_each_span`].
-    pub fn for_each_span_mut(&self, x: i32, y: i32, w: i32, h: i32, mut f: impl FnMut(&mut Tile, i32, i32, i32, usize)) {
+    pub fn for_each_span_mut(
+        &self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        mut f: impl FnMut(&mut Tile, i32, i32, i32, usize),
+    ) {
         let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
         let (x, y) = (x.max(0), y.max(0));
         if x >= x1 || y >= y1 {

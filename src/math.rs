@@ -31,7 +31,8 @@ impl Mat4 {
             let ai2 = self.at(i, 2);
             let ai3 = self.at(i, 3);
             for j in 0..4 {
-                p[j * 4 + i] = ai0 * b.at(0, j) + ai1 * b.at(1, j) + ai2 * b.at(2, j) + ai3 * b.at(3, j);
+                p[j * 4 + i] =
+                    ai0 * b.at(0, j) + ai1 * b.at(1, j) + ai2 * b.at(2, j) + ai3 * b.at(3, j);
             }
         }
         Mat4(p)
@@ -157,7 +158,9 @@ impl Mat4 {
         let bb = (t + b) / (t - b);
         let c = -(f + n) / (f - n);
         let d = -(2.0 * f * n) / (f - n);
-        Mat4([x, 0.0, 0.0, 0.0, 0.0, y, 0.0, 0.0, a, bb, c, -1.0, 0.0, 0.0, d, 0.0])
+        Mat4([
+            x, 0.0, 0.0, 0.0, 0.0, y, 0.0, 0.0, a, bb, c, -1.0, 0.0, 0.0, d, 0.0,
+        ])
     }
 
     /// The matrix of glOrtho (GL 1.5 §2.11.2), in f32 like Mesa.
@@ -182,34 +185,6 @@ impl Mat4 {
             *out = ((m[r] * v[0] + m[4 + r] * v[1]) + m[8 + r] * v[2]) + m[12 + r] * v[3];
         }
         o
-    }
-
-    /// General inverse (for the normal matrix and eye-space queries); None if singular.
-    pub fn inverse(&self) -> Option<Mat4> {
-        let m: [f64; 16] = std::array::from_fn(|i| self.0[i] as f64);
-        let mut inv = [0.0f64; 16];
-        inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
-        inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
-        inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
-        inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
-        inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
-        inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
-        inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
-        inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
-        inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
-        inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
-        inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
-        inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
-        inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
-        inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
-        inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
-        inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
-        let det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
-        if det == 0.0 || !det.is_finite() {
-            return None;
-        }
-        let id = 1.0 / det;
-        Some(Mat4(std::array::from_fn(|i| (inv[i] * id) as f32)))
     }
 }
 
@@ -266,17 +241,5 @@ mod tests {
         let m = Mat4::rotation(90.0, 0.0, 0.0, 1.0);
         let v = m.transform([1.0, 0.0, 0.0, 1.0]);
         assert!((v[0]).abs() < 1e-7 && (v[1] - 1.0).abs() < 1e-7);
-    }
-
-    #[test]
-    fn inverse_of_product_is_identity() {
-        let m = Mat4::frustum(-1.0, 1.0, -0.75, 0.75, 1.0, 10.0).mul(&Mat4::rotation(30.0, 1.0, 2.0, 3.0).translate(1.0, 2.0, -5.0));
-        let p = m.mul(&m.inverse().unwrap());
-        for r in 0..4 {
-            for c in 0..4 {
-                let e = if r == c { 1.0 } else { 0.0 };
-                assert!((p.at(r, c) - e).abs() < 1e-5, "{r},{c}: {}", p.at(r, c));
-            }
-        }
     }
 }

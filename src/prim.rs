@@ -86,7 +86,13 @@ fn to_window(ps: &PrimState, c: &ClipVert) -> WinVert {
     let y = ny.mul_add(-hh, (ps.fb_h as f32 - vy) - hh);
     let [n, f] = ps.depth_range;
     let z = nz.mul_add((f - n) * 0.5, (f + n) * 0.5);
-    WinVert { x, y, z, oow, v: c.v }
+    WinVert {
+        x,
+        y,
+        z,
+        oow,
+        v: c.v,
+    }
 }
 
 /// Processes one batch of transformed vertices drawn with `mode`.
@@ -101,7 +107,13 @@ pub struct Assembler<'a> {
 impl<'a> Assembler<'a> {
     pub fn new(ps: &'a PrimState, scene: &'a mut Scene) -> Self {
         let state = scene.state_index(&ps.frag);
-        Assembler { ps, scene, state, win: Vec::new(), codes: Vec::new() }
+        Assembler {
+            ps,
+            scene,
+            state,
+            win: Vec::new(),
+            codes: Vec::new(),
+        }
     }
 
     pub fn run(&mut self, mode: Primitive, v: &[ClipVert]) {
@@ -113,7 +125,13 @@ impl<'a> Assembler<'a> {
             if o & (OUT_GUARD | OUT_NEAR | OUT_FAR) == 0 {
                 to_window(ps, c)
             } else {
-                WinVert { x: f32::NAN, y: f32::NAN, z: 0.0, oow: 0.0, v: c.v }
+                WinVert {
+                    x: f32::NAN,
+                    y: f32::NAN,
+                    z: 0.0,
+                    oow: 0.0,
+                    v: c.v,
+                }
             }
         }));
         let n = v.len();
@@ -193,7 +211,9 @@ impl<'a> Assembler<'a> {
         if self.codes[i] & OUT_VIEW != 0 {
             return;
         }
-        if let Some(p) = setup::setup_point(&self.win[i], v[i].v, self.ps.clip, self.ps.fb_h, self.state) {
+        if let Some(p) =
+            setup::setup_point(&self.win[i], v[i].v, self.ps.clip, self.ps.fb_h, self.state)
+        {
             self.scene.add_point(p);
         }
     }
@@ -225,8 +245,16 @@ impl<'a> Assembler<'a> {
             if t0 >= t1 {
                 return;
             }
-            let ea = if t0 > 0.0 { lerp_vert(&v[a], &v[b], t0) } else { v[a] };
-            let eb = if t1 < 1.0 { lerp_vert(&v[a], &v[b], t1) } else { v[b] };
+            let ea = if t0 > 0.0 {
+                lerp_vert(&v[a], &v[b], t0)
+            } else {
+                v[a]
+            };
+            let eb = if t1 < 1.0 {
+                lerp_vert(&v[a], &v[b], t1)
+            } else {
+                v[b]
+            };
             (to_window(self.ps, &ea), to_window(self.ps, &eb))
         };
         if let Some(l) = setup::setup_line(&wa, &wb, flat, self.ps.clip, self.ps.fb_h, self.state) {
@@ -256,7 +284,15 @@ impl<'a> Assembler<'a> {
                 PlaneKind::Side => or & OUT_GUARD != 0,
             };
             if needed {
-                poly = clip_poly(&poly, &plane, if plane.kind == PlaneKind::Side { GUARD } else { 1.0 });
+                poly = clip_poly(
+                    &poly,
+                    &plane,
+                    if plane.kind == PlaneKind::Side {
+                        GUARD
+                    } else {
+                        1.0
+                    },
+                );
                 if poly.len() < 3 {
                     return;
                 }
@@ -305,12 +341,36 @@ struct ClipPlane {
 }
 
 const PLANES: [ClipPlane; 6] = [
-    ClipPlane { axis: 2, sign: 1.0, kind: PlaneKind::Near },
-    ClipPlane { axis: 2, sign: -1.0, kind: PlaneKind::Far },
-    ClipPlane { axis: 0, sign: 1.0, kind: PlaneKind::Side },
-    ClipPlane { axis: 0, sign: -1.0, kind: PlaneKind::Side },
-    ClipPlane { axis: 1, sign: 1.0, kind: PlaneKind::Side },
-    ClipPlane { axis: 1, sign: -1.0, kind: PlaneKind::Side },
+    ClipPlane {
+        axis: 2,
+        sign: 1.0,
+        kind: PlaneKind::Near,
+    },
+    ClipPlane {
+        axis: 2,
+        sign: -1.0,
+        kind: PlaneKind::Far,
+    },
+    ClipPlane {
+        axis: 0,
+        sign: 1.0,
+        kind: PlaneKind::Side,
+    },
+    ClipPlane {
+        axis: 0,
+        sign: -1.0,
+        kind: PlaneKind::Side,
+    },
+    ClipPlane {
+        axis: 1,
+        sign: 1.0,
+        kind: PlaneKind::Side,
+    },
+    ClipPlane {
+        axis: 1,
+        sign: -1.0,
+        kind: PlaneKind::Side,
+    },
 ];
 
 #[inline]

@@ -47,7 +47,10 @@ pub struct MatrixStack {
 
 impl MatrixStack {
     pub fn new(max: usize) -> Self {
-        MatrixStack { stack: vec![Mat4::IDENTITY], max }
+        MatrixStack {
+            stack: vec![Mat4::IDENTITY],
+            max,
+        }
     }
     #[inline]
     pub fn top(&self) -> &Mat4 {
@@ -76,7 +79,9 @@ impl Default for Transform {
             mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
-            texture: (0..MAX_TEXTURE_UNITS).map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH)).collect(),
+            texture: (0..MAX_TEXTURE_UNITS)
+                .map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH))
+                .collect(),
             active_texture: 0,
         }
     }
@@ -105,7 +110,13 @@ pub struct Enables {
 
 impl Default for Enables {
     fn default() -> Self {
-        Enables { depth_test: false, cull_face: false, scissor_test: false, blend: false, dither: true }
+        Enables {
+            depth_test: false,
+            cull_face: false,
+            scissor_test: false,
+            blend: false,
+            dither: true,
+        }
     }
 }
 
@@ -119,7 +130,11 @@ pub struct Polygon {
 
 impl Default for Polygon {
     fn default() -> Self {
-        Polygon { cull_face: Face::Back, front_face: FrontFace::Ccw, shade_model: ShadeModel::Smooth }
+        Polygon {
+            cull_face: Face::Back,
+            front_face: FrontFace::Ccw,
+            shade_model: ShadeModel::Smooth,
+        }
     }
 }
 
@@ -133,7 +148,11 @@ pub struct Depth {
 
 impl Default for Depth {
     fn default() -> Self {
-        Depth { func: CompareFunc::Less, mask: true, clear: 1.0 }
+        Depth {
+            func: CompareFunc::Less,
+            mask: true,
+            clear: 1.0,
+        }
     }
 }
 
@@ -238,7 +257,10 @@ pub struct Raster {
 
 impl Default for Raster {
     fn default() -> Self {
-        Raster { point_size: 1.0, line_width: 1.0 }
+        Raster {
+            point_size: 1.0,
+            line_width: 1.0,
+        }
     }
 }
 
@@ -265,13 +287,25 @@ impl State {
         State {
             current: Current::default(),
             transform: Transform::default(),
-            viewport: Viewport { x: 0, y: 0, w: width, h: height, near: 0.0, far: 1.0 },
+            viewport: Viewport {
+                x: 0,
+                y: 0,
+                w: width,
+                h: height,
+                near: 0.0,
+                far: 1.0,
+            },
             enables: Enables::default(),
             polygon: Polygon::default(),
             depth: Depth::default(),
             color: ColorBuffer::default(),
             stencil: Stencil::default(),
-            scissor: Scissor { x: 0, y: 0, w: width, h: height },
+            scissor: Scissor {
+                x: 0,
+                y: 0,
+                w: width,
+                h: height,
+            },
             hints: Hints::default(),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),

@@ -24,5 +24,8 @@ pub struct ClipVert {
 /// as llvmpipe does).
 pub fn transform(mvp: &Mat4, verts: &[Vertex], out: &mut Vec<ClipVert>) {
     out.clear();
-    out.extend(verts.iter().map(|v| ClipVert { clip: mvp.transform(v.obj), v: v.color.map(|c| c.clamp(0.0, 1.0)) }));
+    out.extend(verts.iter().map(|v| ClipVert {
+        clip: mvp.transform(v.obj),
+        v: v.color.map(|c| c.clamp(0.0, 1.0)),
+    }));
 }

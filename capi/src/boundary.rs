@@ -76,21 +76,7 @@ pub(crate) fn missing() {
     with_ctx((), |c| c.record_error(Error::InvalidOperation))
 }
 
-/// Builds a slice from a C pointer; NULL gives None.
-///
-/// # Safety
-/// `p` must be NULL or point to `n` readable `T`s.
-#[inline]
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: caller's contract.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// Mutable variant of [`slice`].
+/// Builds a mutable slice from a C pointer; NULL gives None.
 ///
 /// # Safety
 /// `p` must be NULL or point to `n` writable `T`s.

@@ -1,2 +1,11 @@
-#[no_mangle]
-pub extern "C" fn glFoo() -> u32 { sgl::hello() }
+//! softgl's C ABI: the gl* entry points of GL 1.5 and Mesa's OSMesa context
+//! API, as `libsoftgl.so`/`libsoftgl.a` (and `libOSMesa.so.8`). Thin
+//! wrappers only: decode, fetch the current context, call the core. No
+//! panic crosses this boundary (see `boundary`).
+
+mod boundary;
+mod commands;
+mod immediate;
+mod missing;
+mod osmesa;
+mod types;

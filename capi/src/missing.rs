@@ -37,11 +37,6 @@ pub extern "C" fn glArrayElement(_i: GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glBegin(_mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glBindTexture(_target: GLenum, _texture: GLuint) {
     crate::boundary::missing();
 }
@@ -60,11 +55,6 @@ pub extern "C" fn glBitmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glBlendFunc(_sfactor: GLenum, _dfactor: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glCallList(_list: GLuint) {
     crate::boundary::missing();
 }
@@ -75,207 +65,12 @@ pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid)
 }
 
 #[no_mangle]
-pub extern "C" fn glClear(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
-pub extern "C" fn glClearColor(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glClearDepth(_depth: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glClearIndex(_c: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glClearStencil(_s: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3b(_red: GLbyte, _green: GLbyte, _blue: GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3bv(_v: *const GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3d(_red: GLdouble, _green: GLdouble, _blue: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3f(_red: GLfloat, _green: GLfloat, _blue: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3i(_red: GLint, _green: GLint, _blue: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3s(_red: GLshort, _green: GLshort, _blue: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3ub(_red: GLubyte, _green: GLubyte, _blue: GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3ubv(_v: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3ui(_red: GLuint, _green: GLuint, _blue: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3uiv(_v: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3us(_red: GLushort, _green: GLushort, _blue: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor3usv(_v: *const GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4b(_red: GLbyte, _green: GLbyte, _blue: GLbyte, _alpha: GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4bv(_v: *const GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4d(_red: GLdouble, _green: GLdouble, _blue: GLdouble, _alpha: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4f(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4i(_red: GLint, _green: GLint, _blue: GLint, _alpha: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4s(_red: GLshort, _green: GLshort, _blue: GLshort, _alpha: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4ub(_red: GLubyte, _green: GLubyte, _blue: GLubyte, _alpha: GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4ubv(_v: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4ui(_red: GLuint, _green: GLuint, _blue: GLuint, _alpha: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4uiv(_v: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4us(_red: GLushort, _green: GLushort, _blue: GLushort, _alpha: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColor4usv(_v: *const GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glColorMask(
-    _red: GLboolean,
-    _green: GLboolean,
-    _blue: GLboolean,
-    _alpha: GLboolean,
-) {
     crate::boundary::missing();
 }
 
@@ -359,37 +154,12 @@ pub extern "C" fn glCopyTexSubImage2D(
 }
 
 #[no_mangle]
-pub extern "C" fn glCullFace(_mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glDeleteTextures(_n: GLsizei, _textures: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDepthFunc(_func: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDepthMask(_flag: GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDepthRange(_n: GLdouble, _f: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDisable(_cap: GLenum) {
     crate::boundary::missing();
 }
 
@@ -445,17 +215,7 @@ pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
 }
 
 #[no_mangle]
-pub extern "C" fn glEnable(_cap: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glEnableClientState(_array: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEnd() {
     crate::boundary::missing();
 }
 
@@ -530,16 +290,6 @@ pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut 
 }
 
 #[no_mangle]
-pub extern "C" fn glFinish() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFlush() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glFogf(_pname: GLenum, _param: GLfloat) {
     crate::boundary::missing();
 }
@@ -560,23 +310,6 @@ pub extern "C" fn glFogiv(_pname: GLenum, _params: *const GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glFrontFace(_mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFrustum(
-    _left: GLdouble,
-    _right: GLdouble,
-    _bottom: GLdouble,
-    _top: GLdouble,
-    _zNear: GLdouble,
-    _zFar: GLdouble,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
     crate::boundary::missing();
     0
@@ -588,33 +321,7 @@ pub extern "C" fn glGenTextures(_n: GLsizei, _textures: *mut GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetBooleanv(_pname: GLenum, _data: *mut GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetDoublev(_pname: GLenum, _data: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetError() -> GLenum {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glGetFloatv(_pname: GLenum, _data: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetIntegerv(_pname: GLenum, _data: *mut GLint) {
     crate::boundary::missing();
 }
 
@@ -676,12 +383,6 @@ pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
 #[no_mangle]
 pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
     crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetString(_name: GLenum) -> *const GLubyte {
-    crate::boundary::missing();
-    core::ptr::null()
 }
 
 #[no_mangle]
@@ -747,11 +448,6 @@ pub extern "C" fn glGetTexParameterfv(_target: GLenum, _pname: GLenum, _params: 
 
 #[no_mangle]
 pub extern "C" fn glGetTexParameteriv(_target: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glHint(_target: GLenum, _mode: GLenum) {
     crate::boundary::missing();
 }
 
@@ -826,12 +522,6 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 }
 
 #[no_mangle]
-pub extern "C" fn glIsEnabled(_cap: GLenum) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
     crate::boundary::missing();
     0
@@ -895,21 +585,6 @@ pub extern "C" fn glLineWidth(_width: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glListBase(_base: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadIdentity() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadMatrixd(_m: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadMatrixf(_m: *const GLfloat) {
     crate::boundary::missing();
 }
 
@@ -1034,89 +709,12 @@ pub extern "C" fn glMaterialiv(_face: GLenum, _pname: GLenum, _params: *const GL
 }
 
 #[no_mangle]
-pub extern "C" fn glMatrixMode(_mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultMatrixd(_m: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultMatrixf(_m: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
-pub extern "C" fn glNormal3b(_nx: GLbyte, _ny: GLbyte, _nz: GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3bv(_v: *const GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3d(_nx: GLdouble, _ny: GLdouble, _nz: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3f(_nx: GLfloat, _ny: GLfloat, _nz: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3i(_nx: GLint, _ny: GLint, _nz: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3s(_nx: GLshort, _ny: GLshort, _nz: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormal3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glOrtho(
-    _left: GLdouble,
-    _right: GLdouble,
-    _bottom: GLdouble,
-    _top: GLdouble,
-    _zNear: GLdouble,
-    _zFar: GLdouble,
-) {
     crate::boundary::missing();
 }
 
@@ -1137,16 +735,6 @@ pub extern "C" fn glPixelMapuiv(_map: GLenum, _mapsize: GLsizei, _values: *const
 
 #[no_mangle]
 pub extern "C" fn glPixelMapusv(_map: GLenum, _mapsize: GLsizei, _values: *const GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelStoref(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelStorei(_pname: GLenum, _param: GLint) {
     crate::boundary::missing();
 }
 
@@ -1196,11 +784,6 @@ pub extern "C" fn glPopClientAttrib() {
 }
 
 #[no_mangle]
-pub extern "C" fn glPopMatrix() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPopName() {
     crate::boundary::missing();
 }
@@ -1221,11 +804,6 @@ pub extern "C" fn glPushAttrib(_mask: GLbitfield) {
 
 #[no_mangle]
 pub extern "C" fn glPushClientAttrib(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushMatrix() {
     crate::boundary::missing();
 }
 
@@ -1360,96 +938,13 @@ pub extern "C" fn glReadBuffer(_src: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glReadPixels(
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *mut GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectd(_x1: GLdouble, _y1: GLdouble, _x2: GLdouble, _y2: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectdv(_v1: *const GLdouble, _v2: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectf(_x1: GLfloat, _y1: GLfloat, _x2: GLfloat, _y2: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectfv(_v1: *const GLfloat, _v2: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRecti(_x1: GLint, _y1: GLint, _x2: GLint, _y2: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectiv(_v1: *const GLint, _v2: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRects(_x1: GLshort, _y1: GLshort, _x2: GLshort, _y2: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRectsv(_v1: *const GLshort, _v2: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glRenderMode(_mode: GLenum) -> GLint {
     crate::boundary::missing();
     0
 }
 
 #[no_mangle]
-pub extern "C" fn glRotated(_angle: GLdouble, _x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRotatef(_angle: GLfloat, _x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glScaled(_x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glScalef(_x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glScissor(_x: GLint, _y: GLint, _width: GLsizei, _height: GLsizei) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glShadeModel(_mode: GLenum) {
     crate::boundary::missing();
 }
 
@@ -1465,166 +960,6 @@ pub extern "C" fn glStencilMask(_mask: GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glStencilOp(_fail: GLenum, _zfail: GLenum, _zpass: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1d(_s: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1f(_s: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1i(_s: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1s(_s: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord1sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2d(_s: GLdouble, _t: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2f(_s: GLfloat, _t: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2i(_s: GLint, _t: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2s(_s: GLshort, _t: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord2sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3d(_s: GLdouble, _t: GLdouble, _r: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3f(_s: GLfloat, _t: GLfloat, _r: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3i(_s: GLint, _t: GLint, _r: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3s(_s: GLshort, _t: GLshort, _r: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4d(_s: GLdouble, _t: GLdouble, _r: GLdouble, _q: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4f(_s: GLfloat, _t: GLfloat, _r: GLfloat, _q: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4i(_s: GLint, _t: GLint, _r: GLint, _q: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4s(_s: GLshort, _t: GLshort, _r: GLshort, _q: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexCoord4sv(_v: *const GLshort) {
     crate::boundary::missing();
 }
 
@@ -1766,147 +1101,12 @@ pub extern "C" fn glTexSubImage2D(
 }
 
 #[no_mangle]
-pub extern "C" fn glTranslated(_x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTranslatef(_x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2d(_x: GLdouble, _y: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2f(_x: GLfloat, _y: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2i(_x: GLint, _y: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2s(_x: GLshort, _y: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex2sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3d(_x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3f(_x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3i(_x: GLint, _y: GLint, _z: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3s(_x: GLshort, _y: GLshort, _z: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4d(_x: GLdouble, _y: GLdouble, _z: GLdouble, _w: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4f(_x: GLfloat, _y: GLfloat, _z: GLfloat, _w: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4i(_x: GLint, _y: GLint, _z: GLint, _w: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4s(_x: GLshort, _y: GLshort, _z: GLshort, _w: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertex4sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glVertexPointer(
     _size: GLint,
     _type: GLenum,
     _stride: GLsizei,
     _pointer: *const GLvoid,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glViewport(_x: GLint, _y: GLint, _width: GLsizei, _height: GLsizei) {
     crate::boundary::missing();
 }
 
@@ -2073,26 +1273,6 @@ pub extern "C" fn glCompressedTexSubImage3D(
 
 #[no_mangle]
 pub extern "C" fn glGetCompressedTexImage(_target: GLenum, _level: GLint, _img: *mut GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadTransposeMatrixd(_m: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadTransposeMatrixf(_m: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultTransposeMatrixd(_m: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultTransposeMatrixf(_m: *const GLfloat) {
     crate::boundary::missing();
 }
 

@@ -46,19 +46,34 @@ fn try_compile(
     softgl_dir: &Path,
     includes: &[PathBuf],
 ) -> Result<(), String> {
-    std::panic::catch_unwind(|| compile_c(src, exe, link, softgl_dir, includes)).map_err(|e| {
-        let msg = e
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_default();
-        let msg: Vec<&str> = msg
-            .lines()
-            .filter(|l| !l.trim().is_empty())
-            .take(6)
-            .collect();
-        format!("build ({link:?}) failed: {}", msg.join(" | "))
+    std::panic::catch_unwind(|| compile_c(src, exe, link, softgl_dir, includes))
+        .map_err(|e| format!("build ({link:?}) failed: {}", panic_message(e)))
+}
+
+/// `build_softgl`, with its panic turned into an Err, so that the Mesa side
+/// and the report are still produced while the core does not build.
+fn try_build_softgl() -> Result<PathBuf, String> {
+    std::panic::catch_unwind(build_softgl).map_err(|e| {
+        format!(
+            "softgl build failed: {} (see the cargo output above)",
+            panic_message(e)
+        )
     })
+}
+
+/// The first lines of a panic's message, on one line.
+fn panic_message(e: Box<dyn std::any::Any + Send>) -> String {
+    let msg = e
+        .downcast_ref::<String>()
+        .cloned()
+        .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+        .unwrap_or_default();
+    let lines: Vec<&str> = msg
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .take(6)
+        .collect();
+    lines.join(" | ")
 }
 
 /// A scene program that runs longer than this has hung.
@@ -138,13 +153,20 @@ fn c_examples_match_osmesa() {
     let out = out_dir("compare");
     let work = out.join("work");
     std::fs::create_dir_all(&work).unwrap();
+    // No stale pictures or report from an earlier run.
+    for e in std::fs::read_dir(&out).unwrap().flatten() {
+        let p = e.path();
+        if p.extension().is_some_and(|x| x == "png" || x == "txt") {
+            std::fs::remove_file(&p).unwrap();
+        }
+    }
     let includes = [root().join("c-examples")];
     let exe_of = |scene: &str| work.join(scene);
 
     // Expected images: live Mesa, or the committed references.
     let mut expected: Vec<Result<RgbaImage, String>> = Vec::new();
     let mut built_ok: Vec<Result<(), String>> = Vec::new();
-    let softgl_dir;
+    let softgl_build;
     if live {
         // Compiling against the system's -lOSMesa needs no softgl yet; do the
         // Mesa side first so that REPLACE=1 works while softgl is broken.
@@ -183,7 +205,27 @@ fn c_examples_match_osmesa() {
                 ref_dir.display()
             );
         }
-        softgl_dir = build_softgl();
+        softgl_build = try_build_softgl();
+    } else {
+        softgl_build = try_build_softgl();
+        let dir = softgl_build
+            .clone()
+            .unwrap_or_else(|_| softgl_harness::target_dir().join("release"));
+        for (scene, src) in &scenes {
+            built_ok.push(match &softgl_build {
+                Ok(_) => try_compile(src, &exe_of(scene), LinkWith::Softgl, &dir, &includes),
+                Err(e) => Err(e.clone()),
+            });
+            let path = ref_dir.join(format!("{scene}.png"));
+            expected.push(read_png(&path).map_err(|e| {
+                format!("no usable committed reference ({e}); generate it with REPLACE=1 where libOSMesa is installed")
+            }));
+        }
+    }
+    let softgl_dir = softgl_build
+        .clone()
+        .unwrap_or_else(|_| softgl_harness::target_dir().join("release"));
+    if let (true, Ok(_), Some(Ok(()))) = (live, &softgl_build, built_ok.first()) {
         // Make sure the two runs really use two different libraries.
         let exe = exe_of(&scenes[0].0);
         let on_softgl = resolved_libosmesa(command(&exe, RunOn::Softgl, &softgl_dir));
@@ -206,21 +248,6 @@ fn c_examples_match_osmesa() {
             !is_softgl(&on_mesa) && on_mesa.is_some(),
             "Mesa run would load libOSMesa from {on_mesa:?}"
         );
-    } else {
-        softgl_dir = build_softgl();
-        for (scene, src) in &scenes {
-            built_ok.push(try_compile(
-                src,
-                &exe_of(scene),
-                LinkWith::Softgl,
-                &softgl_dir,
-                &includes,
-            ));
-            let path = ref_dir.join(format!("{scene}.png"));
-            expected.push(read_png(&path).map_err(|e| {
-                format!("no usable committed reference ({e}); generate it with REPLACE=1 where libOSMesa is installed")
-            }));
-        }
     }
 
     let mut outcomes = Vec::new();
@@ -232,7 +259,7 @@ fn c_examples_match_osmesa() {
             problems: Vec::new(),
             reference: String::new(),
         };
-        let actual = built.clone().and_then(|()| {
+        let actual = softgl_build.clone().and(built.clone()).and_then(|()| {
             render(
                 &exe_of(scene),
                 RunOn::Softgl,

@@ -34,7 +34,10 @@ impl Context {
     /// leaves it undefined; Mesa ignores it too).
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
         if self.begin.is_some() {
-            self.verts.push(Vertex { obj: [x, y, z, w], color: self.st.current.color });
+            self.verts.push(Vertex {
+                obj: [x, y, z, w],
+                color: self.st.current.color,
+            });
         }
     }
 

@@ -69,7 +69,10 @@ impl Context {
         }
         Ok(match pname {
             GL_CURRENT_COLOR => (Normalized, f4(st.current.color)),
-            GL_CURRENT_NORMAL => (Normalized, st.current.normal.iter().map(|&x| x as f64).collect()),
+            GL_CURRENT_NORMAL => (
+                Normalized,
+                st.current.normal.iter().map(|&x| x as f64).collect(),
+            ),
             GL_CURRENT_TEXTURE_COORDS => (Float, f4(st.current.texcoord[0])),
             GL_CURRENT_INDEX => (Float, vec![st.current.index as f64]),
             GL_EDGE_FLAG => (Bool, vec![b(st.current.edge_flag)]),
@@ -79,7 +82,9 @@ impl Context {
             GL_TEXTURE_MATRIX => (Float, mat(t.texture[t.active_texture].top())),
             GL_TRANSPOSE_MODELVIEW_MATRIX => (Float, mat(&t.modelview.top().transpose())),
             GL_TRANSPOSE_PROJECTION_MATRIX => (Float, mat(&t.projection.top().transpose())),
-            GL_TRANSPOSE_TEXTURE_MATRIX => (Float, mat(&t.texture[t.active_texture].top().transpose())),
+            GL_TRANSPOSE_TEXTURE_MATRIX => {
+                (Float, mat(&t.texture[t.active_texture].top().transpose()))
+            }
             GL_MODELVIEW_STACK_DEPTH => (Int, vec![t.modelview.stack.len() as f64]),
             GL_PROJECTION_STACK_DEPTH => (Int, vec![t.projection.stack.len() as f64]),
             GL_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[t.active_texture].stack.len() as f64]),
@@ -122,7 +127,9 @@ impl Context {
             GL_DEPTH_BITS => (Int, vec![self.fb.depth_bits as f64]),
             GL_STENCIL_BITS => (Int, vec![self.fb.stencil_bits as f64]),
             // No accumulation buffer exists yet.
-            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => (Int, vec![0.0]),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                (Int, vec![0.0])
+            }
             GL_INDEX_BITS | GL_AUX_BUFFERS => (Int, vec![0.0]),
             GL_SUBPIXEL_BITS => (Int, vec![8.0]),
             GL_RGBA_MODE => (Bool, vec![1.0]),
@@ -179,7 +186,11 @@ impl Context {
     }
 }
 
-fn pixel_store_get(pack: &PixelStore, unpack: &PixelStore, pname: u32) -> Option<(GetKind, Vec<f64>)> {
+fn pixel_store_get(
+    pack: &PixelStore,
+    unpack: &PixelStore,
+    pname: u32,
+) -> Option<(GetKind, Vec<f64>)> {
     use GetKind::*;
     let one = |ps: &PixelStore, which: u32| -> (GetKind, Vec<f64>) {
         match which {
@@ -216,5 +227,8 @@ fn pixel_store_get(pack: &PixelStore, unpack: &PixelStore, pname: u32) -> Option
     if let Some(i) = packs.iter().position(|&p| p == pname) {
         return Some(one(pack, i as u32));
     }
-    unpacks.iter().position(|&p| p == pname).map(|i| one(unpack, i as u32))
+    unpacks
+        .iter()
+        .position(|&p| p == pname)
+        .map(|i| one(unpack, i as u32))
 }

@@ -138,7 +138,9 @@ impl Context {
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             return Err(Error::InvalidValue);
         }
-        self.mult_top(&Mat4::frustum(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32))
+        self.mult_top(&Mat4::frustum(
+            l as f32, r as f32, b as f32, t as f32, n as f32, f as f32,
+        ))
     }
 
     /// glOrtho: GL_INVALID_VALUE if left = right, bottom = top or near = far.
@@ -147,7 +149,9 @@ impl Context {
         if l == r || b == t || n == f {
             return Err(Error::InvalidValue);
         }
-        self.mult_top(&Mat4::ortho(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32))
+        self.mult_top(&Mat4::ortho(
+            l as f32, r as f32, b as f32, t as f32, n as f32, f as f32,
+        ))
     }
 
     /// The top of the stack `mode` selects (the active unit's for GL_TEXTURE).

@@ -7,6 +7,6 @@ mod matrix;
 mod pixels;
 mod raster_state;
 
+pub use begin_end::convert;
 pub use get::GetKind;
 pub use pixels::BufferFormat;
-pub use begin_end::convert;

@@ -89,16 +89,44 @@ pub(crate) struct ClientLayout {
     pub size: usize,
 }
 
-pub(crate) fn client_layout(ps: &PixelStore, w: usize, h: usize, f: PixelFormat, t: PixelType) -> ClientLayout {
+pub(crate) fn client_layout(
+    ps: &PixelStore,
+    w: usize,
+    h: usize,
+    f: PixelFormat,
+    t: PixelType,
+) -> ClientLayout {
     let elem = type_size(t);
-    let group = if packed_layout(t).is_some() { elem } else { elem * components(f) };
-    let l = if ps.row_length > 0 { ps.row_length as usize } else { w };
+    let group = if packed_layout(t).is_some() {
+        elem
+    } else {
+        elem * components(f)
+    };
+    let l = if ps.row_length > 0 {
+        ps.row_length as usize
+    } else {
+        w
+    };
     let a = ps.alignment as usize;
     let row_bytes = l * group;
-    let stride = if elem >= a { row_bytes } else { row_bytes.div_ceil(a) * a };
+    let stride = if elem >= a {
+        row_bytes
+    } else {
+        row_bytes.div_ceil(a) * a
+    };
     let offset = ps.skip_rows as usize * stride + ps.skip_pixels as usize * group;
-    let size = if w == 0 || h == 0 { 0 } else { offset + (h - 1) * stride + w * group };
-    ClientLayout { offset, stride, group, elem, size }
+    let size = if w == 0 || h == 0 {
+        0
+    } else {
+        offset + (h - 1) * stride + w * group
+    };
+    ClientLayout {
+        offset,
+        stride,
+        group,
+        elem,
+        size,
+    }
 }
 
 /// Packs one float component (already in [0,1], or [-1,1]) into `t`.
@@ -106,9 +134,15 @@ fn put_component(out: &mut [u8], t: PixelType, c: f32, swap: bool) {
     let bytes: Vec<u8> = match t {
         PixelType::UnsignedByte => vec![crate::math::unorm8(c)],
         PixelType::Byte => vec![(((255.0 * c) as i32 - 1) / 2) as i8 as u8],
-        PixelType::UnsignedShort => ((c.clamp(0.0, 1.0) * 65535.0).round_ties_even() as u16).to_ne_bytes().to_vec(),
-        PixelType::Short => ((((65535.0 * c) as i32 - 1) / 2) as i16).to_ne_bytes().to_vec(),
-        PixelType::UnsignedInt => ((c.clamp(0.0, 1.0) as f64 * 4_294_967_295.0).round() as u32).to_ne_bytes().to_vec(),
+        PixelType::UnsignedShort => ((c.clamp(0.0, 1.0) * 65535.0).round_ties_even() as u16)
+            .to_ne_bytes()
+            .to_vec(),
+        PixelType::Short => ((((65535.0 * c) as i32 - 1) / 2) as i16)
+            .to_ne_bytes()
+            .to_vec(),
+        PixelType::UnsignedInt => ((c.clamp(0.0, 1.0) as f64 * 4_294_967_295.0).round() as u32)
+            .to_ne_bytes()
+            .to_vec(),
         PixelType::Int => ((2_147_483_647.0 * c as f64) as i32).to_ne_bytes().to_vec(),
         PixelType::Float => c.to_ne_bytes().to_vec(),
         _ => vec![0],
@@ -126,8 +160,10 @@ impl Context {
     pub fn pixel_store(&mut self, pname: u32, value: f64) -> GlResult {
         self.outside_begin_end()?;
         let (pack, which) = match pname {
-            GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_PACK_ROW_LENGTH | GL_PACK_IMAGE_HEIGHT | GL_PACK_SKIP_ROWS
-            | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_IMAGES | GL_PACK_ALIGNMENT => (true, pname),
+            GL_PACK_SWAP_BYTES | GL_PACK_LSB_FIRST | GL_PACK_ROW_LENGTH | GL_PACK_IMAGE_HEIGHT
+            | GL_PACK_SKIP_ROWS | GL_PACK_SKIP_PIXELS | GL_PACK_SKIP_IMAGES | GL_PACK_ALIGNMENT => {
+                (true, pname)
+            }
             GL_UNPACK_SWAP_BYTES => (false, GL_PACK_SWAP_BYTES),
             GL_UNPACK_LSB_FIRST => (false, GL_PACK_LSB_FIRST),
             GL_UNPACK_ROW_LENGTH => (false, GL_PACK_ROW_LENGTH),
@@ -143,7 +179,11 @@ impl Context {
             return Err(Error::InvalidValue);
         }
         let iv = iv as i32;
-        let ps = if pack { &mut self.st.pack } else { &mut self.st.unpack };
+        let ps = if pack {
+            &mut self.st.pack
+        } else {
+            &mut self.st.unpack
+        };
         match which {
             GL_PACK_SWAP_BYTES => ps.swap_bytes = value != 0.0,
             GL_PACK_LSB_FIRST => ps.lsb_first = value != 0.0,
@@ -183,7 +223,9 @@ impl Context {
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
         }
-        if ty == PixelType::Bitmap && !matches!(format, PixelFormat::ColorIndex | PixelFormat::StencilIndex) {
+        if ty == PixelType::Bitmap
+            && !matches!(format, PixelFormat::ColorIndex | PixelFormat::StencilIndex)
+        {
             return Err(Error::InvalidEnum);
         }
         if let Some((_, bits, _)) = packed_layout(ty) {
@@ -209,7 +251,16 @@ impl Context {
     /// [`Context::read_pixels_size`] bytes (else GL_INVALID_OPERATION).
     /// Pixels outside the framebuffer leave `out` untouched.
     #[allow(clippy::too_many_arguments)]
-    pub fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: PixelFormat, ty: PixelType, out: &mut [u8]) -> GlResult {
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        format: PixelFormat,
+        ty: PixelType,
+        out: &mut [u8],
+    ) -> GlResult {
         self.check_read(w, h, format, ty)?;
         if w == 0 || h == 0 {
             return Ok(());
@@ -233,24 +284,25 @@ impl Context {
         for gy in gy0..gy1 {
             let row = fb_h - 1 - gy;
             let dst_row = lay.offset + (gy - y) as usize * lay.stride;
-            self.fb.for_each_span(gx0, row, gx1 - gx0, 1, |tile, _, sx, n, i| {
-                for k in 0..n as usize {
-                    let px = sx + k as i32;
-                    let o = dst_row + (px - x) as usize * lay.group;
-                    let dst = &mut out[o..o + lay.group];
-                    match format {
-                        PixelFormat::DepthComponent => {
-                            let z = tile.depth[i + k];
-                            pack_depth(dst, ty, z, swap);
+            self.fb
+                .for_each_span(gx0, row, gx1 - gx0, 1, |tile, _, sx, n, i| {
+                    for k in 0..n as usize {
+                        let px = sx + k as i32;
+                        let o = dst_row + (px - x) as usize * lay.group;
+                        let dst = &mut out[o..o + lay.group];
+                        match format {
+                            PixelFormat::DepthComponent => {
+                                let z = tile.depth[i + k];
+                                pack_depth(dst, ty, z, swap);
+                            }
+                            PixelFormat::StencilIndex => {
+                                let s = tile.stencil[i + k] as u32;
+                                pack_index(dst, ty, s, swap);
+                            }
+                            _ => pack_color(dst, format, ty, unpack_rgba(tile.color[i + k]), swap),
                         }
-                        PixelFormat::StencilIndex => {
-                            let s = tile.stencil[i + k] as u32;
-                            pack_index(dst, ty, s, swap);
-                        }
-                        _ => pack_color(dst, format, ty, unpack_rgba(tile.color[i + k]), swap),
                     }
-                }
-            });
+                });
         }
         Ok(())
     }
@@ -261,12 +313,13 @@ impl Context {
         let (w, h) = (self.fb.width as u32, self.fb.height as u32);
         let mut img = image::RgbaImage::new(w, h);
         let buf: &mut [u8] = &mut img;
-        self.fb.for_each_span(0, 0, w as i32, h as i32, |tile, row, sx, n, i| {
-            let o = (row as usize * w as usize + sx as usize) * 4;
-            for k in 0..n as usize {
-                buf[o + 4 * k..o + 4 * k + 4].copy_from_slice(&unpack_rgba(tile.color[i + k]));
-            }
-        });
+        self.fb
+            .for_each_span(0, 0, w as i32, h as i32, |tile, row, sx, n, i| {
+                let o = (row as usize * w as usize + sx as usize) * 4;
+                for k in 0..n as usize {
+                    buf[o + 4 * k..o + 4 * k + 4].copy_from_slice(&unpack_rgba(tile.color[i + k]));
+                }
+            });
         img
     }
 
@@ -278,12 +331,22 @@ impl Context {
     /// Copies the colour buffer into an OSMesa-style caller buffer: `dst`
     /// holds rows of `row_pixels` pixels in `fmt`; with `y_up` the first
     /// row is the bottom of the image. Finishes drawing first.
-    pub fn copy_color_out(&mut self, dst: &mut [u8], fmt: BufferFormat, row_pixels: usize, y_up: bool) {
+    pub fn copy_color_out(
+        &mut self,
+        dst: &mut [u8],
+        fmt: BufferFormat,
+        row_pixels: usize,
+        y_up: bool,
+    ) {
         self.flush_scene();
         let (w, h) = (self.fb.width, self.fb.height);
         let bpp = fmt.bytes_per_pixel();
         self.fb.for_each_span(0, 0, w, h, |tile, row, sx, n, i| {
-            let brow = if y_up { (h - 1 - row) as usize } else { row as usize };
+            let brow = if y_up {
+                (h - 1 - row) as usize
+            } else {
+                row as usize
+            };
             let o = (brow * row_pixels + sx as usize) * bpp;
             if o + n as usize * bpp > dst.len() {
                 return;
@@ -305,7 +368,9 @@ impl Context {
                             BufferFormat::Rgb => p.copy_from_slice(&[r, g, b]),
                             BufferFormat::Bgr => p.copy_from_slice(&[b, g, r]),
                             BufferFormat::Rgb565 => {
-                                let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
+                                let v = ((r as u16 >> 3) << 11)
+                                    | ((g as u16 >> 2) << 5)
+                                    | (b as u16 >> 3);
                                 p.copy_from_slice(&v.to_ne_bytes());
                             }
                             BufferFormat::Rgba => unreachable!(),
@@ -323,29 +388,39 @@ impl Context {
         self.flush_scene();
         let (w, h) = (self.fb.width, self.fb.height);
         let bpp = fmt.bytes_per_pixel();
-        self.fb.for_each_span_mut(0, 0, w, h, |tile, row, sx, n, i| {
-            let brow = if y_up { (h - 1 - row) as usize } else { row as usize };
-            let o = (brow * row_pixels + sx as usize) * bpp;
-            if o + n as usize * bpp > src.len() {
-                return;
-            }
-            let s = &src[o..o + n as usize * bpp];
-            for (k, p) in s.chunks_exact(bpp).enumerate() {
-                let c = match fmt {
-                    BufferFormat::Rgba => [p[0], p[1], p[2], p[3]],
-                    BufferFormat::Bgra => [p[2], p[1], p[0], p[3]],
-                    BufferFormat::Argb => [p[1], p[2], p[3], p[0]],
-                    BufferFormat::Rgb => [p[0], p[1], p[2], 255],
-                    BufferFormat::Bgr => [p[2], p[1], p[0], 255],
-                    BufferFormat::Rgb565 => {
-                        let v = u16::from_ne_bytes([p[0], p[1]]);
-                        let (r, g, b) = ((v >> 11) & 31, (v >> 5) & 63, v & 31);
-                        [((r << 3) | (r >> 2)) as u8, ((g << 2) | (g >> 4)) as u8, ((b << 3) | (b >> 2)) as u8, 255]
-                    }
+        self.fb
+            .for_each_span_mut(0, 0, w, h, |tile, row, sx, n, i| {
+                let brow = if y_up {
+                    (h - 1 - row) as usize
+                } else {
+                    row as usize
                 };
-                tile.color[i + k] = u32::from_le_bytes(c);
-            }
-        });
+                let o = (brow * row_pixels + sx as usize) * bpp;
+                if o + n as usize * bpp > src.len() {
+                    return;
+                }
+                let s = &src[o..o + n as usize * bpp];
+                for (k, p) in s.chunks_exact(bpp).enumerate() {
+                    let c = match fmt {
+                        BufferFormat::Rgba => [p[0], p[1], p[2], p[3]],
+                        BufferFormat::Bgra => [p[2], p[1], p[0], p[3]],
+                        BufferFormat::Argb => [p[1], p[2], p[3], p[0]],
+                        BufferFormat::Rgb => [p[0], p[1], p[2], 255],
+                        BufferFormat::Bgr => [p[2], p[1], p[0], 255],
+                        BufferFormat::Rgb565 => {
+                            let v = u16::from_ne_bytes([p[0], p[1]]);
+                            let (r, g, b) = ((v >> 11) & 31, (v >> 5) & 63, v & 31);
+                            [
+                                ((r << 3) | (r >> 2)) as u8,
+                                ((g << 2) | (g >> 4)) as u8,
+                                ((b << 3) | (b >> 2)) as u8,
+                                255,
+                            ]
+                        }
+                    };
+                    tile.color[i + k] = u32::from_le_bytes(c);
+                }
+            });
     }
 
     /// The depth buffer as 24-bit values in `u32`s, bottom row first
@@ -384,7 +459,11 @@ fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], sw
         let mut v: u32 = 0;
         let mut shift = 0u32;
         // Non-REV: the first component takes the most significant bits.
-        let order: Vec<usize> = if rev { (0..bits.len()).collect() } else { (0..bits.len()).rev().collect() };
+        let order: Vec<usize> = if rev {
+            (0..bits.len()).collect()
+        } else {
+            (0..bits.len()).rev().collect()
+        };
         for &k in &order {
             let b = bits[k];
             let max = (1u32 << b) - 1;
@@ -411,7 +490,9 @@ fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], sw
     if ty == PixelType::UnsignedByte {
         for k in 0..n {
             dst[k] = match format {
-                PixelFormat::Luminance | PixelFormat::LuminanceAlpha if k == 0 => crate::math::unorm8(comps[0]),
+                PixelFormat::Luminance | PixelFormat::LuminanceAlpha if k == 0 => {
+                    crate::math::unorm8(comps[0])
+                }
                 _ => (comps[k] * 255.0).round() as u8,
             };
         }

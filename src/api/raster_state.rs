@@ -198,7 +198,8 @@ impl Context {
     /// and accumulation. Honours the scissor and the write masks.
     pub fn clear(&mut self, mask: u32) -> GlResult {
         self.outside_begin_end()?;
-        let all = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        let all =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !all != 0 {
             return Err(Error::InvalidValue);
         }
@@ -208,11 +209,12 @@ impl Context {
         } else {
             None
         };
-        let depth = if mask & GL_DEPTH_BUFFER_BIT != 0 && self.fb.depth_bits > 0 && self.st.depth.mask {
-            Some(unorm24(self.st.depth.clear as f32))
-        } else {
-            None
-        };
+        let depth =
+            if mask & GL_DEPTH_BUFFER_BIT != 0 && self.fb.depth_bits > 0 && self.st.depth.mask {
+                Some(unorm24(self.st.depth.clear as f32))
+            } else {
+                None
+            };
         let stencil = if mask & GL_STENCIL_BUFFER_BIT != 0 && self.fb.stencil_bits > 0 {
             Some(((self.st.stencil.clear & 0xff) as u8, 0xff))
         } else {
@@ -222,7 +224,12 @@ impl Context {
             return Ok(());
         }
         let rect = self.draw_rect(false);
-        self.scene.add_clear(Clear { rect, color, depth, stencil });
+        self.scene.add_clear(Clear {
+            rect,
+            color,
+            depth,
+            stencil,
+        });
         self.maybe_flush();
         Ok(())
     }

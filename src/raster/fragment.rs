@@ -68,7 +68,8 @@ fn term(x: u32, f: u32) -> u32 {
 pub fn blend(src: BlendFactor, dst: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
     let mut o = [0u8; 4];
     for ch in 0..4 {
-        let v = term(s[ch] as u32, factor(src, s, d, ch)) + term(d[ch] as u32, factor(dst, s, d, ch));
+        let v =
+            term(s[ch] as u32, factor(src, s, d, ch)) + term(d[ch] as u32, factor(dst, s, d, ch));
         o[ch] = v.min(255) as u8;
     }
     o
@@ -105,7 +106,12 @@ mod tests {
     fn mul8_examples_from_findings() {
         // s = 0..5, d = 191, a = 2 → 189 with SRC_ALPHA, ONE_MINUS_SRC_ALPHA.
         for s in 0..=5u8 {
-            let o = blend(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, [s, 0, 0, 2], [191, 0, 0, 0]);
+            let o = blend(
+                BlendFactor::SrcAlpha,
+                BlendFactor::OneMinusSrcAlpha,
+                [s, 0, 0, 2],
+                [191, 0, 0, 0],
+            );
             assert_eq!(o[0], 189);
         }
         assert_eq!(mul8(255, 255), 255);
@@ -116,7 +122,12 @@ mod tests {
 
     #[test]
     fn additive_saturates() {
-        let o = blend(BlendFactor::One, BlendFactor::One, [200, 10, 0, 255], [100, 10, 0, 0]);
+        let o = blend(
+            BlendFactor::One,
+            BlendFactor::One,
+            [200, 10, 0, 255],
+            [100, 10, 0, 0],
+        );
         assert_eq!(o, [255, 20, 0, 255]);
     }
 }

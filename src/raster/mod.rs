@@ -139,7 +139,12 @@ impl Scene {
 
     pub fn add_point(&mut self, p: Point) {
         let idx = self.points.len() as u32;
-        let r = Rect { x0: p.x, y0: p.y, x1: p.x + 1, y1: p.y + 1 };
+        let r = Rect {
+            x0: p.x,
+            y0: p.y,
+            x1: p.x + 1,
+            y1: p.y + 1,
+        };
         self.points.push(p);
         self.bin_rect(&r, Cmd::Point(idx));
     }
@@ -160,7 +165,9 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
     if scene.is_empty() {
         return;
     }
-    let work: Vec<usize> = (0..scene.bins.len()).filter(|&i| !scene.bins[i].is_empty()).collect();
+    let work: Vec<usize> = (0..scene.bins.len())
+        .filter(|&i| !scene.bins[i].is_empty())
+        .collect();
     let next = AtomicUsize::new(0);
     let fma = has_fma();
     let worker = || loop {
@@ -236,7 +243,12 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
 }
 
 fn tile_rect(tile: &Tile) -> Rect {
-    Rect { x0: tile.x0, y0: tile.y0, x1: tile.x0 + tile.w, y1: tile.y0 + tile.h }
+    Rect {
+        x0: tile.x0,
+        y0: tile.y0,
+        x1: tile.x0 + tile.w,
+        y1: tile.y0 + tile.h,
+    }
 }
 
 fn clear_tile(c: &Clear, tile: &mut Tile) {
@@ -325,7 +337,11 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
             let yl = l.p0[1] + t * dy;
             // Parallelogram fill rule: the bottom edge is in unless the
             // line rises (FINDINGS §4.2, (0.5,0.5)→(8.5,3.5)).
-            let row = if dy * dx > 0.0 { yl.floor() } else { yl.ceil() - 1.0 };
+            let row = if dy * dx > 0.0 {
+                yl.floor()
+            } else {
+                yl.ceil() - 1.0
+            };
             (t, i, row as i32)
         } else {
             let t = (c - l.p0[1]) / dy;

@@ -75,7 +75,11 @@ impl PlaneSetup {
         let dadx = da01 * self.dy20o - da20 * self.dy01o;
         let dady = da20 * self.dx01o - da01 * self.dx20o;
         let s = dadx * self.x0c + dady * self.y0c;
-        Plane { a0: a[0] - s, dadx, dady }
+        Plane {
+            a0: a[0] - s,
+            dadx,
+            dady,
+        }
     }
 }
 
@@ -106,7 +110,12 @@ pub struct Rect {
 
 impl Rect {
     pub fn intersect(&self, o: &Rect) -> Rect {
-        Rect { x0: self.x0.max(o.x0), y0: self.y0.max(o.y0), x1: self.x1.min(o.x1), y1: self.y1.min(o.y1) }
+        Rect {
+            x0: self.x0.max(o.x0),
+            y0: self.y0.max(o.y0),
+            x1: self.x1.min(o.x1),
+            y1: self.y1.min(o.y1),
+        }
     }
     pub fn is_empty(&self) -> bool {
         self.x0 >= self.x1 || self.y0 >= self.y1
@@ -207,7 +216,11 @@ pub fn setup_tri(v: &[WinVert; 3], flat: Option<[f32; 4]>, clip: Rect, state: u3
         if !tie_in {
             c -= 1;
         }
-        edges[i] = Edge { a: a * 256, b: b * 256, c };
+        edges[i] = Edge {
+            a: a * 256,
+            b: b * 256,
+            c,
+        };
     }
 
     // Attribute planes in setup order (v1, v0, v2 when the area is negative).
@@ -227,7 +240,14 @@ pub fn setup_tri(v: &[WinVert; 3], flat: Option<[f32; 4]>, clip: Rect, state: u3
             Shade::Smooth(planes)
         }
     };
-    Some(Tri { edges, bbox: bb, z, oow, shade, state })
+    Some(Tri {
+        edges,
+        bbox: bb,
+        z,
+        oow,
+        shade,
+        state,
+    })
 }
 
 /// A set-up width-1 line (GL 1.5 §3.4.1, diamond exit), in GL window
@@ -251,17 +271,32 @@ pub struct Line {
 }
 
 /// Sets up a line between two raster-space vertices; `fb_h` converts to GL y.
-pub fn setup_line(a: &WinVert, b: &WinVert, flat: Option<[f32; 4]>, clip: Rect, fb_h: i32, state: u32) -> Option<Line> {
+pub fn setup_line(
+    a: &WinVert,
+    b: &WinVert,
+    flat: Option<[f32; 4]>,
+    clip: Rect,
+    fb_h: i32,
+    state: u32,
+) -> Option<Line> {
     let h = fb_h as f32;
     let p0 = [a.x, h - a.y];
     let p1 = [b.x, h - b.y];
-    if !(p0.iter().chain(p1.iter()).all(|c| c.is_finite() && c.abs() < 1.0e6)) {
+    if !(p0
+        .iter()
+        .chain(p1.iter())
+        .all(|c| c.is_finite() && c.abs() < 1.0e6))
+    {
         return None;
     }
     let dx = p1[0] - p0[0];
     let dy = p1[1] - p0[1];
     let x_major = dx.abs() >= dy.abs();
-    let (m0, m1) = if x_major { (p0[0], p1[0]) } else { (p0[1], p1[1]) };
+    let (m0, m1) = if x_major {
+        (p0[0], p1[0])
+    } else {
+        (p0[1], p1[1])
+    };
     if m0 == m1 {
         return None;
     }
@@ -303,7 +338,13 @@ pub struct Point {
 }
 
 /// Sets up a size-1 point at a raster-space vertex.
-pub fn setup_point(v: &WinVert, color: [f32; 4], clip: Rect, fb_h: i32, state: u32) -> Option<Point> {
+pub fn setup_point(
+    v: &WinVert,
+    color: [f32; 4],
+    clip: Rect,
+    fb_h: i32,
+    state: u32,
+) -> Option<Point> {
     if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs() > 1.0e6 || v.y.abs() > 1.0e6 {
         return None;
     }
@@ -313,7 +354,13 @@ pub fn setup_point(v: &WinVert, color: [f32; 4], clip: Rect, fb_h: i32, state: u
     if x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1 {
         return None;
     }
-    Some(Point { x, y, z: v.z, color: color.map(crate::math::unorm8), state })
+    Some(Point {
+        x,
+        y,
+        z: v.z,
+        color: color.map(crate::math::unorm8),
+        state,
+    })
 }
 
 #[cfg(test)]
@@ -321,10 +368,21 @@ mod tests {
     use super::*;
 
     fn wv(x: f32, y: f32) -> WinVert {
-        WinVert { x, y, z: 0.5, oow: 1.0, v: [1.0; NV] }
+        WinVert {
+            x,
+            y,
+            z: 0.5,
+            oow: 1.0,
+            v: [1.0; NV],
+        }
     }
 
-    const BIG: Rect = Rect { x0: 0, y0: 0, x1: 64, y1: 64 };
+    const BIG: Rect = Rect {
+        x0: 0,
+        y0: 0,
+        x1: 64,
+        y1: 64,
+    };
 
     fn covered(t: &Tri) -> Vec<(i32, i32)> {
         let mut v = Vec::new();
@@ -342,7 +400,12 @@ mod tests {
     fn rect_with_edges_through_centres_takes_left_and_bottom() {
         // GL rect [2.5, 6.5]² in a 16-high buffer: raster y = 16 − y.
         let h = 16.0;
-        let q = [wv(2.5, h - 2.5), wv(6.5, h - 2.5), wv(6.5, h - 6.5), wv(2.5, h - 6.5)];
+        let q = [
+            wv(2.5, h - 2.5),
+            wv(6.5, h - 2.5),
+            wv(6.5, h - 6.5),
+            wv(2.5, h - 6.5),
+        ];
         let mut px = Vec::new();
         for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
             px.extend(covered(&setup_tri(&t, None, BIG, 0).unwrap()));
@@ -366,7 +429,10 @@ mod tests {
     fn both_windings_cover_the_same_pixels() {
         let a = [wv(1.3, 2.7), wv(20.1, 5.5), wv(9.9, 30.2)];
         let b = [a[0], a[2], a[1]];
-        assert_eq!(covered(&setup_tri(&a, None, BIG, 0).unwrap()), covered(&setup_tri(&b, None, BIG, 0).unwrap()));
+        assert_eq!(
+            covered(&setup_tri(&a, None, BIG, 0).unwrap()),
+            covered(&setup_tri(&b, None, BIG, 0).unwrap())
+        );
     }
 
     #[test]
@@ -392,7 +458,9 @@ mod tests {
 
     #[test]
     fn lines_follow_diamond_exit() {
-        let line = |x0: f32, x1: f32| setup_line(&wv(x0, 16.0 - 0.5), &wv(x1, 16.0 - 0.5), None, BIG, 16, 0).unwrap();
+        let line = |x0: f32, x1: f32| {
+            setup_line(&wv(x0, 16.0 - 0.5), &wv(x1, 16.0 - 0.5), None, BIG, 16, 0).unwrap()
+        };
         let l = line(0.5, 8.5);
         assert_eq!((l.first, l.last), (0, 7));
         let l = line(8.5, 0.5);

@@ -1,0 +1,456 @@
+//! gl* entry points of the state machine: begin/end, enables, matrices,
+//! viewport, depth, colour, clear, queries, pixel store and readback.
+//! Each is a one-liner: decode, call the core, record its error.
+#![allow(non_snake_case)]
+
+use std::ffi::c_char;
+
+use crate::boundary::{run, run_ret, slice_mut, with_ctx};
+use crate::types::*;
+use sgl::gl::*;
+use sgl::*;
+
+/// Runs a command that is illegal between glBegin and glEnd: that error
+/// comes first (as in Mesa), before any enum is decoded.
+#[inline]
+fn run_outside(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
+    run(|c| {
+        if c.in_begin_end() {
+            return Err(Error::InvalidOperation);
+        }
+        f(c)
+    })
+}
+
+#[inline]
+fn b(v: GLboolean) -> bool {
+    v != 0
+}
+
+// ---- begin/end, §2.6 ----
+
+#[no_mangle]
+pub extern "C" fn glBegin(mode: GLenum) {
+    run_outside(|c| c.begin(Primitive::try_from(mode)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glEnd() {
+    run(|c| c.end())
+}
+
+// ---- errors and strings, §2.5, §6.1.11 ----
+
+#[no_mangle]
+pub extern "C" fn glGetError() -> GLenum {
+    with_ctx(GL_NO_ERROR, |c| {
+        if c.in_begin_end() {
+            c.record_error(Error::InvalidOperation);
+            return GL_NO_ERROR;
+        }
+        c.get_error().map_or(GL_NO_ERROR, |e| e.code())
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    run_ret(std::ptr::null(), |c| {
+        if c.in_begin_end() {
+            return Err(Error::InvalidOperation);
+        }
+        Ok(c.get_string(StringName::try_from(name)?)?.as_ptr() as *const c_char as *const GLubyte)
+    })
+}
+
+// ---- enables, hints ----
+
+#[no_mangle]
+pub extern "C" fn glEnable(cap: GLenum) {
+    run_outside(|c| c.enable(Cap::try_from(cap)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glDisable(cap: GLenum) {
+    run_outside(|c| c.disable(Cap::try_from(cap)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    run_ret(GL_FALSE as GLboolean, |c| {
+        Ok(c.is_enabled_raw(cap)? as GLboolean)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    run_outside(|c| c.hint(HintTarget::try_from(target)?, HintMode::try_from(mode)?))
+}
+
+// ---- matrices, §2.11.2 ----
+
+#[no_mangle]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    run_outside(|c| c.matrix_mode(MatrixMode::try_from(mode)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glLoadIdentity() {
+    run(|c| c.load_identity())
+}
+
+/// Reads a 4×4 matrix from C.
+///
+/// # Safety
+/// `m` is NULL or points to 16 values.
+unsafe fn mat<T: Copy>(m: *const T) -> Option<[T; 16]> {
+    if m.is_null() {
+        None
+    } else {
+        // SAFETY: caller's contract.
+        Some(unsafe { std::ptr::read_unaligned(m as *const [T; 16]) })
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.load_matrix(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.load_matrix_d(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.mult_matrix(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.mult_matrix_d(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.load_transpose_matrix(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.load_transpose_matrix_d(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.mult_transpose_matrix(&m))
+    }
+}
+
+/// # Safety
+/// `m` is NULL (ignored) or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: the C caller passes 16 values or NULL.
+    if let Some(m) = unsafe { mat(m) } {
+        run(|c| c.mult_transpose_matrix_d(&m))
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glPushMatrix() {
+    run(|c| c.push_matrix())
+}
+
+#[no_mangle]
+pub extern "C" fn glPopMatrix() {
+    run(|c| c.pop_matrix())
+}
+
+#[no_mangle]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    run(|c| c.translate(x, y, z))
+}
+
+#[no_mangle]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    run(|c| c.translate(x as f32, y as f32, z as f32))
+}
+
+#[no_mangle]
+pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    run(|c| c.rotate(angle, x, y, z))
+}
+
+#[no_mangle]
+pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    run(|c| c.rotate(angle as f32, x as f32, y as f32, z as f32))
+}
+
+#[no_mangle]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    run(|c| c.scale(x, y, z))
+}
+
+#[no_mangle]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    run(|c| c.scale(x as f32, y as f32, z as f32))
+}
+
+#[no_mangle]
+pub extern "C" fn glFrustum(
+    l: GLdouble,
+    r: GLdouble,
+    bt: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
+    run(|c| c.frustum(l, r, bt, t, n, f))
+}
+
+#[no_mangle]
+pub extern "C" fn glOrtho(
+    l: GLdouble,
+    r: GLdouble,
+    bt: GLdouble,
+    t: GLdouble,
+    n: GLdouble,
+    f: GLdouble,
+) {
+    run(|c| c.ortho(l, r, bt, t, n, f))
+}
+
+// ---- viewport, depth, colour buffer, rasterization state ----
+
+#[no_mangle]
+pub extern "C" fn glViewport(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    run(|c| c.viewport(x, y, w, h))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthRange(n: GLclampd, f: GLclampd) {
+    run(|c| c.depth_range(n, f))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    run_outside(|c| c.depth_func(CompareFunc::try_from(func)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    run(|c| c.depth_mask(b(flag)))
+}
+
+#[no_mangle]
+pub extern "C" fn glColorMask(r: GLboolean, g: GLboolean, bl: GLboolean, a: GLboolean) {
+    run(|c| c.color_mask(b(r), b(g), b(bl), b(a)))
+}
+
+#[no_mangle]
+pub extern "C" fn glScissor(x: GLint, y: GLint, w: GLsizei, h: GLsizei) {
+    run(|c| c.scissor(x, y, w, h))
+}
+
+#[no_mangle]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    run_outside(|c| c.cull_face(Face::try_from(mode)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    run_outside(|c| c.front_face(FrontFace::try_from(mode)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    run_outside(|c| c.shade_model(ShadeModel::try_from(mode)?))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    run_outside(|c| {
+        c.blend_func(
+            BlendFactor::try_from(sfactor)?,
+            BlendFactor::try_from(dfactor)?,
+        )
+    })
+}
+
+// ---- clear, §4.2.3 ----
+
+#[no_mangle]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    run(|c| c.clear(mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearColor(r: GLclampf, g: GLclampf, bl: GLclampf, a: GLclampf) {
+    with_ctx((), |c| c.clear_color(r, g, bl, a))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearDepth(depth: GLclampd) {
+    run(|c| c.clear_depth(depth))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearStencil(s: GLint) {
+    run(|c| c.clear_stencil(s))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearIndex(cidx: GLfloat) {
+    run(|c| c.clear_index(cidx))
+}
+
+#[no_mangle]
+pub extern "C" fn glFlush() {
+    run(|c| c.flush());
+    crate::osmesa::publish_current();
+}
+
+#[no_mangle]
+pub extern "C" fn glFinish() {
+    run(|c| c.finish());
+    crate::osmesa::publish_current();
+}
+
+// ---- queries, §6.1 ----
+
+/// Writes the values of `pname` to `out` converted by `conv`.
+///
+/// # Safety
+/// `out` is NULL or has room for every value of `pname`.
+unsafe fn get_into<T>(
+    pname: GLenum,
+    out: *mut T,
+    conv: impl Fn(&Context, u32) -> Result<Vec<T>, Error>,
+) {
+    run(|c| {
+        let v = conv(c, pname)?;
+        // SAFETY: the caller promises room for all values of pname.
+        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = s;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `data` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, data: *mut GLboolean) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_into(pname, data, |c, p| {
+            Ok(c.get_booleans(p)?
+                .into_iter()
+                .map(|x| x as GLboolean)
+                .collect())
+        })
+    }
+}
+
+/// # Safety
+/// `data` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, data: *mut GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_into(pname, data, |c, p| c.get_integers(p)) }
+}
+
+/// # Safety
+/// `data` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, data: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_into(pname, data, |c, p| c.get_floats(p)) }
+}
+
+/// # Safety
+/// `data` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, data: *mut GLdouble) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_into(pname, data, |c, p| c.get_doubles(p)) }
+}
+
+// ---- pixels, §3.6.1, §4.3.2 ----
+
+#[no_mangle]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    run(|c| c.pixel_store(pname, param as f64))
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    run(|c| c.pixel_store(pname, param as f64))
+}
+
+/// # Safety
+/// `pixels` is NULL or holds the image the pack parameters describe.
+#[no_mangle]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    w: GLsizei,
+    h: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut GLvoid,
+) {
+    run_outside(|c| {
+        let (f, t) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+        let n = c.read_pixels_size(w, h, f, t);
+        // SAFETY: the C caller provides a buffer for this image.
+        match unsafe { slice_mut(pixels as *mut u8, n) } {
+            Some(out) => c.read_pixels(x, y, w, h, f, t, out),
+            // NULL: still validate, then write nothing.
+            None => c.read_pixels(x, y, w, h, f, t, &mut []).or_else(|e| {
+                if n == 0 {
+                    Err(e)
+                } else {
+                    Ok(())
+                }
+            }),
+        }
+    })
+}
