@@ -6,7 +6,7 @@
 //! Triangles are split the way Mesa's draw module does it with the last
 //! vertex provoking, so that attribute planes start at the same vertex as
 //! llvmpipe's: strips (i, i+1, i+2) / (i+1, i, i+2), fans (0, i+1, i+2),
-//! quads (0,1,3) (1,2,3), quad strips (i+2, i, i+3) (i, i+1, i+3), polygons
+//! quads (0,1,2) (0,2,3) — or (0,1,3) (1,2,3) in a batch that needs clipping —, quad strips (i+2, i, i+3) (i, i+1, i+3), polygons
 //! (i+1, i+2, 0).
 
 use crate::enums::{Face, FrontFace, Primitive};
@@ -135,6 +135,11 @@ impl<'a> Assembler<'a> {
             }
         }));
         let n = v.len();
+        // Mesa's draw module sends a batch with any vertex outside the view
+        // volume through its clipping pipeline, which splits quads along
+        // the 1–3 diagonal; unclipped batches go to llvmpipe's own quad
+        // split along 0–2. The diagonal changes colours, so follow it.
+        let any_outside = self.codes.iter().any(|&c| c & OUT_VIEW != 0);
         match mode {
             Primitive::Points => {
                 for i in 0..n {
@@ -177,8 +182,13 @@ impl<'a> Assembler<'a> {
             }
             Primitive::Quads => {
                 for i in (0..n / 4 * 4).step_by(4) {
-                    self.tri(v, [i, i + 1, i + 3], i + 3);
-                    self.tri(v, [i + 1, i + 2, i + 3], i + 3);
+                    if any_outside {
+                        self.tri(v, [i, i + 1, i + 3], i + 3);
+                        self.tri(v, [i + 1, i + 2, i + 3], i + 3);
+                    } else {
+                        self.tri(v, [i, i + 1, i + 2], i + 3);
+                        self.tri(v, [i, i + 2, i + 3], i + 3);
+                    }
                 }
             }
             Primitive::QuadStrip => {

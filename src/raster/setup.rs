@@ -300,12 +300,30 @@ pub fn setup_line(
     if m0 == m1 {
         return None;
     }
-    // Diamond exit along the major axis (FINDINGS §4.2): going forward,
-    // pixel i is drawn iff m0 < i+1 ≤ m1; going backward iff m1 ≤ i < m0.
-    let (first, last) = if m1 > m0 {
-        (m0.floor() as i32, m1.floor() as i32 - 1)
+    // Diamond exit (GL 1.5 §3.4.1, FINDINGS §4.2). Pixels strictly between
+    // the end points' major-axis pixels are always crossed. The start
+    // pixel is drawn if the start lies inside its diamond or before the
+    // diamond's centre (the line then crosses it); the end pixel if the
+    // line passes its centre and does not stop inside its diamond. An
+    // x-major line cannot touch a diamond whose centre column it misses.
+    let (n0, n1) = if x_major { (p0[1], p1[1]) } else { (p0[0], p1[0]) };
+    let inside = |m: f32, n: f32| (m - m.floor() - 0.5).abs() + (n - n.floor() - 0.5).abs() < 0.5;
+    let dir = if m1 > m0 { 1.0 } else { -1.0 };
+    let (c0, c1) = (m0.floor() as i32, m1.floor() as i32);
+    let d0 = (m0 - m0.floor() - 0.5) * dir;
+    let d1 = (m1 - m1.floor() - 0.5) * dir;
+    let start = inside(m0, n0) || d0 < 0.0;
+    let end = d1 > 0.0 && !inside(m1, n1);
+    let (first, last) = if c0 == c1 {
+        if start && end {
+            (c0, c0)
+        } else {
+            return None;
+        }
+    } else if dir > 0.0 {
+        (if start { c0 } else { c0 + 1 }, if end { c1 } else { c1 - 1 })
     } else {
-        (m1.ceil() as i32, m0.ceil() as i32 - 1)
+        (if end { c1 } else { c1 + 1 }, if start { c0 } else { c0 - 1 })
     };
     if first > last {
         return None;
