@@ -30,44 +30,26 @@ pub struct PrimState {
     pub frag: FragState,
 }
 
-/// Vertices within ±GUARD·w in x and y are rasterized without clipping
-/// against the side planes (the rasterizer scissors to the viewport).
-const GUARD: f32 = 2.0;
+// Clip-mask bit k is plane k of Mesa's draw module, in the order its
+// clipper visits them: right, left, top, bottom, near, far.
+const OUT_VIEW: u8 = 63;
 
-const OUT_LEFT: u8 = 1;
-const OUT_RIGHT: u8 = 2;
-const OUT_BOTTOM: u8 = 4;
-const OUT_TOP: u8 = 8;
-const OUT_NEAR: u8 = 16;
-const OUT_FAR: u8 = 32;
-const OUT_GUARD: u8 = 64;
-const OUT_VIEW: u8 = OUT_LEFT | OUT_RIGHT | OUT_BOTTOM | OUT_TOP | OUT_NEAR | OUT_FAR;
+/// Plane `k` as (axis, sign): distance = sign·coord[axis] + w.
+const PLANES: [(usize, f32); 6] = [(0, -1.0), (0, 1.0), (1, -1.0), (1, 1.0), (2, 1.0), (2, -1.0)];
+
+#[inline]
+fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
+    let (axis, sign) = PLANES[k];
+    sign * c[axis] + c[3]
+}
 
 fn outcode(c: &[f32; 4]) -> u8 {
-    let [x, y, z, w] = *c;
     let mut o = 0;
-    if x < -w {
-        o |= OUT_LEFT;
-    }
-    if x > w {
-        o |= OUT_RIGHT;
-    }
-    if y < -w {
-        o |= OUT_BOTTOM;
-    }
-    if y > w {
-        o |= OUT_TOP;
-    }
-    if z < -w {
-        o |= OUT_NEAR;
-    }
-    if z > w {
-        o |= OUT_FAR;
-    }
-    let g = GUARD * w;
-    // NaN coordinates fail every comparison: treat them as outside the guard band.
-    if !(x.abs() <= g && y.abs() <= g) {
-        o |= OUT_GUARD;
+    for k in 0..6 {
+        // NaN distances count as outside.
+        if !(plane_dist(k, c) >= 0.0) {
+            o |= 1 << k;
+        }
     }
     o
 }
@@ -122,7 +104,7 @@ impl<'a> Assembler<'a> {
         self.win.clear();
         let ps = self.ps;
         self.win.extend(v.iter().zip(&self.codes).map(|(c, &o)| {
-            if o & (OUT_GUARD | OUT_NEAR | OUT_FAR) == 0 {
+            if o == 0 {
                 to_window(ps, c)
             } else {
                 WinVert {
@@ -218,7 +200,7 @@ impl<'a> Assembler<'a> {
 
     fn point(&mut self, v: &[ClipVert], i: usize) {
         // A point is clipped by its vertex alone (GL 1.5 §2.12).
-        if self.codes[i] & OUT_VIEW != 0 {
+        if self.codes[i] != 0 {
             return;
         }
         if let Some(p) =
@@ -230,87 +212,128 @@ impl<'a> Assembler<'a> {
 
     fn line(&mut self, v: &[ClipVert], a: usize, b: usize) {
         let (ca, cb) = (self.codes[a], self.codes[b]);
-        if ca & cb & OUT_VIEW != 0 {
+        if ca & cb != 0 {
             return;
         }
         let flat = self.flat_color(v, b);
-        let (wa, wb) = if (ca | cb) & OUT_VIEW == 0 {
+        let (wa, wb) = if ca | cb == 0 {
             (self.win[a], self.win[b])
         } else {
-            // Clip the segment against the view volume (GL 1.5 §2.12).
-            let (mut t0, mut t1) = (0.0f32, 1.0f32);
-            let (p, q) = (v[a].clip, v[b].clip);
-            for plane in PLANES {
-                let d0 = plane_dist(&plane, &p, 1.0);
-                let d1 = plane_dist(&plane, &q, 1.0);
-                if d0 < 0.0 && d1 < 0.0 {
+            // GL 1.5 §2.12, in the arithmetic of Mesa's line clipper: the
+            // largest cut from each end over all planes either end is out of.
+            let (p, q) = (&v[a], &v[b]);
+            let (mut t0, mut t1) = (0.0f32, 0.0f32);
+            let mut mask = ca | cb;
+            while mask != 0 {
+                let k = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let d0 = plane_dist(k, &p.clip);
+                let d1 = plane_dist(k, &q.clip);
+                if d0.is_nan() || d1.is_nan() {
                     return;
+                }
+                if d1 < 0.0 {
+                    t1 = t1.max(d1 / (d1 - d0));
                 }
                 if d0 < 0.0 {
                     t0 = t0.max(d0 / (d0 - d1));
-                } else if d1 < 0.0 {
-                    t1 = t1.min(d0 / (d0 - d1));
+                }
+                if t0 + t1 >= 1.0 {
+                    return;
                 }
             }
-            if t0 >= t1 {
-                return;
-            }
-            let ea = if t0 > 0.0 {
-                lerp_vert(&v[a], &v[b], t0)
-            } else {
-                v[a]
-            };
-            let eb = if t1 < 1.0 {
-                lerp_vert(&v[a], &v[b], t1)
-            } else {
-                v[b]
-            };
-            (to_window(self.ps, &ea), to_window(self.ps, &eb))
+            let ea = if ca != 0 { self.clip_window(&interp(t0, p, q)) } else { self.win[a] };
+            let eb = if cb != 0 { self.clip_window(&interp(t1, q, p)) } else { self.win[b] };
+            (ea, eb)
         };
         if let Some(l) = setup::setup_line(&wa, &wb, flat, self.ps.clip, self.ps.fb_h, self.state) {
             self.scene.add_line(l);
         }
     }
 
+    /// Window coordinates of a vertex made by the clipper: Mesa computes
+    /// these in C without fused multiply-adds, unlike the vertex stage.
+    fn clip_window(&self, c: &ClipVert) -> WinVert {
+        let [vx, vy, vw, vh] = self.ps.viewport;
+        let oow = 1.0f32 / c.clip[3];
+        let (hw, hh) = (vw * 0.5, vh * 0.5);
+        let [n, f] = self.ps.depth_range;
+        WinVert {
+            x: c.clip[0] * oow * hw + (vx + hw),
+            y: c.clip[1] * oow * -hh + ((self.ps.fb_h as f32 - vy) - hh),
+            z: c.clip[2] * oow * ((f - n) * 0.5) + (f + n) * 0.5,
+            oow,
+            v: c.v,
+        }
+    }
+
     fn tri(&mut self, v: &[ClipVert], idx: [usize; 3], pv: usize) {
         let c = idx.map(|i| self.codes[i]);
-        if c[0] & c[1] & c[2] & OUT_VIEW != 0 {
+        if c[0] & c[1] & c[2] != 0 {
             return;
         }
         let flat = self.flat_color(v, pv);
-        if (c[0] | c[1] | c[2]) & (OUT_GUARD | OUT_NEAR | OUT_FAR) == 0 {
+        let mut mask = c[0] | c[1] | c[2];
+        if mask == 0 {
             let w = idx.map(|i| self.win[i]);
             self.emit_tri(&w, flat);
             return;
         }
-        // Clip against the near and far planes, and against the guard band
-        // where a vertex lies beyond it (GL 1.5 §2.12).
-        let mut poly: Vec<ClipVert> = idx.iter().map(|&i| v[i]).collect();
-        let or = c[0] | c[1] | c[2];
-        for plane in PLANES {
-            let needed = match plane.kind {
-                PlaneKind::Near => or & OUT_NEAR != 0,
-                PlaneKind::Far => or & OUT_FAR != 0,
-                PlaneKind::Side => or & OUT_GUARD != 0,
-            };
-            if needed {
-                poly = clip_poly(
-                    &poly,
-                    &plane,
-                    if plane.kind == PlaneKind::Side {
-                        GUARD
-                    } else {
-                        1.0
-                    },
-                );
-                if poly.len() < 3 {
+        // Sutherland–Hodgman against each plane a vertex is out of, in
+        // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
+        // new vertices interpolate from the vertex nearer the plane, and
+        // original vertices keep their window coordinates.
+        let mut poly: Vec<(ClipVert, Option<WinVert>)> = idx.iter().map(|&i| (v[i], Some(self.win[i]))).collect();
+        let mut out = Vec::with_capacity(8);
+        while mask != 0 && poly.len() >= 3 {
+            let k = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            out.clear();
+            let n = poly.len();
+            let mut prev = poly[0];
+            let mut dp_prev = plane_dist(k, &prev.0.clip);
+            if dp_prev.is_nan() {
+                return;
+            }
+            for i in 1..=n {
+                let cur = poly[i % n];
+                let dp = plane_dist(k, &cur.0.clip);
+                if dp.is_nan() {
                     return;
                 }
+                if dp_prev >= 0.0 {
+                    out.push(prev);
+                }
+                if (dp < 0.0) != (dp_prev < 0.0) {
+                    let denom = dp - dp_prev;
+                    let nv = if dp < 0.0 {
+                        // Going out.
+                        if -dp < dp_prev {
+                            interp(dp / denom, &cur.0, &prev.0)
+                        } else {
+                            interp(-dp_prev / denom, &prev.0, &cur.0)
+                        }
+                    } else if -dp_prev < dp {
+                        // Coming back in.
+                        interp(-dp_prev / denom, &prev.0, &cur.0)
+                    } else {
+                        interp(dp / denom, &cur.0, &prev.0)
+                    };
+                    out.push((nv, None));
+                }
+                prev = cur;
+                dp_prev = dp;
             }
+            std::mem::swap(&mut poly, &mut out);
         }
-        let w: Vec<WinVert> = poly.iter().map(|p| to_window(self.ps, p)).collect();
-        for i in 1..w.len() - 1 {
-            self.emit_tri(&[w[0], w[i], w[i + 1]], flat);
+        if poly.len() < 3 {
+            return;
+        }
+        let w: Vec<WinVert> = poly.iter().map(|(c, w)| w.unwrap_or_else(|| self.clip_window(c))).collect();
+        // Mesa emits the clipped polygon as (i−1, i, 0) so the provoking
+        // vertex stays last.
+        for i in 2..w.len() {
+            self.emit_tri(&[w[i - 1], w[i], w[0]], flat);
         }
     }
 
@@ -334,86 +357,12 @@ impl<'a> Assembler<'a> {
     }
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum PlaneKind {
-    Near,
-    Far,
-    Side,
-}
-
-/// A clip plane `s·coord + w·k ≥ 0` on axis `axis` (k = 1 for the view
-/// volume, GUARD for the guard band).
-#[derive(Clone, Copy)]
-struct ClipPlane {
-    axis: usize,
-    sign: f32,
-    kind: PlaneKind,
-}
-
-const PLANES: [ClipPlane; 6] = [
-    ClipPlane {
-        axis: 2,
-        sign: 1.0,
-        kind: PlaneKind::Near,
-    },
-    ClipPlane {
-        axis: 2,
-        sign: -1.0,
-        kind: PlaneKind::Far,
-    },
-    ClipPlane {
-        axis: 0,
-        sign: 1.0,
-        kind: PlaneKind::Side,
-    },
-    ClipPlane {
-        axis: 0,
-        sign: -1.0,
-        kind: PlaneKind::Side,
-    },
-    ClipPlane {
-        axis: 1,
-        sign: 1.0,
-        kind: PlaneKind::Side,
-    },
-    ClipPlane {
-        axis: 1,
-        sign: -1.0,
-        kind: PlaneKind::Side,
-    },
-];
-
-#[inline]
-fn plane_dist(p: &ClipPlane, c: &[f32; 4], k: f32) -> f32 {
-    p.sign * c[p.axis] + k * c[3]
-}
-
-fn lerp_vert(a: &ClipVert, b: &ClipVert, t: f32) -> ClipVert {
+/// `out + t·(in − out)` for every component (Mesa's LINTERP).
+fn interp(t: f32, out: &ClipVert, inn: &ClipVert) -> ClipVert {
     ClipVert {
-        clip: std::array::from_fn(|i| a.clip[i] + t * (b.clip[i] - a.clip[i])),
-        v: std::array::from_fn(|i| a.v[i] + t * (b.v[i] - a.v[i])),
+        clip: std::array::from_fn(|i| out.clip[i] + t * (inn.clip[i] - out.clip[i])),
+        v: std::array::from_fn(|i| out.v[i] + t * (inn.v[i] - out.v[i])),
     }
-}
-
-/// Sutherland–Hodgman against one plane; attributes are linear in clip space.
-fn clip_poly(poly: &[ClipVert], plane: &ClipPlane, k: f32) -> Vec<ClipVert> {
-    let mut out = Vec::with_capacity(poly.len() + 1);
-    let n = poly.len();
-    for i in 0..n {
-        let a = &poly[i];
-        let b = &poly[(i + 1) % n];
-        let da = plane_dist(plane, &a.clip, k);
-        let db = plane_dist(plane, &b.clip, k);
-        if da >= 0.0 {
-            out.push(*a);
-        }
-        if (da >= 0.0) != (db >= 0.0) {
-            // Interpolate from the inside vertex for a consistent result.
-            let t = da / (da - db);
-            out.push(lerp_vert(a, b, t));
-        }
-    }
-    out
 }
 
 /// The combined matrix vertices are transformed with.
