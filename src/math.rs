@@ -51,10 +51,10 @@ impl Mat4 {
     /// glTranslate (Mesa `_math_matrix_translate`: updates the last column).
     pub fn translate(&self, x: f32, y: f32, z: f32) -> Mat4 {
         let mut m = self.0;
-        m[12] = m[0] * x + m[4] * y + m[8] * z + m[12];
-        m[13] = m[1] * x + m[5] * y + m[9] * z + m[13];
-        m[14] = m[2] * x + m[6] * y + m[10] * z + m[14];
-        m[15] = m[3] * x + m[7] * y + m[11] * z + m[15];
+        m[12] += m[0] * x + m[4] * y + m[8] * z;
+        m[13] += m[1] * x + m[5] * y + m[9] * z;
+        m[14] += m[2] * x + m[6] * y + m[10] * z;
+        m[15] += m[3] * x + m[7] * y + m[11] * z;
         Mat4(m)
     }
 
@@ -197,7 +197,7 @@ pub fn rne(x: f32) -> f32 {
 /// float → unorm8 as llvmpipe does it: `rne(clamp(c,0,1)·255)` (FINDINGS §2.1).
 #[inline]
 pub fn unorm8(c: f32) -> u8 {
-    if !(c > 0.0) {
+    if c.is_nan() || c <= 0.0 {
         return 0;
     }
     let c = if c > 1.0 { 1.0 } else { c };
@@ -207,7 +207,7 @@ pub fn unorm8(c: f32) -> u8 {
 /// float → 24-bit depth: `rne(clamp(z,0,1)·(2^24−1))` (FINDINGS §3.2).
 #[inline]
 pub fn unorm24(z: f32) -> u32 {
-    if !(z > 0.0) {
+    if z.is_nan() || z <= 0.0 {
         return 0;
     }
     let z = if z > 1.0 { 1.0 } else { z };

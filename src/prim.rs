@@ -35,7 +35,14 @@ pub struct PrimState {
 const OUT_VIEW: u8 = 63;
 
 /// Plane `k` as (axis, sign): distance = sign·coord[axis] + w.
-const PLANES: [(usize, f32); 6] = [(0, -1.0), (0, 1.0), (1, -1.0), (1, 1.0), (2, 1.0), (2, -1.0)];
+const PLANES: [(usize, f32); 6] = [
+    (0, -1.0),
+    (0, 1.0),
+    (1, -1.0),
+    (1, 1.0),
+    (2, 1.0),
+    (2, -1.0),
+];
 
 #[inline]
 fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
@@ -47,7 +54,8 @@ fn outcode(c: &[f32; 4]) -> u8 {
     let mut o = 0;
     for k in 0..6 {
         // NaN distances count as outside.
-        if !(plane_dist(k, c) >= 0.0) {
+        let d = plane_dist(k, c);
+        if d.is_nan() || d < 0.0 {
             o |= 1 << k;
         }
     }
@@ -242,8 +250,16 @@ impl<'a> Assembler<'a> {
                     return;
                 }
             }
-            let ea = if ca != 0 { self.clip_window(&interp(t0, p, q)) } else { self.win[a] };
-            let eb = if cb != 0 { self.clip_window(&interp(t1, q, p)) } else { self.win[b] };
+            let ea = if ca != 0 {
+                self.clip_window(&interp(t0, p, q))
+            } else {
+                self.win[a]
+            };
+            let eb = if cb != 0 {
+                self.clip_window(&interp(t1, q, p))
+            } else {
+                self.win[b]
+            };
             (ea, eb)
         };
         if let Some(l) = setup::setup_line(&wa, &wb, flat, self.ps.clip, self.ps.fb_h, self.state) {
@@ -283,7 +299,8 @@ impl<'a> Assembler<'a> {
         // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
         // new vertices interpolate from the vertex nearer the plane, and
         // original vertices keep their window coordinates.
-        let mut poly: Vec<(ClipVert, Option<WinVert>)> = idx.iter().map(|&i| (v[i], Some(self.win[i]))).collect();
+        let mut poly: Vec<(ClipVert, Option<WinVert>)> =
+            idx.iter().map(|&i| (v[i], Some(self.win[i]))).collect();
         let mut out = Vec::with_capacity(8);
         while mask != 0 && poly.len() >= 3 {
             let k = mask.trailing_zeros() as usize;
@@ -329,7 +346,10 @@ impl<'a> Assembler<'a> {
         if poly.len() < 3 {
             return;
         }
-        let w: Vec<WinVert> = poly.iter().map(|(c, w)| w.unwrap_or_else(|| self.clip_window(c))).collect();
+        let w: Vec<WinVert> = poly
+            .iter()
+            .map(|(c, w)| w.unwrap_or_else(|| self.clip_window(c)))
+            .collect();
         // Mesa emits the clipped polygon as (i−1, i, 0) so the provoking
         // vertex stays last.
         for i in 2..w.len() {

@@ -2,6 +2,8 @@
 //! glNormal, glTexCoord and glRect variant, each a thin conversion to the
 //! core's float command.
 #![allow(non_snake_case)]
+// Every variant converts the same way; for the `f` variants the cast is a no-op.
+#![allow(clippy::unnecessary_cast)]
 
 use crate::boundary::{run, with_ctx};
 use crate::types::*;

@@ -128,6 +128,14 @@ fn c_examples_match_osmesa() {
     let offline = std::env::var("COMPARE_OFFLINE").is_ok_and(|v| !v.is_empty() && v != "0");
     let live = system_osmesa_available() && !offline;
     let replace = std::env::var("REPLACE").is_ok_and(|v| !v.is_empty() && v != "0");
+    // CI installs libOSMesa and must run the live comparison, never fall
+    // back to the committed references silently.
+    let require_live =
+        std::env::var("SOFTGL_REQUIRE_LIVE").is_ok_and(|v| !v.is_empty() && v != "0");
+    assert!(
+        live || !require_live,
+        "SOFTGL_REQUIRE_LIVE is set but the system libOSMesa is not available for a live comparison"
+    );
     assert!(
         !replace || live,
         "REPLACE=1 rewrites tests/reference/ from the system libOSMesa, which is not installed here \

@@ -471,15 +471,10 @@ fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], sw
             v |= q << shift;
             shift += b;
         }
-        let bytes = v.to_ne_bytes();
-        let le = cfg!(target_endian = "little");
         let elem: Vec<u8> = match size {
             1 => vec![v as u8],
             2 => (v as u16).to_ne_bytes().to_vec(),
-            _ => {
-                let _ = le;
-                bytes.to_vec()
-            }
+            _ => v.to_ne_bytes().to_vec(),
         };
         for i in 0..size {
             dst[i] = if swap { elem[size - 1 - i] } else { elem[i] };

@@ -306,7 +306,11 @@ pub fn setup_line(
     // diamond's centre (the line then crosses it); the end pixel if the
     // line passes its centre and does not stop inside its diamond. An
     // x-major line cannot touch a diamond whose centre column it misses.
-    let (n0, n1) = if x_major { (p0[1], p1[1]) } else { (p0[0], p1[0]) };
+    let (n0, n1) = if x_major {
+        (p0[1], p1[1])
+    } else {
+        (p0[0], p1[0])
+    };
     let inside = |m: f32, n: f32| (m - m.floor() - 0.5).abs() + (n - n.floor() - 0.5).abs() < 0.5;
     let dir = if m1 > m0 { 1.0 } else { -1.0 };
     let (c0, c1) = (m0.floor() as i32, m1.floor() as i32);
@@ -321,9 +325,15 @@ pub fn setup_line(
             return None;
         }
     } else if dir > 0.0 {
-        (if start { c0 } else { c0 + 1 }, if end { c1 } else { c1 - 1 })
+        (
+            if start { c0 } else { c0 + 1 },
+            if end { c1 } else { c1 - 1 },
+        )
     } else {
-        (if end { c1 } else { c1 + 1 }, if start { c0 } else { c0 - 1 })
+        (
+            if end { c1 } else { c1 + 1 },
+            if start { c0 } else { c0 - 1 },
+        )
     };
     if first > last {
         return None;
@@ -487,6 +497,7 @@ mod tests {
         assert_eq!((l.first, l.last), (0, 7));
         let l = line(1.75, 5.75);
         assert_eq!((l.first, l.last), (1, 4));
-        assert!(setup_line(&wv(3.2, 5.0), &wv(3.8, 5.0), None, BIG, 16, 0).is_none());
+        // 0.6 px long, inside one pixel's diamond: nothing (FINDINGS §4.2).
+        assert!(setup_line(&wv(3.2, 10.5), &wv(3.8, 10.5), None, BIG, 16, 0).is_none());
     }
 }
