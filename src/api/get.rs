@@ -64,8 +64,12 @@ impl Context {
         if let Some(v) = pixel_store_get(&st.pack, &st.unpack, pname) {
             return Ok(v);
         }
-        if let Ok(cap) = Cap::try_from(pname) {
-            return Ok((Bool, vec![b(self.is_enabled(cap))]));
+        // GL 1.5 §6.2: state queried with IsEnabled can also be queried with
+        // Get*; the capabilities softgl cannot enable are always false.
+        match Cap::try_from(pname) {
+            Ok(cap) => return Ok((Bool, vec![b(self.is_enabled(cap))])),
+            Err(Error::InvalidOperation) => return Ok((Bool, vec![0.0])),
+            Err(_) => {}
         }
         Ok(match pname {
             GL_CURRENT_COLOR => (Normalized, f4(st.current.color)),

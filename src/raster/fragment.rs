@@ -76,25 +76,41 @@ pub fn blend(src: BlendFactor, dst: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8;
 }
 
 impl FragState {
-    /// Runs the depth test, blending and masked write of one fragment at
-    /// tile index `i`. `z` is the quantized 24-bit depth.
+    /// The depth test of one fragment at tile index `i` (GL 1.5 §4.1.5),
+    /// with the depth write when it passes. `z` is the quantized depth.
+    /// Runs before the colour is computed: a failing fragment has no other
+    /// effect, so its colour is never needed.
     #[inline(always)]
-    pub fn apply(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
+    pub fn depth_pass(&self, depth: &mut [u32], i: usize, z: u32) -> bool {
         if self.depth_test {
             let d = depth[i];
             if !self.depth_func.test(z, d) {
-                return;
+                return false;
             }
             if self.depth_write {
                 depth[i] = z;
             }
         }
+        true
+    }
+
+    /// Blending and the masked colour write of a fragment that passed.
+    #[inline(always)]
+    pub fn write_color(&self, color: &mut [u32], i: usize, rgba: [u8; 4]) {
         let dst = color[i];
         let src = match self.blend {
             None => u32::from_le_bytes(rgba),
             Some((sf, df)) => u32::from_le_bytes(blend(sf, df, rgba, dst.to_le_bytes())),
         };
         color[i] = (src & self.color_mask) | (dst & !self.color_mask);
+    }
+
+    /// All per-fragment operations of one fragment.
+    #[inline(always)]
+    pub fn apply(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
+        if self.depth_pass(depth, i, z) {
+            self.write_color(color, i, rgba);
+        }
     }
 }
 

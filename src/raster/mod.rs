@@ -175,7 +175,7 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
         let Some(&t) = work.get(k) else { break };
         let mut tile = fb.tiles[t].lock();
         if fma {
-            // SAFETY: the CPU supports FMA (checked at run time above).
+            // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (checked at run time above).
             unsafe { run_tile_fma(scene, &mut tile, &scene.bins[t]) }
         } else {
             run_tile(scene, &mut tile, &scene.bins[t])
@@ -198,6 +198,8 @@ fn has_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("sse4.1")
+            && std::arch::is_x86_feature_detected!("avx2")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -205,10 +207,11 @@ fn has_fma() -> bool {
     }
 }
 
-/// [`run_tile`] compiled with hardware FMA, which the plane evaluation
-/// (`mul_add`) needs to be fast; results are identical either way.
+/// [`run_tile`] compiled with hardware FMA and SSE4.1 rounding, which the
+/// plane evaluation (`mul_add`) and the conversions (`round_ties_even`)
+/// need to be fast; results are identical either way.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma")]
+#[target_feature(enable = "fma,sse4.1,avx2")]
 unsafe fn run_tile_fma(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
     run_tile(scene, tile, bin)
 }
@@ -275,6 +278,28 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
     }
 }
 
+/// Pixels shaded together: the plane arithmetic of a block runs as one
+/// 8-lane vector loop (the per-lane arithmetic, and so the image, is the
+/// same as one pixel at a time).
+const BLOCK: usize = 8;
+
+/// `unorm8` without branches (same results, NaN → 0), so blocks vectorize.
+#[inline(always)]
+fn unorm8_v(c: f32) -> u32 {
+    let v = (c.max(0.0).min(1.0) * 255.0).round_ties_even();
+    // SAFETY: max/min map NaN to 0 and clamp, so v is an integer in 0..=255,
+    // representable in i32 (the checked `as` cast would not vectorize).
+    unsafe { v.to_int_unchecked::<i32>() as u32 }
+}
+
+/// `unorm24` without branches (same results, NaN → 0).
+#[inline(always)]
+fn unorm24_v(z: f32) -> u32 {
+    let v = (z.max(0.0).min(1.0) * 16_777_215.0).round_ties_even();
+    // SAFETY: as in `unorm8_v`: v is an integer in 0..=16777215.
+    unsafe { v.to_int_unchecked::<i32>() as u32 }
+}
+
 #[inline(always)]
 fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
     let r = t.bbox.intersect(&tile_rect(tile));
@@ -284,32 +309,72 @@ fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
     let [e0, e1, e2] = t.edges;
     let Tile { color, depth, .. } = tile;
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
+    let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
     for y in r.y0..r.y1 {
         let mut v0 = e0.eval(r.x0, y);
         let mut v1 = e1.eval(r.x0, y);
         let mut v2 = e2.eval(r.x0, y);
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
-        for x in r.x0..r.x1 {
-            if (v0 | v1 | v2) >= 0 {
-                let fx = x as f32;
-                let z = unorm24(t.z.eval(fx, fy));
-                let rgba = match &t.shade {
-                    Shade::Flat(c) => *c,
-                    Shade::Smooth(p) => {
-                        let w = 1.0f32 / t.oow.eval(fx, fy);
-                        let mut c = [0u8; 4];
-                        for k in 0..NV {
-                            c[k] = unorm8(p[k].eval(fx, fy) * w);
-                        }
-                        c
-                    }
-                };
-                st.apply(color, depth, (row + x as isize) as usize, z, rgba);
+        let mut x = r.x0;
+        while x < r.x1 {
+            let n = ((r.x1 - x) as usize).min(BLOCK);
+            // Coverage of the block's pixels.
+            let mut mask = 0u32;
+            for l in 0..n {
+                let l64 = l as i64;
+                if ((v0 + e0.a * l64) | (v1 + e1.a * l64) | (v2 + e2.a * l64)) >= 0 {
+                    mask |= 1 << l;
+                }
             }
-            v0 += e0.a;
-            v1 += e1.a;
-            v2 += e2.a;
+            let step = BLOCK as i64;
+            v0 += e0.a * step;
+            v1 += e1.a * step;
+            v2 += e2.a * step;
+            if mask == 0 {
+                x += BLOCK as i32;
+                continue;
+            }
+            let fx: [f32; BLOCK] = std::array::from_fn(|l| x as f32 + lanes[l]);
+            let i0 = (row + x as isize) as usize;
+            // Depth first: a failing fragment needs no colour.
+            let mut z = [0u32; BLOCK];
+            for l in 0..BLOCK {
+                z[l] = unorm24_v(t.z.eval(fx[l], fy));
+            }
+            for l in 0..n {
+                if mask & (1 << l) != 0 && !st.depth_pass(depth, i0 + l, z[l]) {
+                    mask &= !(1 << l);
+                }
+            }
+            if mask != 0 {
+                match &t.shade {
+                    Shade::Flat(c) => {
+                        for l in 0..n {
+                            if mask & (1 << l) != 0 {
+                                st.write_color(color, i0 + l, *c);
+                            }
+                        }
+                    }
+                    Shade::Smooth(p) => {
+                        let mut c = [[0u32; BLOCK]; NV];
+                        for l in 0..BLOCK {
+                            let w = 1.0f32 / t.oow.eval(fx[l], fy);
+                            for k in 0..NV {
+                                c[k][l] = unorm8_v(p[k].eval(fx[l], fy) * w);
+                            }
+                        }
+                        for l in 0..n {
+                            if mask & (1 << l) != 0 {
+                                let rgba =
+                                    [c[0][l] as u8, c[1][l] as u8, c[2][l] as u8, c[3][l] as u8];
+                                st.write_color(color, i0 + l, rgba);
+                            }
+                        }
+                    }
+                }
+            }
+            x += BLOCK as i32;
         }
     }
 }

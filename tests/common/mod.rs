@@ -113,7 +113,10 @@ pub fn snapshot(gl: &Context) -> Snapshot {
 /// Panics naming the first pname whose value differs.
 #[track_caller]
 pub fn assert_same_state(before: &Snapshot, after: &Snapshot, what: &str) {
-    assert_eq!(before.in_begin, after.in_begin, "{what}: begin/end state changed");
+    assert_eq!(
+        before.in_begin, after.in_begin,
+        "{what}: begin/end state changed"
+    );
     for ((p, a), (_, b)) in before.values.iter().zip(&after.values) {
         assert_eq!(a, b, "{what}: state {p:#06x} changed");
     }
