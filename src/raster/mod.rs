@@ -284,6 +284,8 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
 const BLOCK: usize = 8;
 
 /// `unorm8` without branches (same results, NaN → 0), so blocks vectorize.
+// `clamp` would keep NaN (and to_int_unchecked needs a number): max/min on purpose.
+#[allow(clippy::manual_clamp)]
 #[inline(always)]
 fn unorm8_v(c: f32) -> u32 {
     let v = (c.max(0.0).min(1.0) * 255.0).round_ties_even();
@@ -293,6 +295,7 @@ fn unorm8_v(c: f32) -> u32 {
 }
 
 /// `unorm24` without branches (same results, NaN → 0).
+#[allow(clippy::manual_clamp)]
 #[inline(always)]
 fn unorm24_v(z: f32) -> u32 {
     let v = (z.max(0.0).min(1.0) * 16_777_215.0).round_ties_even();
@@ -300,6 +303,8 @@ fn unorm24_v(z: f32) -> u32 {
     unsafe { v.to_int_unchecked::<i32>() as u32 }
 }
 
+// Lane loops index several per-lane arrays at once.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
 fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
     let r = t.bbox.intersect(&tile_rect(tile));
