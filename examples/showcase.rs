@@ -101,7 +101,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     gl.begin(Primitive::Points)?;
     gl.color(1.0, 1.0, 1.0, 1.0);
     for k in 0..=32 {
-        gl.vertex(-3.0 + 6.0 * k as f32 / 32.0, -0.45, 0.0, 1.0);
+        gl.vertex(-3.0 + 6.0 * k as f32 / 32.0, 0.4, 0.0, 1.0);
     }
     gl.end()?;
 
