@@ -15,12 +15,22 @@ const H: u32 = 157;
 const THREADS: [usize; 4] = [1, 2, 3, 8];
 const TILES: [u32; 4] = [8, 16, 64, 256];
 
+/// A scene: GL commands drawn into a fresh W × H context.
+type Scene = fn(&mut Context);
+
+const SCENES: [(&str, Scene); 4] = [
+    ("smooth_depth_triangles", smooth_depth_triangles),
+    ("clipped_perspective", clipped_perspective),
+    ("lines_points", lines_points),
+    ("scissor_blend", scissor_blend),
+];
+
 struct Frame {
     color: Vec<u8>,
     depth: Vec<u32>,
 }
 
-fn render(threads: usize, tile: u32, scene: fn(&mut Context)) -> Frame {
+fn render(threads: usize, tile: u32, scene: Scene) -> Frame {
     let mut gl = Context::builder(W, H)
         .depth_bits(24)
         .stencil_bits(8)
@@ -41,7 +51,7 @@ fn render(threads: usize, tile: u32, scene: fn(&mut Context)) -> Frame {
 /// Renders `scene` in every configuration and compares with the reference.
 /// `min_colors`: the reference must contain at least that many distinct
 /// colours (so that a blank or trivial scene cannot pass).
-fn check(name: &str, scene: fn(&mut Context), min_colors: usize) {
+fn check(name: &str, scene: Scene, min_colors: usize) {
     let base = render(1, 64, scene);
     let colors: std::collections::HashSet<&[u8]> = base.color.chunks_exact(4).collect();
     assert!(
@@ -382,13 +392,7 @@ fn repeated_renders_are_identical() {
 fn dump_scenes() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/invariance");
     std::fs::create_dir_all(&dir).unwrap();
-    let scenes: [(&str, fn(&mut Context)); 4] = [
-        ("smooth_depth_triangles", smooth_depth_triangles),
-        ("clipped_perspective", clipped_perspective),
-        ("lines_points", lines_points),
-        ("scissor_blend", scissor_blend),
-    ];
-    for (name, scene) in scenes {
+    for (name, scene) in SCENES {
         let f = render(1, 64, scene);
         image::RgbaImage::from_raw(W, H, f.color)
             .unwrap()

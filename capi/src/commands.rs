@@ -443,14 +443,9 @@ pub unsafe extern "C" fn glReadPixels(
         // SAFETY: the C caller provides a buffer for this image.
         match unsafe { slice_mut(pixels as *mut u8, n) } {
             Some(out) => c.read_pixels(x, y, w, h, f, t, out),
-            // NULL: still validate, then write nothing.
-            None => c.read_pixels(x, y, w, h, f, t, &mut []).or_else(|e| {
-                if n == 0 {
-                    Err(e)
-                } else {
-                    Ok(())
-                }
-            }),
+            // NULL: still validate (an empty read reports every argument
+            // error), then write nothing.
+            None => c.read_pixels(x, y, w.min(0), h.min(0), f, t, &mut []),
         }
     })
 }

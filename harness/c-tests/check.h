@@ -12,7 +12,7 @@
 
 static int checks_run, checks_failed;
 
-static const char *err_name(GLenum e)
+static inline const char *err_name(GLenum e)
 {
     switch (e) {
     case GL_NO_ERROR: return "GL_NO_ERROR";
@@ -26,7 +26,7 @@ static const char *err_name(GLenum e)
     }
 }
 
-static int valid_error_code(GLenum e)
+static inline int valid_error_code(GLenum e)
 {
     return e == GL_NO_ERROR || (e >= GL_INVALID_ENUM && e <= GL_OUT_OF_MEMORY);
 }
@@ -61,7 +61,7 @@ static int valid_error_code(GLenum e)
         }                                                                     \
     } while (0)
 
-static int check_summary(void)
+static inline int check_summary(void)
 {
     printf("checks: %d failed: %d\n", checks_run, checks_failed);
     return checks_failed ? 1 : 0;

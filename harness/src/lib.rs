@@ -51,6 +51,11 @@ pub fn build_softgl() -> PathBuf {
     let dir = target_dir().join("release");
     let lib = dir.join("libsoftgl.so");
     assert!(lib.exists(), "{} missing after build", lib.display());
+    // The soname (capi/build.rs), which programs linked with -lsoftgl load.
+    let so0 = dir.join("libsoftgl.so.0");
+    let tmp0 = dir.join("libsoftgl.so.0.tmp");
+    std::fs::copy(&lib, &tmp0).unwrap();
+    std::fs::rename(&tmp0, &so0).unwrap();
     let os = dir.join("osmesa");
     std::fs::create_dir_all(&os).unwrap();
     let alias = os.join("libOSMesa.so.8");

@@ -156,7 +156,8 @@ impl Context {
         Ok(v.iter()
             .map(|&x| match k {
                 GetKind::Normalized => {
-                    let y = (x * 2_147_483_647.5 - 0.5).round();
+                    // Ties to even so that 0.0 reads as 0, as in Mesa.
+                    let y = (x * 2_147_483_647.5 - 0.5).round_ties_even();
                     y.clamp(i32::MIN as f64, i32::MAX as f64) as i32
                 }
                 _ => x.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32,

@@ -1,0 +1,153 @@
+//! C-level robustness and error tests: `harness/c-tests/fuzz.c` (no current
+//! context, OSMesa misuse, the exact error of each implemented entry point
+//! through the C ABI, a destroyed current context, a pseudo-random sequence
+//! of thousands of calls) and `harness/c-tests/threads.c` (two threads with
+//! a context each, rendering at the same time), linked against softgl.
+//!
+//! Each program prints one "ok …"/"FAIL …" line per check and a final
+//! "checks: N failed: M"; a test passes when the program exits 0, printed no
+//! FAIL line and made at least the expected number of checks.
+//!
+//! Run: `cargo test -p softgl-harness --release --test c_errors`
+
+use softgl_harness::compare::run_with_timeout;
+use softgl_harness::{build_softgl, compile_c, out_dir, root, LinkWith};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::Duration;
+
+struct Built {
+    fuzz: PathBuf,
+    threads: PathBuf,
+    out: PathBuf,
+}
+
+/// Builds libsoftgl.so and both programs once per test process.
+fn built() -> &'static Built {
+    static B: OnceLock<Built> = OnceLock::new();
+    B.get_or_init(|| {
+        let lib = build_softgl();
+        let out = out_dir("c-tests");
+        let src = root().join("harness/c-tests");
+        let inc = vec![src.clone()];
+        let fuzz = out.join("fuzz");
+        let threads = out.join("threads");
+        compile_c(&src.join("fuzz.c"), &fuzz, LinkWith::Softgl, &lib, &inc);
+        compile_c(
+            &src.join("threads.c"),
+            &threads,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        Built { fuzz, threads, out }
+    })
+}
+
+/// Runs `exe args`, returns its output; panics unless it exited 0 with no
+/// FAIL line and at least `min_checks` checks.
+fn run(exe: &Path, args: &[&str], min_checks: usize) -> String {
+    let b = built();
+    let log = b.out.join(format!(
+        "{}-{}.log",
+        exe.file_name().unwrap().to_string_lossy(),
+        args.join("-")
+    ));
+    let mut cmd = Command::new(exe);
+    cmd.args(args).env_remove("LD_LIBRARY_PATH");
+    let status = run_with_timeout(cmd, &log, Duration::from_secs(120));
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    let fails: Vec<&str> = text.lines().filter(|l| l.starts_with("FAIL")).collect();
+    assert!(
+        fails.is_empty(),
+        "{} {args:?}: {} failed check(s):\n{}",
+        exe.display(),
+        fails.len(),
+        fails.join("\n")
+    );
+    if let Err(e) = status {
+        panic!("{} {args:?} did not exit 0: {e}\n{text}", exe.display());
+    }
+    let summary = text
+        .lines()
+        .rev()
+        .find_map(|l| l.strip_prefix("checks: "))
+        .unwrap_or_else(|| panic!("no summary line in the output:\n{text}"));
+    let (n, failed) = summary.split_once(" failed: ").expect("summary format");
+    let n: usize = n.parse().unwrap();
+    assert_eq!(failed.trim(), "0", "{summary}");
+    let oks = text.lines().filter(|l| l.starts_with("ok ")).count();
+    assert_eq!(oks, n, "every check printed its line");
+    assert!(
+        n >= min_checks,
+        "only {n} checks ran, expected ≥ {min_checks}"
+    );
+    text
+}
+
+#[test]
+fn gl_calls_without_a_context_do_nothing() {
+    let out = run(&built().fuzz, &["nocontext"], 19);
+    assert!(out.contains("ok glGetError without a context"));
+}
+
+#[test]
+fn osmesa_misuse_is_refused() {
+    let out = run(&built().fuzz, &["osmesa"], 60);
+    assert!(out.contains("ok MakeCurrent with 2^30 x 2^30 fails"));
+    assert!(out.contains("ok errors belong to their context"));
+}
+
+#[test]
+fn every_entry_point_reports_its_spec_errors() {
+    let out = run(&built().fuzz, &["errors"], 160);
+    for want in [
+        "ok glBegin(bad mode)",
+        "ok the first of three errors is kept",
+        "ok glGetError inside glBegin returns 0",
+        "ok glEnable(bad) inside begin/end",
+        "ok one more push on the modelview stack",
+        "ok one more push on the projection stack",
+        "ok one more push on the texture stack",
+        "ok glReadPixels(2^30 x 2^30, NULL)",
+        "ok unimplemented glTexImage2D",
+    ] {
+        assert!(out.contains(want), "missing check {want:?}");
+    }
+}
+
+#[test]
+fn read_pixels_with_null_still_reports_errors() {
+    run(&built().fuzz, &["nullread"], 6);
+}
+
+#[test]
+fn destroying_the_current_context() {
+    run(&built().fuzz, &["destroy"], 12);
+}
+
+#[test]
+fn random_call_sequences() {
+    for seed in ["0", "1", "2", "3"] {
+        let args: &[&str] = if seed == "0" {
+            &["fuzz"]
+        } else {
+            &["fuzz", seed]
+        };
+        let out = run(&built().fuzz, args, 7);
+        let line = out
+            .lines()
+            .find(|l| l.starts_with("fuzz: "))
+            .expect("fuzz statistics line");
+        assert!(line.contains("6000 calls"), "{line}");
+    }
+}
+
+#[test]
+fn two_threads_render_concurrently() {
+    let out = run(&built().threads, &[], 28);
+    assert!(
+        out.contains("ok different scenes: thread 1's 25 frames equal the single-thread render")
+    );
+}
