@@ -147,9 +147,14 @@ fn put_component(out: &mut [u8], t: PixelType, c: f32, swap: bool) {
         PixelType::Float => c.to_ne_bytes().to_vec(),
         _ => vec![0],
     };
-    let n = bytes.len();
+    put_bytes(out, &bytes, swap);
+}
+
+/// Stores one element's native-endian bytes, reversed with GL_PACK_SWAP_BYTES.
+fn put_bytes(dst: &mut [u8], b: &[u8], swap: bool) {
+    let n = b.len();
     for i in 0..n {
-        out[i] = if swap { bytes[n - 1 - i] } else { bytes[i] };
+        dst[i] = if swap { b[n - 1 - i] } else { b[i] };
     }
 }
 
@@ -476,9 +481,7 @@ fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], sw
             2 => (v as u16).to_ne_bytes().to_vec(),
             _ => v.to_ne_bytes().to_vec(),
         };
-        for i in 0..size {
-            dst[i] = if swap { elem[size - 1 - i] } else { elem[i] };
-        }
+        put_bytes(dst, &elem, swap);
         return;
     }
     let es = type_size(ty);
@@ -500,12 +503,7 @@ fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], sw
 
 fn pack_depth(dst: &mut [u8], ty: PixelType, z24: u32, swap: bool) {
     // FINDINGS §3.1: UINT = (z << 8) | (z >> 16); FLOAT = z / (2^24 − 1).
-    let put = |dst: &mut [u8], b: &[u8]| {
-        let n = b.len();
-        for i in 0..n {
-            dst[i] = if swap { b[n - 1 - i] } else { b[i] };
-        }
-    };
+    let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
     match ty {
         PixelType::UnsignedInt => put(dst, &((z24 << 8) | (z24 >> 16)).to_ne_bytes()),
         PixelType::UnsignedShort => put(dst, &((z24 >> 8) as u16).to_ne_bytes()),
@@ -518,12 +516,7 @@ fn pack_depth(dst: &mut [u8], ty: PixelType, z24: u32, swap: bool) {
 }
 
 fn pack_index(dst: &mut [u8], ty: PixelType, s: u32, swap: bool) {
-    let put = |dst: &mut [u8], b: &[u8]| {
-        let n = b.len();
-        for i in 0..n {
-            dst[i] = if swap { b[n - 1 - i] } else { b[i] };
-        }
-    };
+    let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
     match ty {
         PixelType::UnsignedByte | PixelType::Byte => dst[0] = s as u8,
         PixelType::UnsignedShort | PixelType::Short => put(dst, &(s as u16).to_ne_bytes()),
