@@ -203,7 +203,7 @@ impl Context {
     /// Pending drawing is finished first; contents are not kept.
     pub fn resize(&mut self, width: u32, height: u32) -> GlResult {
         let (w, h) = (width as i32, height as i32);
-        if !(1..=MAX_SIZE).contains(&w) || !(1..=MAX_SIZE).contains(&h) || width > MAX_SIZE as u32 {
+        if !(1..=MAX_SIZE).contains(&w) || !(1..=MAX_SIZE).contains(&h) {
             return Err(Error::InvalidValue);
         }
         if w == self.fb.width && h == self.fb.height {

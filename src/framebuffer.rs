@@ -40,6 +40,15 @@ pub fn unpack_rgba(v: u32) -> [u8; 4] {
     v.to_le_bytes()
 }
 
+/// A zero-filled buffer of `n` values; GL_OUT_OF_MEMORY if it cannot be allocated.
+fn zeroed<T: Clone + Default>(n: usize) -> Result<Vec<T>, crate::Error> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)
+        .map_err(|_| crate::Error::OutOfMemory)?;
+    v.resize(n, T::default());
+    Ok(v)
+}
+
 /// The buffers of a context.
 pub struct Framebuffer {
     pub width: i32,
@@ -74,25 +83,9 @@ impl Framebuffer {
                 let w = tile_size.min(width - x0);
                 let h = tile_size.min(height - y0);
                 let n = (w * h) as usize;
-                let alloc =
-                    |on: bool| -> Result<usize, crate::Error> { Ok(if on { n } else { 0 }) };
-                let mut color = Vec::new();
-                color
-                    .try_reserve_exact(n)
-                    .map_err(|_| crate::Error::OutOfMemory)?;
-                color.resize(n, 0u32);
-                let nd = alloc(depth_bits > 0)?;
-                let mut depth = Vec::new();
-                depth
-                    .try_reserve_exact(nd)
-                    .map_err(|_| crate::Error::OutOfMemory)?;
-                depth.resize(nd, 0u32);
-                let ns = alloc(stencil_bits > 0)?;
-                let mut stencil = Vec::new();
-                stencil
-                    .try_reserve_exact(ns)
-                    .map_err(|_| crate::Error::OutOfMemory)?;
-                stencil.resize(ns, 0u8);
+                let color = zeroed(n)?;
+                let depth = zeroed(if depth_bits > 0 { n } else { 0 })?;
+                let stencil = zeroed(if stencil_bits > 0 { n } else { 0 })?;
                 tiles.push(Mutex::new(Tile {
                     x0,
                     y0,
@@ -116,37 +109,11 @@ impl Framebuffer {
         })
     }
 
-    /// Calls `f(raster_row, x0, pixels)` for every tile row segment
-    /// intersecting the rectangle [x, x+w) × [y, y+h) (raster coordinates).
+    /// Calls `f(tile, raster_row, x0, n, index)` for every tile row segment
+    /// of `n` pixels starting at `x0` (tile index `index`) that intersects
+    /// the rectangle [x, x+w) × [y, y+h) (raster coordinates). Each tile is
+    /// locked while its segments are visited.
     pub fn for_each_span(
-        &self,
-        x: i32,
-        y: i32,
-        w: i32,
-        h: i32,
-        mut f: impl FnMut(&Tile, i32, i32, i32, usize),
-    ) {
-        let (x1, y1) = ((x + w).min(self.width), (y + h).min(self.height));
-        let (x, y) = (x.max(0), y.max(0));
-        if x >= x1 || y >= y1 {
-            return;
-        }
-        let ts = self.tile_size;
-        for ty in (y / ts)..=((y1 - 1) / ts) {
-            for tx in (x / ts)..=((x1 - 1) / ts) {
-                let tile = self.tiles[(ty * self.tiles_x + tx) as usize].lock();
-                let sx0 = x.max(tile.x0);
-                let sx1 = x1.min(tile.x0 + tile.w);
-                for row in y.max(tile.y0)..y1.min(tile.y0 + tile.h) {
-                    let i = tile.index(sx0, row);
-                    f(&tile, row, sx0, sx1 - sx0, i);
-                }
-            }
-        }
-    }
-
-    /// Mutable variant of [`Framebuffer::for_each_span`].
-    pub fn for_each_span_mut(
         &self,
         x: i32,
         y: i32,

@@ -72,31 +72,32 @@ impl OsmesaContext {
         }
     }
 
+    /// The caller's buffer as a byte slice, with its layout, and the GL
+    /// context; None while no buffer is bound.
+    fn bound(&mut self) -> Option<(&mut Context, &mut [u8], BufferFormat, usize, bool)> {
+        if self.buffer.is_null() {
+            return None;
+        }
+        let (len, fmt, rp, y_up) = (self.buffer_len(), self.format, self.row_pixels(), self.y_up);
+        let gl = self.gl.as_mut()?;
+        // SAFETY: OSMesaMakeCurrent's caller promised a buffer of
+        // width × height pixels (rows of row_length) in this format, valid
+        // while it is bound.
+        let buf = unsafe { std::slice::from_raw_parts_mut(self.buffer, len) };
+        Some((gl, buf, fmt, rp, y_up))
+    }
+
     /// Copies the rendered image into the caller's buffer.
     pub(crate) fn publish(&mut self) {
-        if self.buffer.is_null() {
-            return;
-        }
-        let len = self.buffer_len();
-        let (fmt, rp, y_up) = (self.format, self.row_pixels(), self.y_up);
-        if let Some(gl) = self.gl.as_mut() {
-            // SAFETY: OSMesaMakeCurrent's caller promised a buffer of
-            // width × height pixels (rows of row_length) in this format.
-            let dst = unsafe { std::slice::from_raw_parts_mut(self.buffer, len) };
-            gl.copy_color_out(dst, fmt, rp, y_up);
+        if let Some((gl, buf, fmt, rp, y_up)) = self.bound() {
+            gl.copy_color_out(buf, fmt, rp, y_up);
         }
     }
 
+    /// Loads the caller's buffer into the colour buffer.
     fn import(&mut self) {
-        if self.buffer.is_null() {
-            return;
-        }
-        let len = self.buffer_len();
-        let (fmt, rp, y_up) = (self.format, self.row_pixels(), self.y_up);
-        if let Some(gl) = self.gl.as_mut() {
-            // SAFETY: as in `publish`.
-            let src = unsafe { std::slice::from_raw_parts(self.buffer, len) };
-            gl.copy_color_in(src, fmt, rp, y_up);
+        if let Some((gl, buf, fmt, rp, y_up)) = self.bound() {
+            gl.copy_color_in(buf, fmt, rp, y_up);
         }
     }
 }

@@ -393,39 +393,38 @@ impl Context {
         self.flush_scene();
         let (w, h) = (self.fb.width, self.fb.height);
         let bpp = fmt.bytes_per_pixel();
-        self.fb
-            .for_each_span_mut(0, 0, w, h, |tile, row, sx, n, i| {
-                let brow = if y_up {
-                    (h - 1 - row) as usize
-                } else {
-                    row as usize
+        self.fb.for_each_span(0, 0, w, h, |tile, row, sx, n, i| {
+            let brow = if y_up {
+                (h - 1 - row) as usize
+            } else {
+                row as usize
+            };
+            let o = (brow * row_pixels + sx as usize) * bpp;
+            if o + n as usize * bpp > src.len() {
+                return;
+            }
+            let s = &src[o..o + n as usize * bpp];
+            for (k, p) in s.chunks_exact(bpp).enumerate() {
+                let c = match fmt {
+                    BufferFormat::Rgba => [p[0], p[1], p[2], p[3]],
+                    BufferFormat::Bgra => [p[2], p[1], p[0], p[3]],
+                    BufferFormat::Argb => [p[1], p[2], p[3], p[0]],
+                    BufferFormat::Rgb => [p[0], p[1], p[2], 255],
+                    BufferFormat::Bgr => [p[2], p[1], p[0], 255],
+                    BufferFormat::Rgb565 => {
+                        let v = u16::from_ne_bytes([p[0], p[1]]);
+                        let (r, g, b) = ((v >> 11) & 31, (v >> 5) & 63, v & 31);
+                        [
+                            ((r << 3) | (r >> 2)) as u8,
+                            ((g << 2) | (g >> 4)) as u8,
+                            ((b << 3) | (b >> 2)) as u8,
+                            255,
+                        ]
+                    }
                 };
-                let o = (brow * row_pixels + sx as usize) * bpp;
-                if o + n as usize * bpp > src.len() {
-                    return;
-                }
-                let s = &src[o..o + n as usize * bpp];
-                for (k, p) in s.chunks_exact(bpp).enumerate() {
-                    let c = match fmt {
-                        BufferFormat::Rgba => [p[0], p[1], p[2], p[3]],
-                        BufferFormat::Bgra => [p[2], p[1], p[0], p[3]],
-                        BufferFormat::Argb => [p[1], p[2], p[3], p[0]],
-                        BufferFormat::Rgb => [p[0], p[1], p[2], 255],
-                        BufferFormat::Bgr => [p[2], p[1], p[0], 255],
-                        BufferFormat::Rgb565 => {
-                            let v = u16::from_ne_bytes([p[0], p[1]]);
-                            let (r, g, b) = ((v >> 11) & 31, (v >> 5) & 63, v & 31);
-                            [
-                                ((r << 3) | (r >> 2)) as u8,
-                                ((g << 2) | (g >> 4)) as u8,
-                                ((b << 3) | (b >> 2)) as u8,
-                                255,
-                            ]
-                        }
-                    };
-                    tile.color[i + k] = u32::from_le_bytes(c);
-                }
-            });
+                tile.color[i + k] = u32::from_le_bytes(c);
+            }
+        });
     }
 
     /// The depth buffer as 24-bit values in `u32`s, bottom row first

@@ -169,7 +169,7 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
         .filter(|&i| !scene.bins[i].is_empty())
         .collect();
     let next = AtomicUsize::new(0);
-    let fma = has_fma();
+    let fma = has_target_features();
     let worker = || loop {
         let k = next.fetch_add(1, Ordering::Relaxed);
         let Some(&t) = work.get(k) else { break };
@@ -194,7 +194,7 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
     }
 }
 
-fn has_fma() -> bool {
+fn has_target_features() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("fma")
