@@ -5,6 +5,7 @@
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::Framebuffer;
+use crate::light::{Lighter, LitColor, MaterialRun};
 use crate::prim::PrimState;
 use crate::raster::fragment::FragState;
 use crate::raster::setup::Rect;
@@ -81,7 +82,10 @@ impl ContextBuilder {
             accum_bits: self.accum_bits,
             begin: None,
             verts: Vec::new(),
+            mat_runs: Vec::new(),
             clip_verts: Vec::new(),
+            lit_front: Vec::new(),
+            lit_back: Vec::new(),
         })
     }
 }
@@ -124,7 +128,11 @@ pub struct Context {
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
     pub(crate) verts: Vec<Vertex>,
+    /// Materials set between glBegin and glEnd, by first vertex.
+    pub(crate) mat_runs: Vec<MaterialRun>,
     clip_verts: Vec<ClipVert>,
+    lit_front: Vec<LitColor>,
+    lit_back: Vec<LitColor>,
 }
 
 impl Context {
@@ -283,6 +291,7 @@ impl Context {
             } else {
                 None
             },
+            color_sum: self.st.light.enabled && self.st.light.separate_specular,
         }
     }
 
@@ -291,7 +300,26 @@ impl Context {
         let t = &self.st.transform;
         let mvp = crate::prim::mvp(t.projection.top(), t.modelview.top());
         let mut cv = std::mem::take(&mut self.clip_verts);
-        crate::tnl::transform(&mvp, verts, &mut cv);
+        let (mut front, mut back) = (
+            std::mem::take(&mut self.lit_front),
+            std::mem::take(&mut self.lit_back),
+        );
+        let lit = self.st.light.enabled;
+        let two_side = lit && self.st.light.two_side;
+        if lit {
+            let lighter = Lighter::new(&self.st.light, t.modelview.top());
+            let one = [MaterialRun {
+                start: 0,
+                material: self.st.light.material,
+            }];
+            let runs = if self.mat_runs.is_empty() {
+                &one[..]
+            } else {
+                &self.mat_runs[..]
+            };
+            lighter.shade(verts, runs, &mut front, &mut back);
+        }
+        crate::tnl::transform(&mvp, verts, lit.then_some(&front[..]), &mut cv);
         let v = &self.st.viewport;
         let p = &self.st.polygon;
         let ps = PrimState {
@@ -309,9 +337,15 @@ impl Context {
             frag: self.frag_state(),
         };
         if !ps.clip.is_empty() {
-            crate::prim::Assembler::new(&ps, &mut self.scene).run(mode, &cv);
+            let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
+            if two_side {
+                asm = asm.with_back_colors(&back);
+            }
+            asm.run(mode, &cv);
         }
         self.clip_verts = cv;
+        self.lit_front = front;
+        self.lit_back = back;
         self.maybe_flush();
     }
 }

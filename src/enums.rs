@@ -142,6 +142,12 @@ pub enum Cap {
     ScissorTest,
     Blend,
     Dither,
+    Lighting,
+    /// GL_LIGHTi, i < GL_MAX_LIGHTS.
+    Light(u8),
+    ColorMaterial,
+    Normalize,
+    RescaleNormal,
 }
 
 impl TryFrom<u32> for Cap {
@@ -153,6 +159,11 @@ impl TryFrom<u32> for Cap {
             GL_SCISSOR_TEST => Cap::ScissorTest,
             GL_BLEND => Cap::Blend,
             GL_DITHER => Cap::Dither,
+            GL_LIGHTING => Cap::Lighting,
+            GL_LIGHT0..=GL_LIGHT7 => Cap::Light((v - GL_LIGHT0) as u8),
+            GL_COLOR_MATERIAL => Cap::ColorMaterial,
+            GL_NORMALIZE => Cap::Normalize,
+            GL_RESCALE_NORMAL => Cap::RescaleNormal,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -160,6 +171,22 @@ impl TryFrom<u32> for Cap {
 }
 
 impl Cap {
+    /// The GLenum of the capability.
+    pub fn gl(self) -> u32 {
+        match self {
+            Cap::DepthTest => GL_DEPTH_TEST,
+            Cap::CullFace => GL_CULL_FACE,
+            Cap::ScissorTest => GL_SCISSOR_TEST,
+            Cap::Blend => GL_BLEND,
+            Cap::Dither => GL_DITHER,
+            Cap::Lighting => GL_LIGHTING,
+            Cap::Light(i) => GL_LIGHT0 + i as u32,
+            Cap::ColorMaterial => GL_COLOR_MATERIAL,
+            Cap::Normalize => GL_NORMALIZE,
+            Cap::RescaleNormal => GL_RESCALE_NORMAL,
+        }
+    }
+
     /// A GL 1.5 capability that softgl does not implement yet: enabling it
     /// would silently do nothing, so it is refused with GL_INVALID_OPERATION.
     pub fn is_known_unimplemented(v: u32) -> bool {
@@ -169,25 +196,20 @@ impl Cap {
                 | GL_AUTO_NORMAL
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_LOGIC_OP
-                | GL_COLOR_MATERIAL
                 | GL_COLOR_SUM
                 | GL_FOG
                 | GL_INDEX_LOGIC_OP
-                | GL_LIGHT0..=GL_LIGHT7
-                | GL_LIGHTING
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
                 | GL_MULTISAMPLE
-                | GL_NORMALIZE
                 | GL_POINT_SMOOTH
                 | GL_POLYGON_OFFSET_FILL
                 | GL_POLYGON_OFFSET_LINE
                 | GL_POLYGON_OFFSET_POINT
                 | GL_POLYGON_SMOOTH
                 | GL_POLYGON_STIPPLE
-                | GL_RESCALE_NORMAL
                 | GL_SAMPLE_ALPHA_TO_COVERAGE
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE
@@ -203,3 +225,93 @@ impl Cap {
         )
     }
 }
+
+gl_enum!(
+    /// The material parameter(s) glColorMaterial makes track the current colour.
+    ColorMaterialMode {
+        Emission = GL_EMISSION, Ambient = GL_AMBIENT, Diffuse = GL_DIFFUSE,
+        Specular = GL_SPECULAR, AmbientAndDiffuse = GL_AMBIENT_AND_DIFFUSE,
+    }
+);
+
+/// A light source, `GL_LIGHT0 + i` (i < GL_MAX_LIGHTS).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Light(pub u8);
+
+impl TryFrom<u32> for Light {
+    type Error = Error;
+    fn try_from(v: u32) -> Result<Self, Error> {
+        match v {
+            GL_LIGHT0..=GL_LIGHT7 => Ok(Light((v - GL_LIGHT0) as u8)),
+            _ => Err(Error::InvalidEnum),
+        }
+    }
+}
+
+impl Light {
+    pub fn gl(self) -> u32 {
+        GL_LIGHT0 + self.0 as u32
+    }
+}
+
+gl_enum!(
+    /// glLight parameters.
+    LightParam {
+        Ambient = GL_AMBIENT, Diffuse = GL_DIFFUSE, Specular = GL_SPECULAR, Position = GL_POSITION,
+        SpotDirection = GL_SPOT_DIRECTION, SpotExponent = GL_SPOT_EXPONENT, SpotCutoff = GL_SPOT_CUTOFF,
+        ConstantAttenuation = GL_CONSTANT_ATTENUATION, LinearAttenuation = GL_LINEAR_ATTENUATION,
+        QuadraticAttenuation = GL_QUADRATIC_ATTENUATION,
+    }
+);
+
+impl LightParam {
+    /// Values the parameter takes; the single-valued ones are the only
+    /// ones glLightf/glLighti accept.
+    pub fn count(self) -> usize {
+        match self {
+            LightParam::Ambient
+            | LightParam::Diffuse
+            | LightParam::Specular
+            | LightParam::Position => 4,
+            LightParam::SpotDirection => 3,
+            _ => 1,
+        }
+    }
+    /// Colours, whose integer forms map to [-1, 1] (glLight reference page).
+    pub fn is_color(self) -> bool {
+        matches!(
+            self,
+            LightParam::Ambient | LightParam::Diffuse | LightParam::Specular
+        )
+    }
+}
+
+gl_enum!(
+    /// glMaterial parameters.
+    MaterialParam {
+        Ambient = GL_AMBIENT, Diffuse = GL_DIFFUSE, Specular = GL_SPECULAR, Emission = GL_EMISSION,
+        Shininess = GL_SHININESS, AmbientAndDiffuse = GL_AMBIENT_AND_DIFFUSE,
+        ColorIndexes = GL_COLOR_INDEXES,
+    }
+);
+
+impl MaterialParam {
+    pub fn count(self) -> usize {
+        match self {
+            MaterialParam::Shininess => 1,
+            MaterialParam::ColorIndexes => 3,
+            _ => 4,
+        }
+    }
+    pub fn is_color(self) -> bool {
+        !matches!(self, MaterialParam::Shininess | MaterialParam::ColorIndexes)
+    }
+}
+
+gl_enum!(
+    /// glLightModel parameters.
+    LightModelParam {
+        Ambient = GL_LIGHT_MODEL_AMBIENT, LocalViewer = GL_LIGHT_MODEL_LOCAL_VIEWER,
+        TwoSide = GL_LIGHT_MODEL_TWO_SIDE, ColorControl = GL_LIGHT_MODEL_COLOR_CONTROL,
+    }
+);

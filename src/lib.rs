@@ -11,6 +11,7 @@ mod context;
 mod enums;
 mod error;
 mod framebuffer;
+mod light;
 mod math;
 mod prim;
 mod raster;

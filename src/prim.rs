@@ -10,6 +10,7 @@
 //! (i+1, i+2, 0).
 
 use crate::enums::{Face, FrontFace, Primitive};
+use crate::light::LitColor;
 use crate::math::Mat4;
 use crate::raster::fragment::FragState;
 use crate::raster::setup::{self, Rect, WinVert, NV};
@@ -92,6 +93,8 @@ pub struct Assembler<'a> {
     pub state: u32,
     win: Vec<WinVert>,
     codes: Vec<u8>,
+    /// Back-face colours of two-sided lighting, per vertex.
+    back: Option<&'a [LitColor]>,
 }
 
 impl<'a> Assembler<'a> {
@@ -103,7 +106,14 @@ impl<'a> Assembler<'a> {
             state,
             win: Vec::new(),
             codes: Vec::new(),
+            back: None,
         }
+    }
+
+    /// Two-sided lighting: polygons facing back take these colours (§2.14.1).
+    pub fn with_back_colors(mut self, back: &'a [LitColor]) -> Self {
+        self.back = Some(back);
+        self
     }
 
     pub fn run(&mut self, mode: Primitive, v: &[ClipVert]) {
@@ -198,7 +208,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    fn flat_color(&self, v: &[ClipVert], pv: usize) -> Option<[f32; 4]> {
+    fn flat_color(&self, v: &[ClipVert], pv: usize) -> Option<[f32; NV]> {
         if self.ps.flat {
             Some(v[pv].v)
         } else {
@@ -211,9 +221,14 @@ impl<'a> Assembler<'a> {
         if self.codes[i] != 0 {
             return;
         }
-        if let Some(p) =
-            setup::setup_point(&self.win[i], v[i].v, self.ps.clip, self.ps.fb_h, self.state)
-        {
+        if let Some(p) = setup::setup_point(
+            &self.win[i],
+            &v[i].v,
+            self.sum(),
+            self.ps.clip,
+            self.ps.fb_h,
+            self.state,
+        ) {
             self.scene.add_point(p);
         }
     }
@@ -262,7 +277,8 @@ impl<'a> Assembler<'a> {
             };
             (ea, eb)
         };
-        if let Some(l) = setup::setup_line(&wa, &wb, flat, self.ps.clip, self.ps.fb_h, self.state) {
+        let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
+        if let Some(l) = setup::setup_line(&wa, &wb, flat.as_ref(), sum, clip, fb_h, self.state) {
             self.scene.add_line(l);
         }
     }
@@ -283,24 +299,81 @@ impl<'a> Assembler<'a> {
         }
     }
 
+    fn sum(&self) -> bool {
+        self.ps.frag.color_sum
+    }
+
+    /// Whether triangle `idx` faces back, for two-sided lighting: from the
+    /// snapped window area when no vertex needs clipping (the test culling
+    /// uses), else from the sign of det[x y w] of the clip coordinates,
+    /// which is the orientation of the triangle's visible part in the
+    /// window (GL 1.5 §2.14.1 uses the polygon's facing of §3.5.1).
+    fn back_facing(&self, v: &[ClipVert], idx: [usize; 3], unclipped: bool) -> bool {
+        let ccw = if unclipped {
+            setup::snapped_area(&idx.map(|i| self.win[i])) > 0
+        } else {
+            let [a, b, c] = idx.map(|i| v[i].clip);
+            let det = a[0] * (b[1] * c[3] - b[3] * c[1]) - a[1] * (b[0] * c[3] - b[3] * c[0])
+                + a[3] * (b[0] * c[1] - b[1] * c[0]);
+            det >= 0.0
+        };
+        ccw != (self.ps.front_face == FrontFace::Ccw)
+    }
+
     fn tri(&mut self, v: &[ClipVert], idx: [usize; 3], pv: usize) {
         let c = idx.map(|i| self.codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return;
         }
+        let mask = c[0] | c[1] | c[2];
+        if let Some(back) = self.back {
+            if self.back_facing(v, idx, mask == 0) {
+                // Re-run this triangle with the back colours in place.
+                let bv = idx.map(|i| ClipVert {
+                    clip: v[i].clip,
+                    v: crate::tnl::lit_attrs(&back[i]),
+                });
+                let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
+                let flat = self.ps.flat.then(|| bv[pvk].v);
+                if mask == 0 {
+                    let w = idx.map(|i| WinVert {
+                        v: crate::tnl::lit_attrs(&back[i]),
+                        ..self.win[i]
+                    });
+                    self.emit_tri(&w, flat.as_ref());
+                } else {
+                    let win = idx.map(|i| self.win[i]);
+                    self.clip_tri(&bv, &win, mask, flat.as_ref());
+                }
+                return;
+            }
+        }
         let flat = self.flat_color(v, pv);
-        let mut mask = c[0] | c[1] | c[2];
         if mask == 0 {
             let w = idx.map(|i| self.win[i]);
-            self.emit_tri(&w, flat);
+            self.emit_tri(&w, flat.as_ref());
             return;
         }
+        let cv = idx.map(|i| v[i]);
+        let win = idx.map(|i| self.win[i]);
+        self.clip_tri(&cv, &win, mask, flat.as_ref());
+    }
+
+    /// Clips triangle `v` (window coordinates `win` where a vertex is
+    /// inside) against the planes in `mask`, then emits the pieces.
+    fn clip_tri(
+        &mut self,
+        v: &[ClipVert; 3],
+        win: &[WinVert; 3],
+        mut mask: u8,
+        flat: Option<&[f32; NV]>,
+    ) {
         // Sutherland–Hodgman against each plane a vertex is out of, in
         // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
         // new vertices interpolate from the vertex nearer the plane, and
         // original vertices keep their window coordinates.
         let mut poly: Vec<(ClipVert, Option<WinVert>)> =
-            idx.iter().map(|&i| (v[i], Some(self.win[i]))).collect();
+            (0..3).map(|i| (v[i], Some(win[i]))).collect();
         let mut out = Vec::with_capacity(8);
         while mask != 0 && poly.len() >= 3 {
             let k = mask.trailing_zeros() as usize;
@@ -357,7 +430,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    fn emit_tri(&mut self, w: &[WinVert; 3], flat: Option<[f32; 4]>) {
+    fn emit_tri(&mut self, w: &[WinVert; 3], flat: Option<&[f32; NV]>) {
         if let Some(cull) = self.ps.cull {
             let area = setup::snapped_area(w);
             // area > 0 ⇔ counter-clockwise in GL window coordinates.
@@ -371,7 +444,7 @@ impl<'a> Assembler<'a> {
                 return;
             }
         }
-        if let Some(t) = setup::setup_tri(w, flat, self.ps.clip, self.state) {
+        if let Some(t) = setup::setup_tri(w, flat, self.sum(), self.ps.clip, self.state) {
             self.scene.add_tri(t);
         }
     }
@@ -389,6 +462,3 @@ fn interp(t: f32, out: &ClipVert, inn: &ClipVert) -> ClipVert {
 pub fn mvp(projection: &Mat4, modelview: &Mat4) -> Mat4 {
     projection.mul(modelview)
 }
-
-#[allow(dead_code)]
-const _: () = assert!(NV == 4);

@@ -280,6 +280,7 @@ pub struct State {
     pub pack: PixelStore,
     pub unpack: PixelStore,
     pub raster: Raster,
+    pub light: crate::light::Lighting,
 }
 
 impl State {
@@ -310,6 +311,7 @@ impl State {
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             raster: Raster::default(),
+            light: crate::light::Lighting::default(),
         }
     }
 }

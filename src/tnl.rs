@@ -1,16 +1,18 @@
 //! Transform (GL 1.5 §2.11): object → clip coordinates with the combined
-//! projection × modelview matrix, and the per-vertex colour clamp of
-//! §2.14.8 (colours are clamped at the vertex, before interpolation —
-//! FINDINGS §8).
+//! projection × modelview matrix, and the vertex colours: lit colours from
+//! `light`, or the current colour clamped at the vertex (§2.14.8: colours
+//! are clamped before interpolation — FINDINGS §8).
 
+use crate::light::LitColor;
 use crate::math::Mat4;
-use crate::raster::setup::NV;
+use crate::raster::setup::{slot, NV};
 
 /// A vertex as glVertex captured it: object position and current attributes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vertex {
     pub obj: [f32; 4],
     pub color: [f32; 4],
+    pub normal: [f32; 3],
 }
 
 /// A vertex after transformation: clip coordinates and attributes.
@@ -20,12 +22,33 @@ pub struct ClipVert {
     pub v: [f32; NV],
 }
 
+/// The attribute vector of a lit vertex: primary RGBA, secondary RGB.
+#[inline]
+pub fn lit_attrs(c: &LitColor) -> [f32; NV] {
+    let mut v = [0.0; NV];
+    v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[..4]);
+    v[slot::SECONDARY..slot::SECONDARY + 3].copy_from_slice(&c[4..]);
+    v
+}
+
 /// Transforms a batch of vertices with `mvp` (= P·MV, built once per batch
-/// as llvmpipe does).
-pub fn transform(mvp: &Mat4, verts: &[Vertex], out: &mut Vec<ClipVert>) {
+/// as llvmpipe does). `lit` holds the lit front colours when lighting is on.
+pub fn transform(mvp: &Mat4, verts: &[Vertex], lit: Option<&[LitColor]>, out: &mut Vec<ClipVert>) {
     out.clear();
-    out.extend(verts.iter().map(|v| ClipVert {
-        clip: mvp.transform(v.obj),
-        v: v.color.map(|c| c.clamp(0.0, 1.0)),
-    }));
+    match lit {
+        Some(lit) => out.extend(verts.iter().zip(lit).map(|(v, c)| ClipVert {
+            clip: mvp.transform(v.obj),
+            v: lit_attrs(c),
+        })),
+        None => out.extend(verts.iter().map(|v| {
+            let mut a = [0.0; NV];
+            for k in 0..4 {
+                a[slot::COLOR + k] = v.color[k].clamp(0.0, 1.0);
+            }
+            ClipVert {
+                clip: mvp.transform(v.obj),
+                v: a,
+            }
+        })),
+    }
 }

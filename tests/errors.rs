@@ -200,15 +200,18 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_SCISSOR_TEST, Cap::ScissorTest),
         (GL_BLEND, Cap::Blend),
         (GL_DITHER, Cap::Dither),
+        (GL_LIGHTING, Cap::Lighting),
+        (GL_LIGHT0, Cap::Light(0)),
+        (GL_LIGHT7, Cap::Light(7)),
+        (GL_COLOR_MATERIAL, Cap::ColorMaterial),
+        (GL_NORMALIZE, Cap::Normalize),
+        (GL_RESCALE_NORMAL, Cap::RescaleNormal),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
     for v in [
-        GL_LIGHTING,
-        GL_LIGHT0,
-        GL_LIGHT7,
         GL_TEXTURE_2D,
         GL_FOG,
         GL_STENCIL_TEST,
@@ -216,7 +219,6 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         GL_CLIP_PLANE0,
         GL_CLIP_PLANE5,
         GL_POLYGON_OFFSET_FILL,
-        GL_NORMALIZE,
     ] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
@@ -411,13 +413,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [
-        GL_LIGHTING,
-        GL_TEXTURE_2D,
-        GL_FOG,
-        GL_STENCIL_TEST,
-        GL_LIGHT3,
-    ] {
+    for cap in [GL_TEXTURE_2D, GL_FOG, GL_STENCIL_TEST, GL_ALPHA_TEST] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),
@@ -439,10 +435,17 @@ fn enable_disable_errors_leave_state_unchanged() {
         Cap::ScissorTest,
         Cap::Blend,
         Cap::Dither,
+        Cap::Lighting,
+        Cap::Light(0),
+        Cap::Light(7),
+        Cap::ColorMaterial,
+        Cap::Normalize,
+        Cap::RescaleNormal,
     ] {
+        assert_eq!(Cap::try_from(cap.gl()), Ok(cap));
         gl.enable(cap).unwrap();
         assert!(gl.is_enabled(cap));
-        assert_eq!(gl.get_booleans(cap_gl(cap)).unwrap(), vec![true]);
+        assert_eq!(gl.get_booleans(cap.gl()).unwrap(), vec![true]);
         let before = snapshot(&gl);
         gl.begin(Primitive::Points).unwrap();
         assert_eq!(gl.disable(cap), Err(Error::InvalidOperation));
@@ -456,16 +459,6 @@ fn enable_disable_errors_leave_state_unchanged() {
         assert_eq!(gl.enable(cap), Err(Error::InvalidOperation));
         gl.end().unwrap();
         assert_same_state(&before, &snapshot(&gl), "glEnable inside begin/end");
-    }
-}
-
-fn cap_gl(c: Cap) -> u32 {
-    match c {
-        Cap::DepthTest => GL_DEPTH_TEST,
-        Cap::CullFace => GL_CULL_FACE,
-        Cap::ScissorTest => GL_SCISSOR_TEST,
-        Cap::Blend => GL_BLEND,
-        Cap::Dither => GL_DITHER,
     }
 }
 
@@ -1466,4 +1459,133 @@ fn every_state_command_between_begin_end_is_invalid_operation() {
             assert_eq!(common::px(&img, x, y), want, "pixel ({x},{y})");
         }
     }
+}
+
+// ---------------------------------------------------------------- lighting
+
+#[test]
+fn lighting_enum_decoders() {
+    for i in 0..8 {
+        assert_eq!(Light::try_from(GL_LIGHT0 + i).unwrap().gl(), GL_LIGHT0 + i);
+    }
+    decodes_as_invalid_enum::<Light>(GL_LIGHT7 + 1);
+    decodes_as_invalid_enum::<Light>(GL_LIGHTING);
+    decodes_as_invalid_enum::<LightParam>(GL_SHININESS);
+    decodes_as_invalid_enum::<LightParam>(GL_EMISSION);
+    decodes_as_invalid_enum::<MaterialParam>(GL_POSITION);
+    decodes_as_invalid_enum::<MaterialParam>(GL_SPOT_CUTOFF);
+    decodes_as_invalid_enum::<ColorMaterialMode>(GL_SHININESS);
+    decodes_as_invalid_enum::<ColorMaterialMode>(GL_COLOR_INDEXES);
+    decodes_as_invalid_enum::<LightModelParam>(GL_AMBIENT);
+    for &j in JUNK {
+        decodes_as_invalid_enum::<LightParam>(j);
+        decodes_as_invalid_enum::<MaterialParam>(j);
+        decodes_as_invalid_enum::<LightModelParam>(j);
+    }
+}
+
+#[test]
+fn light_value_errors_leave_state_unchanged() {
+    let mut gl = ctx(4, 4);
+    let before = snapshot(&gl);
+    let l = Light(0);
+    let bad: &[(LightParam, f32)] = &[
+        (LightParam::SpotExponent, -0.5),
+        (LightParam::SpotExponent, 128.01),
+        (LightParam::SpotExponent, f32::NAN),
+        (LightParam::SpotCutoff, 90.5),
+        (LightParam::SpotCutoff, -1.0),
+        (LightParam::SpotCutoff, 179.0),
+        (LightParam::ConstantAttenuation, -1.0),
+        (LightParam::LinearAttenuation, -0.01),
+        (LightParam::QuadraticAttenuation, f32::NAN),
+    ];
+    for &(p, v) in bad {
+        assert_eq!(gl.light(l, p, &[v]), Err(Error::InvalidValue), "{p:?} {v}");
+    }
+    assert_eq!(
+        gl.light(Light(8), LightParam::Diffuse, &[0.0; 4]),
+        Err(Error::InvalidEnum)
+    );
+    // Too few values through the Rust API.
+    assert_eq!(
+        gl.light(l, LightParam::Position, &[1.0, 2.0]),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.material(Face::Front, MaterialParam::Shininess, &[128.5]),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.material(Face::Back, MaterialParam::Shininess, &[-1.0]),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.get_material(Face::FrontAndBack, MaterialParam::Diffuse),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.get_material(Face::Front, MaterialParam::AmbientAndDiffuse),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.light_model(LightModelParam::ColorControl, &[GL_FRONT as f32]),
+        Err(Error::InvalidEnum)
+    );
+    assert_same_state(&before, &snapshot(&gl), "erroring lighting calls");
+    assert_eq!(
+        gl.get_light(l, LightParam::SpotCutoff).unwrap(),
+        vec![180.0]
+    );
+    assert_eq!(
+        gl.get_light(l, LightParam::ConstantAttenuation).unwrap(),
+        vec![1.0]
+    );
+    // The limits themselves are accepted.
+    gl.light(l, LightParam::SpotExponent, &[128.0]).unwrap();
+    gl.light(l, LightParam::SpotCutoff, &[90.0]).unwrap();
+    gl.light(l, LightParam::SpotCutoff, &[180.0]).unwrap();
+    gl.material(Face::FrontAndBack, MaterialParam::Shininess, &[128.0])
+        .unwrap();
+}
+
+#[test]
+fn lighting_inside_begin_end() {
+    let mut gl = ctx(4, 4);
+    gl.begin(Primitive::Triangles).unwrap();
+    let l = Light(1);
+    assert_eq!(
+        gl.light(l, LightParam::Diffuse, &[1.0; 4]),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.light_model(LightModelParam::TwoSide, &[1.0]),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.color_material(Face::Front, ColorMaterialMode::Diffuse),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.get_light(l, LightParam::Diffuse),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.get_material(Face::Front, MaterialParam::Diffuse),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(gl.enable(Cap::Lighting), Err(Error::InvalidOperation));
+    // glMaterial is legal here (GL 1.5 §2.6.3).
+    gl.material(Face::Front, MaterialParam::Diffuse, &[0.5, 0.25, 1.0, 1.0])
+        .unwrap();
+    gl.end().unwrap();
+    assert_eq!(
+        gl.get_material(Face::Front, MaterialParam::Diffuse)
+            .unwrap(),
+        vec![0.5, 0.25, 1.0, 1.0]
+    );
+    assert_eq!(
+        gl.get_material(Face::Back, MaterialParam::Diffuse).unwrap(),
+        vec![0.8, 0.8, 0.8, 1.0]
+    );
 }

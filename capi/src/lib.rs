@@ -6,6 +6,7 @@
 mod boundary;
 mod commands;
 mod immediate;
+mod lighting;
 mod missing;
 mod osmesa;
 mod types;

@@ -75,11 +75,6 @@ pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
 }
 
 #[no_mangle]
-pub extern "C" fn glColorMaterial(_face: GLenum, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glColorPointer(
     _size: GLint,
     _type: GLenum,
@@ -326,16 +321,6 @@ pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetLightfv(_light: GLenum, _pname: GLenum, _params: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetLightiv(_light: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetMapdv(_target: GLenum, _query: GLenum, _v: *mut GLdouble) {
     crate::boundary::missing();
 }
@@ -347,16 +332,6 @@ pub extern "C" fn glGetMapfv(_target: GLenum, _query: GLenum, _v: *mut GLfloat) 
 
 #[no_mangle]
 pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialfv(_face: GLenum, _pname: GLenum, _params: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMaterialiv(_face: GLenum, _pname: GLenum, _params: *mut GLint) {
     crate::boundary::missing();
 }
 
@@ -534,46 +509,6 @@ pub extern "C" fn glIsTexture(_texture: GLuint) -> GLboolean {
 }
 
 #[no_mangle]
-pub extern "C" fn glLightModelf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightModelfv(_pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightModeli(_pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightModeliv(_pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightf(_light: GLenum, _pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightfv(_light: GLenum, _pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLighti(_light: GLenum, _pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLightiv(_light: GLenum, _pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
     crate::boundary::missing();
 }
@@ -685,26 +620,6 @@ pub extern "C" fn glMapGrid2f(
     _v1: GLfloat,
     _v2: GLfloat,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMaterialf(_face: GLenum, _pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMaterialfv(_face: GLenum, _pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMateriali(_face: GLenum, _pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMaterialiv(_face: GLenum, _pname: GLenum, _params: *const GLint) {
     crate::boundary::missing();
 }
 

@@ -98,7 +98,7 @@ static void section_nocontext(void)
     CHECK(untouched, "glGetIntegerv without a context writes nothing");
     CHECK(glGetString(GL_VERSION) == NULL, "glGetString without a context is NULL");
     CHECK(glIsEnabled(GL_DITHER) == GL_FALSE, "glIsEnabled without a context is FALSE");
-    /* Unimplemented entry points. */
+    /* Entry points, implemented or not. */
     glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 1.0f);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -130,7 +130,7 @@ static void section_nocontext(void)
           "OSMesaGetProcAddress answers only gl and OSMesa names");
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin,
           "OSMesaGetProcAddress(glBegin)");
-    CHECK(OSMesaGetProcAddress("glLightf") == (OSMESAproc)glLightf,
+    CHECK(OSMesaGetProcAddress("glFogf") == (OSMESAproc)glFogf,
           "OSMesaGetProcAddress of an unimplemented entry point");
     CHECK(glGetError() == GL_NO_ERROR, "still no error without a context");
     CHECK(OSMesaGetCurrentContext() == NULL, "still no context");
@@ -305,8 +305,8 @@ static void section_osmesa(void)
 static void expect_missing(void)
 {
     GLuint names[4] = {0};
-    glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLightf");
+    glFogf(GL_FOG_DENSITY, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glFogf");
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glTexImage2D");
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -487,9 +487,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_LIGHTING);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_LIGHTING) (unimplemented)");
-    CHECK(glIsEnabled(GL_LIGHTING) == GL_FALSE, "glIsEnabled(GL_LIGHTING) is FALSE");
+    glEnable(GL_FOG);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_FOG) (unimplemented)");
+    CHECK(glIsEnabled(GL_FOG) == GL_FALSE, "glIsEnabled(GL_FOG) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -863,7 +863,9 @@ static void section_fuzz(void)
                 want = GL_NO_ERROR;
             else if (in_set(e1, not_caps, 12))
                 want = GL_INVALID_ENUM;
-            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D || e1 == GL_FOG)
+            else if (e1 == GL_LIGHTING)
+                want = GL_NO_ERROR;
+            else if (e1 == GL_TEXTURE_2D || e1 == GL_FOG)
                 want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "gl%sable(0x%x)", op ? "Dis" : "En", e1);
             break;
@@ -1130,7 +1132,7 @@ static void section_fuzz(void)
             break;
         case 24:
             switch (rnd() % 4) {
-            case 0: glLightf(e1, e2, rnd_float()); break;
+            case 0: glFogf(e1, rnd_float()); break;
             case 1: glTexParameteri(e1, e2, rnd_size()); break;
             case 2: glAlphaFunc(e1, rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());

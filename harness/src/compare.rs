@@ -11,7 +11,8 @@
 //!   identical.
 //!
 //! A scene passes when the images have the same size, at least
-//! [`PASS_WITHIN3_PERMILLE`]‰ of the pixels are within ±3, and (edge scenes
+//! [`PASS_WITHIN3_PERMILLE`]‰ of the pixels are within ±3, the mean absolute
+//! error of every channel is at most [`PASS_MEAN_ERROR`], and (edge scenes
 //! only) no pixel differs in coverage.
 
 use image::{Rgb, RgbImage, RgbaImage};
@@ -22,6 +23,10 @@ use std::time::{Duration, Instant};
 
 /// Pass threshold: share of pixels within ±3 on every channel, in ‰ (99.5 %).
 pub const PASS_WITHIN3_PERMILLE: u64 = 995;
+
+/// Pass threshold: mean absolute error per channel (the lighting issue's
+/// bar: ≤ 1.0).
+pub const PASS_MEAN_ERROR: f64 = 1.0;
 
 /// Amplification of the absolute difference in the diff panel.
 pub const DIFF_GAIN: u32 = 8;
@@ -67,6 +72,7 @@ impl Metrics {
         self.size_mismatch.is_none()
             && self.pixels > 0
             && self.within3 * 1000 >= self.pixels * PASS_WITHIN3_PERMILLE
+            && self.mean_abs.iter().all(|&m| m <= PASS_MEAN_ERROR)
             && self.coverage_diff.unwrap_or(0) == 0
     }
 
@@ -411,6 +417,19 @@ mod tests {
         assert!(with_bad(5).passes()); // 995/1000
         assert!(!with_bad(6).passes()); // 994/1000
         assert_eq!(with_bad(6).max_err, 10);
+    }
+
+    #[test]
+    fn mean_error_above_one_fails_even_within_3() {
+        let a = RgbaImage::from_pixel(10, 10, Rgba([100, 100, 100, 255]));
+        // Every pixel off by 2 in blue: all within ±3, mean 2.0.
+        let b = RgbaImage::from_pixel(10, 10, Rgba([100, 100, 102, 255]));
+        let m = compare(&a, &b, None);
+        assert_eq!(m.within3, 100);
+        assert!(!m.passes());
+        // Off by 1 everywhere: mean exactly 1.0 passes.
+        let c = RgbaImage::from_pixel(10, 10, Rgba([100, 100, 101, 255]));
+        assert!(compare(&a, &c, None).passes());
     }
 
     #[test]

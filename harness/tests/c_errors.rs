@@ -11,7 +11,7 @@
 //! Run: `cargo test -p softgl-harness --release --test c_errors`
 
 use softgl_harness::compare::run_with_timeout;
-use softgl_harness::{build_softgl, compile_c, out_dir, root, LinkWith};
+use softgl_harness::{build_softgl, compile_c, out_dir, root, system_osmesa_available, LinkWith};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -20,6 +20,9 @@ use std::time::Duration;
 struct Built {
     fuzz: PathBuf,
     threads: PathBuf,
+    lighting: PathBuf,
+    /// lighting.c linked with the system libOSMesa, where installed.
+    lighting_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -41,7 +44,32 @@ fn built() -> &'static Built {
             &lib,
             &inc,
         );
-        Built { fuzz, threads, out }
+        let lighting = out.join("lighting");
+        compile_c(
+            &src.join("lighting.c"),
+            &lighting,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let lighting_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("lighting-mesa");
+            compile_c(
+                &src.join("lighting.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
+        Built {
+            fuzz,
+            threads,
+            lighting,
+            lighting_mesa,
+            out,
+        }
     })
 }
 
@@ -114,6 +142,24 @@ fn every_entry_point_reports_its_spec_errors() {
         "ok unimplemented glTexImage2D",
     ] {
         assert!(out.contains(want), "missing check {want:?}");
+    }
+}
+
+#[test]
+fn lighting_errors_and_queries() {
+    let out = run(&built().lighting, &[], 60);
+    assert!(out.contains("ok spot direction rotated, not translated"));
+}
+
+/// The same expectations hold on Mesa (minus the few where softgl follows
+/// the reference pages and Mesa does not, skipped there).
+#[test]
+fn lighting_expectations_hold_on_mesa() {
+    match &built().lighting_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 60);
+        }
+        None => eprintln!("system libOSMesa not installed: lighting checks not run on Mesa"),
     }
 }
 

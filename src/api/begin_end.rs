@@ -14,6 +14,7 @@ impl Context {
         }
         self.begin = Some(mode);
         self.verts.clear();
+        self.mat_runs.clear();
         Ok(())
     }
 
@@ -27,6 +28,7 @@ impl Context {
         self.draw_vertices(mode, &verts);
         self.verts = verts;
         self.verts.clear();
+        self.mat_runs.clear();
         Ok(())
     }
 
@@ -37,6 +39,7 @@ impl Context {
             self.verts.push(Vertex {
                 obj: [x, y, z, w],
                 color: self.st.current.color,
+                normal: self.st.current.normal,
             });
         }
     }
@@ -44,6 +47,9 @@ impl Context {
     /// glColor4f: the current colour (GL 1.5 §2.7).
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         self.st.current.color = [r, g, b, a];
+        if self.st.light.color_material {
+            self.st.light.track_color([r, g, b, a]);
+        }
     }
 
     /// The current colour.
@@ -105,5 +111,17 @@ pub mod convert {
     #[inline]
     pub fn int(c: i32) -> f32 {
         ((2.0 * c as f64 + 1.0) * (1.0 / 4_294_967_295.0)) as f32
+    }
+
+    /// A queried value as an integer (GL 1.5 §6.1.2): colours and other
+    /// normalized values map [-1,1] linearly to the integer range (ties to
+    /// even so that 0.0 reads as 0, as in Mesa); others round to nearest.
+    pub fn to_int(x: f64, normalized: bool) -> i32 {
+        let y = if normalized {
+            (x * 2_147_483_647.5 - 0.5).round_ties_even()
+        } else {
+            x.round()
+        };
+        y.clamp(i32::MIN as f64, i32::MAX as f64) as i32
     }
 }

@@ -104,6 +104,20 @@ impl Context {
             GL_CULL_FACE_MODE => (Enum, vec![e(st.polygon.cull_face.gl())]),
             GL_FRONT_FACE => (Enum, vec![e(st.polygon.front_face.gl())]),
             GL_SHADE_MODEL => (Enum, vec![e(st.polygon.shade_model.gl())]),
+            GL_LIGHT_MODEL_AMBIENT => (Normalized, f4(st.light.model_ambient)),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => (Bool, vec![b(st.light.local_viewer)]),
+            GL_LIGHT_MODEL_TWO_SIDE => (Bool, vec![b(st.light.two_side)]),
+            GL_LIGHT_MODEL_COLOR_CONTROL => (
+                Enum,
+                vec![e(if st.light.separate_specular {
+                    GL_SEPARATE_SPECULAR_COLOR
+                } else {
+                    GL_SINGLE_COLOR
+                })],
+            ),
+            GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
+            GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
+            GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
             GL_DEPTH_FUNC => (Enum, vec![e(st.depth.func.gl())]),
             GL_DEPTH_WRITEMASK => (Bool, vec![b(st.depth.mask)]),
             GL_DEPTH_CLEAR_VALUE => (Normalized, vec![st.depth.clear]),
@@ -154,14 +168,7 @@ impl Context {
     pub fn get_integers(&self, pname: u32) -> GlResult<Vec<i32>> {
         let (k, v) = self.get(pname)?;
         Ok(v.iter()
-            .map(|&x| match k {
-                GetKind::Normalized => {
-                    // Ties to even so that 0.0 reads as 0, as in Mesa.
-                    let y = (x * 2_147_483_647.5 - 0.5).round_ties_even();
-                    y.clamp(i32::MIN as f64, i32::MAX as f64) as i32
-                }
-                _ => x.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32,
-            })
+            .map(|&x| crate::api::convert::to_int(x, k == GetKind::Normalized))
             .collect())
     }
 

@@ -3,6 +3,7 @@
 
 mod begin_end;
 mod get;
+mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;

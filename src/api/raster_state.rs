@@ -15,12 +15,27 @@ impl Context {
     fn set_cap(&mut self, cap: Cap, on: bool) -> GlResult {
         self.outside_begin_end()?;
         let e = &mut self.st.enables;
+        let l = &mut self.st.light;
         match cap {
             Cap::DepthTest => e.depth_test = on,
             Cap::CullFace => e.cull_face = on,
             Cap::ScissorTest => e.scissor_test = on,
             Cap::Blend => e.blend = on,
             Cap::Dither => e.dither = on,
+            Cap::Lighting => l.enabled = on,
+            Cap::Light(i) => {
+                l.lights
+                    .get_mut(i as usize)
+                    .ok_or(Error::InvalidEnum)?
+                    .enabled = on
+            }
+            Cap::ColorMaterial => {
+                l.color_material = on;
+                // The material takes the current colour from now on (§2.14.3).
+                l.track_color(self.st.current.color);
+            }
+            Cap::Normalize => l.normalize = on,
+            Cap::RescaleNormal => l.rescale_normal = on,
         }
         Ok(())
     }
@@ -38,12 +53,18 @@ impl Context {
     /// glIsEnabled for an implemented capability.
     pub fn is_enabled(&self, cap: Cap) -> bool {
         let e = &self.st.enables;
+        let l = &self.st.light;
         match cap {
             Cap::DepthTest => e.depth_test,
             Cap::CullFace => e.cull_face,
             Cap::ScissorTest => e.scissor_test,
             Cap::Blend => e.blend,
             Cap::Dither => e.dither,
+            Cap::Lighting => l.enabled,
+            Cap::Light(i) => l.lights.get(i as usize).is_some_and(|s| s.enabled),
+            Cap::ColorMaterial => l.color_material,
+            Cap::Normalize => l.normalize,
+            Cap::RescaleNormal => l.rescale_normal,
         }
     }
 

@@ -15,6 +15,8 @@ pub struct FragState {
     /// Colour write mask as a byte mask over the packed RGBA word.
     pub color_mask: u32,
     pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// Colour sum (§3.9): the secondary colour is added to the primary.
+    pub color_sum: bool,
 }
 
 /// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`

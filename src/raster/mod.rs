@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::math::{unorm24, unorm8};
 use fragment::FragState;
-use setup::{Line, Point, Rect, Shade, Tri, NV};
+use setup::{slot, Line, Point, Rect, Shade, Tri};
 
 /// A glClear restricted to a rectangle (scissor) with its masks.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -362,11 +362,23 @@ fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
                         }
                     }
                     Shade::Smooth(p) => {
-                        let mut c = [[0u32; BLOCK]; NV];
-                        for l in 0..BLOCK {
-                            let w = 1.0f32 / t.oow.eval(fx[l], fy);
-                            for k in 0..NV {
-                                c[k][l] = unorm8_v(p[k].eval(fx[l], fy) * w);
+                        let mut c = [[0u32; BLOCK]; 4];
+                        if st.color_sum {
+                            // Primary + secondary, each interpolated, summed in float.
+                            for l in 0..BLOCK {
+                                let w = 1.0f32 / t.oow.eval(fx[l], fy);
+                                for k in 0..3 {
+                                    let s = p[slot::SECONDARY + k].eval(fx[l], fy) * w;
+                                    c[k][l] = unorm8_v(p[k].eval(fx[l], fy) * w + s);
+                                }
+                                c[3][l] = unorm8_v(p[3].eval(fx[l], fy) * w);
+                            }
+                        } else {
+                            for l in 0..BLOCK {
+                                let w = 1.0f32 / t.oow.eval(fx[l], fy);
+                                for k in 0..4 {
+                                    c[k][l] = unorm8_v(p[k].eval(fx[l], fy) * w);
+                                }
                             }
                         }
                         for l in 0..n {
@@ -427,7 +439,20 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
             Some(c) => c,
             None => {
                 let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
-                std::array::from_fn(|k| unorm8((l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w))
+                let a = |k: usize| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w;
+                let s = |k: usize| {
+                    if st.color_sum {
+                        a(slot::SECONDARY + k)
+                    } else {
+                        0.0
+                    }
+                };
+                [
+                    unorm8(a(0) + s(0)),
+                    unorm8(a(1) + s(1)),
+                    unorm8(a(2) + s(2)),
+                    unorm8(a(3)),
+                ]
             }
         };
         let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;

@@ -3,10 +3,44 @@
 //! bottom-left fill rule, and float attribute planes from the unsnapped
 //! positions, perspective-correct through 1/w.
 
-use crate::math::rne;
+use crate::math::{rne, unorm8};
 
-/// Number of interpolated attributes (RGBA colour).
-pub const NV: usize = 4;
+/// Number of attribute slots of a vertex (see [`slot`]).
+pub const NV: usize = 8;
+
+/// Where the attributes of a vertex live in `WinVert::v` (and the
+/// transform stage's `ClipVert::v`); slot 7 is spare.
+pub mod slot {
+    /// Primary colour RGBA.
+    pub const COLOR: usize = 0;
+    /// Secondary colour RGB (GL 1.5 §3.9 colour sum).
+    pub const SECONDARY: usize = 4;
+}
+
+/// Colour planes a triangle needs: primary RGBA, plus secondary RGB when
+/// the colour sum (§3.9) is on.
+#[inline]
+pub fn color_planes(sum: bool) -> usize {
+    if sum {
+        7
+    } else {
+        4
+    }
+}
+
+/// The fragment colour of constant attributes: primary plus (with the
+/// colour sum) secondary RGB, added in float and converted once, as
+/// llvmpipe's fragment shader does.
+pub fn flat_rgba(v: &[f32; NV], sum: bool) -> [u8; 4] {
+    let s = |k: usize| if sum { v[slot::SECONDARY + k] } else { 0.0 };
+    let p = |k: usize| v[slot::COLOR + k];
+    [
+        unorm8(p(0) + s(0)),
+        unorm8(p(1) + s(1)),
+        unorm8(p(2) + s(2)),
+        unorm8(p(3)),
+    ]
+}
 
 /// A vertex in raster space: x right, y down, pixel centres at +0.5.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,7 +51,7 @@ pub struct WinVert {
     pub z: f32,
     /// 1 / w_clip.
     pub oow: f32,
-    /// Attributes (colour), not yet divided by w.
+    /// Attributes (`tnl::slot`), not yet divided by w.
     pub v: [f32; NV],
 }
 
@@ -169,9 +203,16 @@ fn ceil_div(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
-/// Sets up a triangle. `flat` is the provoking vertex's colour under
-/// GL_FLAT. Returns None for degenerate or fully clipped triangles.
-pub fn setup_tri(v: &[WinVert; 3], flat: Option<[f32; 4]>, clip: Rect, state: u32) -> Option<Tri> {
+/// Sets up a triangle. `flat` is the provoking vertex's attributes under
+/// GL_FLAT; `sum` says whether the secondary colour is added. Returns None
+/// for degenerate or fully clipped triangles.
+pub fn setup_tri(
+    v: &[WinVert; 3],
+    flat: Option<&[f32; NV]>,
+    sum: bool,
+    clip: Rect,
+    state: u32,
+) -> Option<Tri> {
     let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
     if sx.iter().chain(sy.iter()).any(|c| c.abs() > MAX_FIXED) {
@@ -231,10 +272,10 @@ pub fn setup_tri(v: &[WinVert; 3], flat: Option<[f32; 4]>, clip: Rect, state: u3
     let z = ps.plane(ord.map(|i| v[i].z));
     let oow = ps.plane(ord.map(|i| v[i].oow));
     let shade = match flat {
-        Some(c) => Shade::Flat(c.map(crate::math::unorm8)),
+        Some(c) => Shade::Flat(flat_rgba(c, sum)),
         None => {
             let mut planes = [Plane::default(); NV];
-            for (k, p) in planes.iter_mut().enumerate() {
+            for (k, p) in planes.iter_mut().enumerate().take(color_planes(sum)) {
                 *p = ps.plane(ord.map(|i| v[i].v[k] * v[i].oow));
             }
             Shade::Smooth(planes)
@@ -263,7 +304,7 @@ pub struct Line {
     pub last: i32,
     pub z: [f32; 2],
     pub oow: [f32; 2],
-    /// Colour·(1/w) at both ends, or the flat colour.
+    /// Attributes·(1/w) at both ends, or the flat colour.
     pub v: [[f32; NV]; 2],
     pub flat: Option<[u8; 4]>,
     pub clip: Rect,
@@ -274,7 +315,8 @@ pub struct Line {
 pub fn setup_line(
     a: &WinVert,
     b: &WinVert,
-    flat: Option<[f32; 4]>,
+    flat: Option<&[f32; NV]>,
+    sum: bool,
     clip: Rect,
     fb_h: i32,
     state: u32,
@@ -348,7 +390,7 @@ pub fn setup_line(
         z: [a.z, b.z],
         oow: [a.oow, b.oow],
         v: [pv(a), pv(b)],
-        flat: flat.map(|c| c.map(crate::math::unorm8)),
+        flat: flat.map(|c| flat_rgba(c, sum)),
         clip,
         state,
     })
@@ -368,7 +410,8 @@ pub struct Point {
 /// Sets up a size-1 point at a raster-space vertex.
 pub fn setup_point(
     v: &WinVert,
-    color: [f32; 4],
+    attrs: &[f32; NV],
+    sum: bool,
     clip: Rect,
     fb_h: i32,
     state: u32,
@@ -386,7 +429,7 @@ pub fn setup_point(
         x,
         y,
         z: v.z,
-        color: color.map(crate::math::unorm8),
+        color: flat_rgba(attrs, sum),
         state,
     })
 }
@@ -436,7 +479,7 @@ mod tests {
         ];
         let mut px = Vec::new();
         for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
-            px.extend(covered(&setup_tri(&t, None, BIG, 0).unwrap()));
+            px.extend(covered(&setup_tri(&t, None, false, BIG, 0).unwrap()));
         }
         px.sort();
         let before = px.len();
@@ -458,8 +501,8 @@ mod tests {
         let a = [wv(1.3, 2.7), wv(20.1, 5.5), wv(9.9, 30.2)];
         let b = [a[0], a[2], a[1]];
         assert_eq!(
-            covered(&setup_tri(&a, None, BIG, 0).unwrap()),
-            covered(&setup_tri(&b, None, BIG, 0).unwrap())
+            covered(&setup_tri(&a, None, false, BIG, 0).unwrap()),
+            covered(&setup_tri(&b, None, false, BIG, 0).unwrap())
         );
     }
 
@@ -473,7 +516,7 @@ mod tests {
             let a1 = (i + 1) as f32 / n as f32 * std::f32::consts::TAU;
             let p0 = wv(31.7 + 25.0 * a0.cos(), 32.2 + 25.0 * a0.sin());
             let p1 = wv(31.7 + 25.0 * a1.cos(), 32.2 + 25.0 * a1.sin());
-            if let Some(t) = setup_tri(&[c, p0, p1], None, BIG, 0) {
+            if let Some(t) = setup_tri(&[c, p0, p1], None, false, BIG, 0) {
                 for p in covered(&t) {
                     *hits.entry(p).or_insert(0) += 1;
                 }
@@ -487,7 +530,16 @@ mod tests {
     #[test]
     fn lines_follow_diamond_exit() {
         let line = |x0: f32, x1: f32| {
-            setup_line(&wv(x0, 16.0 - 0.5), &wv(x1, 16.0 - 0.5), None, BIG, 16, 0).unwrap()
+            setup_line(
+                &wv(x0, 16.0 - 0.5),
+                &wv(x1, 16.0 - 0.5),
+                None,
+                false,
+                BIG,
+                16,
+                0,
+            )
+            .unwrap()
         };
         let l = line(0.5, 8.5);
         assert_eq!((l.first, l.last), (0, 7));
@@ -498,6 +550,6 @@ mod tests {
         let l = line(1.75, 5.75);
         assert_eq!((l.first, l.last), (1, 4));
         // 0.6 px long, inside one pixel's diamond: nothing (FINDINGS §4.2).
-        assert!(setup_line(&wv(3.2, 10.5), &wv(3.8, 10.5), None, BIG, 16, 0).is_none());
+        assert!(setup_line(&wv(3.2, 10.5), &wv(3.8, 10.5), None, false, BIG, 16, 0).is_none());
     }
 }

@@ -1,0 +1,279 @@
+//! gl* entry points of lighting (GL 1.5 §2.14): glLight, glLightModel,
+//! glMaterial, glColorMaterial and their queries. Integer colours map to
+//! [-1, 1] as the reference pages say (GL 1.5 table 2.9); other integer
+//! parameters convert directly.
+#![allow(non_snake_case)]
+
+use crate::boundary::{run, slice_mut};
+use crate::types::*;
+use sgl::convert;
+use sgl::*;
+
+/// Reads `n` values from a C array; None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to at least `n` values.
+unsafe fn read<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL, and the caller promises n readable values.
+        Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
+    }
+}
+
+/// Integer parameters: colours through table 2.9, the rest directly.
+fn ints(v: &[GLint], color: bool) -> Vec<f32> {
+    v.iter()
+        .map(|&x| if color { convert::int(x) } else { x as f32 })
+        .collect()
+}
+
+/// Writes query results converted by `f`.
+///
+/// # Safety
+/// `out` is NULL or has room for `v.len()` values.
+unsafe fn write<T>(out: *mut T, v: Vec<f32>, f: impl Fn(f32) -> T) {
+    // SAFETY: forwarded caller contract.
+    if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+        for (d, s) in o.iter_mut().zip(v) {
+            *d = f(s);
+        }
+    }
+}
+
+fn outside(c: &Context) -> Result<(), Error> {
+    if c.in_begin_end() {
+        Err(Error::InvalidOperation)
+    } else {
+        Ok(())
+    }
+}
+
+// ---- glLight ----
+
+fn light_scalar(light: GLenum, pname: GLenum, v: f32) {
+    run(|c| {
+        outside(c)?;
+        let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
+        if p.count() != 1 {
+            return Err(Error::InvalidEnum);
+        }
+        c.light(l, p, &[v])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
+    light_scalar(light, pname, param)
+}
+
+#[no_mangle]
+pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
+    light_scalar(light, pname, param as f32)
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
+    run(|c| {
+        outside(c)?;
+        let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
+        // SAFETY: caller contract.
+        match unsafe { read(params, p.count()) } {
+            Some(v) => c.light(l, p, &v),
+            None => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
+    run(|c| {
+        outside(c)?;
+        let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
+        // SAFETY: caller contract.
+        match unsafe { read(params, p.count()) } {
+            Some(v) => c.light(l, p, &ints(&v, p.is_color())),
+            None => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+    run(|c| {
+        outside(c)?;
+        let v = c.get_light(Light::try_from(light)?, LightParam::try_from(pname)?)?;
+        // SAFETY: caller contract.
+        unsafe { write(params, v, |x| x) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+    run(|c| {
+        outside(c)?;
+        let p = LightParam::try_from(pname)?;
+        let v = c.get_light(Light::try_from(light)?, p)?;
+        let color = p.is_color();
+        // SAFETY: caller contract.
+        unsafe { write(params, v, |x| convert::to_int(x as f64, color)) };
+        Ok(())
+    })
+}
+
+// ---- glLightModel ----
+
+fn model_count(p: LightModelParam) -> usize {
+    if p == LightModelParam::Ambient {
+        4
+    } else {
+        1
+    }
+}
+
+fn light_model_scalar(pname: GLenum, v: f32) {
+    run(|c| {
+        outside(c)?;
+        let p = LightModelParam::try_from(pname)?;
+        if model_count(p) != 1 {
+            return Err(Error::InvalidEnum);
+        }
+        c.light_model(p, &[v])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
+    light_model_scalar(pname, param)
+}
+
+#[no_mangle]
+pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
+    light_model_scalar(pname, param as f32)
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
+    run(|c| {
+        outside(c)?;
+        let p = LightModelParam::try_from(pname)?;
+        // SAFETY: caller contract.
+        match unsafe { read(params, model_count(p)) } {
+            Some(v) => c.light_model(p, &v),
+            None => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
+    run(|c| {
+        outside(c)?;
+        let p = LightModelParam::try_from(pname)?;
+        // SAFETY: caller contract.
+        match unsafe { read(params, model_count(p)) } {
+            Some(v) => c.light_model(p, &ints(&v, p == LightModelParam::Ambient)),
+            None => Ok(()),
+        }
+    })
+}
+
+// ---- glMaterial (legal between glBegin and glEnd) ----
+
+fn material_scalar(face: GLenum, pname: GLenum, v: f32) {
+    run(|c| {
+        let (f, p) = (Face::try_from(face)?, MaterialParam::try_from(pname)?);
+        if p != MaterialParam::Shininess {
+            return Err(Error::InvalidEnum);
+        }
+        c.material(f, p, &[v])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
+    material_scalar(face, pname, param)
+}
+
+#[no_mangle]
+pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
+    material_scalar(face, pname, param as f32)
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
+    run(|c| {
+        let (f, p) = (Face::try_from(face)?, MaterialParam::try_from(pname)?);
+        // SAFETY: caller contract.
+        match unsafe { read(params, p.count()) } {
+            Some(v) => c.material(f, p, &v),
+            None => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `params` is NULL or holds the values `pname` takes.
+#[no_mangle]
+pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
+    run(|c| {
+        let (f, p) = (Face::try_from(face)?, MaterialParam::try_from(pname)?);
+        // SAFETY: caller contract.
+        match unsafe { read(params, p.count()) } {
+            Some(v) => c.material(f, p, &ints(&v, p.is_color())),
+            None => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
+    run(|c| {
+        outside(c)?;
+        let v = c.get_material(Face::try_from(face)?, MaterialParam::try_from(pname)?)?;
+        // SAFETY: caller contract.
+        unsafe { write(params, v, |x| x) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+    run(|c| {
+        outside(c)?;
+        let p = MaterialParam::try_from(pname)?;
+        let v = c.get_material(Face::try_from(face)?, p)?;
+        let color = p.is_color();
+        // SAFETY: caller contract.
+        unsafe { write(params, v, |x| convert::to_int(x as f64, color)) };
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
+    run(|c| {
+        outside(c)?;
+        c.color_material(Face::try_from(face)?, ColorMaterialMode::try_from(mode)?)
+    })
+}
