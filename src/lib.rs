@@ -16,6 +16,7 @@ mod math;
 mod prim;
 mod raster;
 mod state;
+mod texture;
 mod tnl;
 
 pub use api::{BufferFormat, GetKind};
