@@ -44,6 +44,10 @@ const WORKLOADS: &[Workload] = &[
         name: "mesh_strips",
         frames: [80, 50],
     },
+    Workload {
+        name: "lit_spheres",
+        frames: [100, 60],
+    },
 ];
 
 const SIZES: [(u32, u32); 2] = [(640, 480), (1920, 1080)];
