@@ -170,26 +170,6 @@ pub struct MaterialRun {
 /// secondary RGB, already clamped to [0,1] (§2.14.8).
 pub type LitColor = [f32; 7];
 
-/// Products of a material's and a light's colours (RGB), the constant
-/// factors of the lighting equation's three terms.
-#[derive(Clone, Copy, Debug, Default)]
-struct Products {
-    amb: [f32; 3],
-    dif: [f32; 3],
-    spc: [f32; 3],
-}
-
-impl Products {
-    fn new(m: &Material, s: &LightSource) -> Self {
-        let p = |a: [f32; 4], b: [f32; 4]| [a[0] * b[0], a[1] * b[1], a[2] * b[2]];
-        Products {
-            amb: p(m.ambient, s.ambient),
-            dif: p(m.diffuse, s.diffuse),
-            spc: p(m.specular, s.specular),
-        }
-    }
-}
-
 /// Per-batch constants of one enabled light, in eye space.
 struct LightSetup {
     /// Positional: eye position (dehomogenized); directional: unit VP.
@@ -203,18 +183,16 @@ struct LightSetup {
     src: LightSource,
 }
 
+#[inline(always)]
 fn dot3(a: [f32; 3], b: [f32; 3]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+#[inline(always)]
 fn normalize3(v: [f32; 3]) -> [f32; 3] {
     let len2 = dot3(v, v);
-    if len2 > 0.0 {
-        let s = 1.0 / len2.sqrt();
-        [v[0] * s, v[1] * s, v[2] * s]
-    } else {
-        v
-    }
+    let s = if len2 > 0.0 { 1.0 / len2.sqrt() } else { 1.0 };
+    [v[0] * s, v[1] * s, v[2] * s]
 }
 
 /// The matrix normals are transformed with: the transpose of the inverse
@@ -317,6 +295,8 @@ impl Lighter {
     /// Lights a batch; material runs in vertex order (the first starts at
     /// 0). Writes the front colours, and the back colours when two-sided
     /// lighting is on.
+    // SoA loops write the same index of several arrays.
+    #[allow(clippy::needless_range_loop)]
     pub fn shade(
         &self,
         verts: &[Vertex],
@@ -325,179 +305,296 @@ impl Lighter {
         back: &mut Vec<LitColor>,
     ) {
         let n = verts.len();
-        // Eye-space normals.
+        let mut s = Soa::new(n);
+        // Eye-space normals (§2.11.3).
         let nm = &self.normal;
-        let mut eye_n: Vec<[f32; 3]> = verts
-            .iter()
-            .map(|v| {
-                let v = v.normal;
-                let t =
-                    std::array::from_fn(|i| nm[i][0] * v[0] + nm[i][1] * v[1] + nm[i][2] * v[2]);
-                if self.normalize {
-                    normalize3(t)
-                } else if let Some(f) = self.rescale {
-                    t.map(|c| c * f)
-                } else {
-                    t
-                }
-            })
-            .collect();
-        // Eye positions, dehomogenized.
-        let eye: Vec<[f32; 3]> = if self.needs_eye {
-            verts
-                .iter()
-                .map(|v| {
-                    let e = self.mv.transform(v.obj);
-                    if e[3] != 0.0 && e[3] != 1.0 {
-                        [e[0] / e[3], e[1] / e[3], e[2] / e[3]]
-                    } else {
-                        [e[0], e[1], e[2]]
-                    }
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        front.clear();
-        back.clear();
-        front.resize(n, [0.0; 7]);
-        if self.two_side {
-            back.resize(n, [0.0; 7]);
+        for (i, v) in verts.iter().enumerate() {
+            let v = v.normal;
+            let mut t: [f32; 3] =
+                std::array::from_fn(|r| nm[r][0] * v[0] + nm[r][1] * v[1] + nm[r][2] * v[2]);
+            if self.normalize {
+                t = normalize3(t);
+            } else if let Some(f) = self.rescale {
+                t = t.map(|c| c * f);
+            }
+            for k in 0..3 {
+                s.n[k][i] = t[k];
+            }
         }
-        let faces = if self.two_side { 2 } else { 1 };
-        for (ri, run) in runs.iter().enumerate() {
-            let end = runs.get(ri + 1).map_or(n, |r| r.start).min(n);
-            let range = run.start.min(end)..end;
-            for face in 0..faces {
-                let out = if face == 0 {
-                    &mut front[range.clone()]
-                } else {
-                    &mut back[range.clone()]
-                };
-                if face == 1 {
-                    for v in &mut eye_n[range.clone()] {
-                        *v = v.map(|c| -c);
-                    }
-                }
-                self.shade_face(
-                    face,
-                    &run.material[face],
-                    &eye_n[range.clone()],
-                    if eye.is_empty() {
-                        &[]
-                    } else {
-                        &eye[range.clone()]
-                    },
-                    &verts[range.clone()],
-                    out,
-                );
-                if face == 1 {
-                    for v in &mut eye_n[range.clone()] {
-                        *v = v.map(|c| -c);
-                    }
+        // Eye positions, dehomogenized, where a light needs them.
+        if self.needs_eye {
+            for (i, v) in verts.iter().enumerate() {
+                let e = self.mv.transform(v.obj);
+                let w = if e[3] != 0.0 { e[3] } else { 1.0 };
+                for k in 0..3 {
+                    s.e[k][i] = if w == 1.0 { e[k] } else { e[k] / w };
                 }
             }
         }
+        front.clear();
+        back.clear();
+        let faces = if self.two_side { 2 } else { 1 };
+        for face in 0..faces {
+            self.fill_materials(face, verts, runs, &mut s);
+            let sign = if face == 0 { 1.0 } else { -1.0 };
+            for (k, acc) in s.pri.iter_mut().enumerate() {
+                for i in 0..n {
+                    acc[i] = s.emi[k][i] + s.amb[k][i] * self.model_ambient[k];
+                }
+            }
+            for acc in &mut s.sec {
+                acc.iter_mut().for_each(|c| *c = 0.0);
+            }
+            for l in &self.lights {
+                match (l.positional, l.spot.is_some(), self.local_viewer) {
+                    (false, false, false) => {
+                        accumulate::<false, false, false>(self, l, sign, &mut s)
+                    }
+                    (false, false, true) => accumulate::<false, false, true>(self, l, sign, &mut s),
+                    (false, true, false) => accumulate::<false, true, false>(self, l, sign, &mut s),
+                    (false, true, true) => accumulate::<false, true, true>(self, l, sign, &mut s),
+                    (true, false, false) => accumulate::<true, false, false>(self, l, sign, &mut s),
+                    (true, false, true) => accumulate::<true, false, true>(self, l, sign, &mut s),
+                    (true, true, false) => accumulate::<true, true, false>(self, l, sign, &mut s),
+                    (true, true, true) => accumulate::<true, true, true>(self, l, sign, &mut s),
+                }
+            }
+            let out = if face == 0 { &mut *front } else { &mut *back };
+            let c = |x: f32| x.clamp(0.0, 1.0);
+            out.extend((0..n).map(|i| {
+                [
+                    c(s.pri[0][i]),
+                    c(s.pri[1][i]),
+                    c(s.pri[2][i]),
+                    c(s.alpha[i]),
+                    c(s.sec[0][i]),
+                    c(s.sec[1][i]),
+                    c(s.sec[2][i]),
+                ]
+            }));
+        }
     }
 
-    /// The lighting equation of GL 1.5 §2.14.1 for one face over a run:
-    ///
-    /// c = e_cm + a_cm·a_cs + Σ att·spot·(a_cm·a_cl + (n⊙VP)·d_cm·d_cl
-    ///     + f·(n⊙ĥ)^s_rm·s_cm·s_cl),
-    ///
-    /// with f = 1 iff n·VP > 0 and 0⁰ = 1 (FINDINGS §8); the specular sum
-    /// goes to the secondary colour under GL_SEPARATE_SPECULAR_COLOR
-    /// (§2.14.1, "c_sec"). Alpha is the diffuse material alpha.
-    fn shade_face(
-        &self,
-        face: usize,
-        mat: &Material,
-        eye_n: &[[f32; 3]],
-        eye: &[[f32; 3]],
-        verts: &[Vertex],
-        out: &mut [LitColor],
-    ) {
+    /// The material of every vertex for `face`: its run's, with the
+    /// tracked parameters taken from the vertex colour under colour
+    /// material (§2.14.3).
+    #[allow(clippy::needless_range_loop)]
+    fn fill_materials(&self, face: usize, verts: &[Vertex], runs: &[MaterialRun], s: &mut Soa) {
+        let n = verts.len();
         let track = self
             .color_material
             .filter(|(_, faces)| faces.contains(&face))
             .map(|(mode, _)| mode);
-        let mut m = *mat;
-        let mut prods = [Products::default(); MAX_LIGHTS];
-        let fill = |m: &Material, prods: &mut [Products; MAX_LIGHTS]| {
-            for (p, l) in prods.iter_mut().zip(&self.lights) {
-                *p = Products::new(m, &l.src);
+        for (ri, run) in runs.iter().enumerate() {
+            let end = runs.get(ri + 1).map_or(n, |r| r.start).min(n);
+            for i in run.start.min(end)..end {
+                let mut m = run.material[face];
+                if let Some(mode) = track {
+                    m.track(mode, verts[i].color);
+                }
+                for k in 0..3 {
+                    s.amb[k][i] = m.ambient[k];
+                    s.dif[k][i] = m.diffuse[k];
+                    s.spc[k][i] = m.specular[k];
+                    s.emi[k][i] = m.emission[k];
+                }
+                s.alpha[i] = m.diffuse[3];
+                s.shin[i] = m.shininess;
             }
-        };
-        fill(&m, &mut prods);
-        for (i, o) in out.iter_mut().enumerate() {
-            if let Some(mode) = track {
-                // The material differs per vertex: its products too.
-                m.track(mode, verts[i].color);
-                fill(&m, &mut prods);
-            }
-            let n = eye_n[i];
-            let mut pri = [0, 1, 2].map(|k| m.emission[k] + m.ambient[k] * self.model_ambient[k]);
-            let mut sec = [0.0f32; 3];
-            for (l, p) in self.lights.iter().zip(&prods) {
-                let (vp, att) = if l.positional {
-                    let v = eye[i];
-                    let d = [l.pos[0] - v[0], l.pos[1] - v[1], l.pos[2] - v[2]];
-                    let dist = dot3(d, d).sqrt();
-                    let inv = if dist > 0.0 { 1.0 / dist } else { 0.0 };
-                    let vp = d.map(|c| c * inv);
-                    let k = l.att;
-                    (vp, 1.0 / (k[0] + k[1] * dist + k[2] * dist * dist))
-                } else {
-                    (l.pos, 1.0)
-                };
-                let mut factor = att;
-                if let Some((dir, cos_cut, exp)) = l.spot {
-                    let sd = -dot3(vp, dir);
-                    if sd < cos_cut {
-                        continue;
-                    }
-                    factor *= sd.max(0.0).powf(exp);
-                }
-                let ndotl = dot3(n, vp);
-                let (mut d, mut sp) = (0.0f32, 0.0f32);
-                if ndotl > 0.0 {
-                    d = ndotl;
-                    let h = if l.positional || self.local_viewer {
-                        let ve = if self.local_viewer {
-                            normalize3(eye[i].map(|c| -c))
-                        } else {
-                            [0.0, 0.0, 1.0]
-                        };
-                        normalize3([vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]])
-                    } else {
-                        l.h_inf
-                    };
-                    sp = dot3(n, h).max(0.0).powf(m.shininess);
-                }
-                let spec_out = if self.separate_specular {
-                    &mut sec
-                } else {
-                    &mut pri
-                };
-                for (o, s) in spec_out.iter_mut().zip(p.spc) {
-                    *o += factor * (sp * s);
-                }
-                for ((o, a), df) in pri.iter_mut().zip(p.amb).zip(p.dif) {
-                    *o += factor * (a + d * df);
-                }
-            }
-            let c = |x: f32| x.clamp(0.0, 1.0);
-            *o = [
-                c(pri[0]),
-                c(pri[1]),
-                c(pri[2]),
-                c(m.diffuse[3]),
-                c(sec[0]),
-                c(sec[1]),
-                c(sec[2]),
-            ];
         }
     }
+}
+
+/// Struct-of-arrays working set of one batch: eye normals and positions,
+/// per-vertex material, and the colour sums.
+struct Soa {
+    n: [Vec<f32>; 3],
+    e: [Vec<f32>; 3],
+    amb: [Vec<f32>; 3],
+    dif: [Vec<f32>; 3],
+    spc: [Vec<f32>; 3],
+    emi: [Vec<f32>; 3],
+    alpha: Vec<f32>,
+    shin: Vec<f32>,
+    pri: [Vec<f32>; 3],
+    sec: [Vec<f32>; 3],
+}
+
+impl Soa {
+    /// Arrays for `n` vertices, padded to whole chunks of lanes.
+    fn new(n: usize) -> Self {
+        let len = n.div_ceil(LANES) * LANES;
+        let v = || vec![0.0f32; len];
+        let v3 = || [v(), v(), v()];
+        Soa {
+            n: v3(),
+            e: v3(),
+            amb: v3(),
+            dif: v3(),
+            spc: v3(),
+            emi: v3(),
+            alpha: v(),
+            shin: v(),
+            pri: v3(),
+            sec: v3(),
+        }
+    }
+}
+
+/// Lanes of the lighting loops: the SoA arrays are padded to a multiple,
+/// and each chunk is processed as fixed-size arrays the compiler vectorizes.
+const LANES: usize = 8;
+
+type Lanes = [f32; LANES];
+
+#[inline(always)]
+fn lanes(v: &[f32], base: usize) -> &Lanes {
+    v[base..base + LANES].try_into().unwrap()
+}
+
+#[inline(always)]
+fn lanes_mut(v: &mut [f32], base: usize) -> &mut Lanes {
+    (&mut v[base..base + LANES]).try_into().unwrap()
+}
+
+/// One light's contribution to every vertex of the batch — the lighting
+/// equation of GL 1.5 §2.14.1:
+///
+/// c = e_cm + a_cm·a_cs + Σ att·spot·(a_cm·a_cl + (n⊙VP)·d_cm·d_cl
+///     + f·(n⊙ĥ)^s_rm·s_cm·s_cl),
+///
+/// with f = 1 iff n·VP > 0 and 0⁰ = 1 (FINDINGS §8); the specular sum goes
+/// to the secondary colour under GL_SEPARATE_SPECULAR_COLOR (§2.14.1). The
+/// per-vertex body is branch-free (one variant per light kind), so each
+/// chunk of lanes vectorizes.
+#[allow(clippy::needless_range_loop)]
+fn accumulate<const POSITIONAL: bool, const SPOT: bool, const LOCAL: bool>(
+    lt: &Lighter,
+    l: &LightSetup,
+    sign: f32,
+    s: &mut Soa,
+) {
+    let src = &l.src;
+    let (spot_dir, cos_cut, spot_exp) = l.spot.unwrap_or(([0.0; 3], 0.0, 0.0));
+    let [k0, k1, k2] = l.att;
+    let separate = lt.separate_specular;
+    let len = s.alpha.len();
+    for base in (0..len).step_by(LANES) {
+        let nn = [0, 1, 2].map(|k| *lanes(&s.n[k], base));
+        let e = [0, 1, 2].map(|k| *lanes(&s.e[k], base));
+        let shin = *lanes(&s.shin, base);
+        let mut diff_w = [0.0f32; LANES];
+        let mut spec_w = [0.0f32; LANES];
+        let mut factor = [0.0f32; LANES];
+        for j in 0..LANES {
+            let (vp, att) = if POSITIONAL {
+                let d = [l.pos[0] - e[0][j], l.pos[1] - e[1][j], l.pos[2] - e[2][j]];
+                let d2 = dot3(d, d);
+                let inv = if d2 > 0.0 { 1.0 / d2.sqrt() } else { 0.0 };
+                let dist = d2 * inv;
+                (d.map(|c| c * inv), 1.0 / (k0 + k1 * dist + k2 * d2))
+            } else {
+                (l.pos, 1.0)
+            };
+            let mut f = att;
+            if SPOT {
+                let sd = -dot3(vp, spot_dir);
+                let p = pow(sd.max(0.0), spot_exp);
+                f *= if sd >= cos_cut { p } else { 0.0 };
+            }
+            let nv = [nn[0][j] * sign, nn[1][j] * sign, nn[2][j] * sign];
+            let ndotl = dot3(nv, vp);
+            let h = if POSITIONAL || LOCAL {
+                let ve = if LOCAL {
+                    normalize3([-e[0][j], -e[1][j], -e[2][j]])
+                } else {
+                    [0.0, 0.0, 1.0]
+                };
+                normalize3([vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]])
+            } else {
+                l.h_inf
+            };
+            let sp = pow(dot3(nv, h).max(0.0), shin[j]);
+            let lit = ndotl > 0.0;
+            diff_w[j] = if lit { ndotl } else { 0.0 };
+            spec_w[j] = if lit { sp } else { 0.0 };
+            factor[j] = f;
+        }
+        for k in 0..3 {
+            let amb = *lanes(&s.amb[k], base);
+            let dif = *lanes(&s.dif[k], base);
+            let spc = *lanes(&s.spc[k], base);
+            let pri = lanes_mut(&mut s.pri[k], base);
+            for j in 0..LANES {
+                pri[j] +=
+                    factor[j] * (amb[j] * src.ambient[k] + diff_w[j] * (dif[j] * src.diffuse[k]));
+            }
+            let out = if separate {
+                lanes_mut(&mut s.sec[k], base)
+            } else {
+                lanes_mut(&mut s.pri[k], base)
+            };
+            for j in 0..LANES {
+                out[j] += factor[j] * (spec_w[j] * (spc[j] * src.specular[k]));
+            }
+        }
+    }
+}
+
+/// x^y for x ≥ 0 as the lighting equation needs it, with 0⁰ = 1: exp2 of
+/// y·log2(x) from short polynomials (relative error ~1e-6), branch-free so
+/// that the per-vertex loops vectorize. llvmpipe also evaluates pow as
+/// exp2(log2) approximations.
+#[inline(always)]
+pub fn pow(x: f32, y: f32) -> f32 {
+    let r = exp2(y * log2(x));
+    if y == 0.0 {
+        1.0
+    } else if x <= 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// log2 for x > 0 (finite, normal): exponent plus log2 of the mantissa in
+/// [√½, √2) by the atanh series in s = (m − 1)/(m + 1), |s| ≤ 0.172.
+#[inline(always)]
+fn log2(x: f32) -> f32 {
+    let bits = x.max(f32::MIN_POSITIVE).to_bits();
+    // Split so that the mantissa lies in [√½, √2): offset by √½'s bits.
+    let off = bits.wrapping_sub(0x3f35_04f3);
+    let e = (off as i32) >> 23;
+    let m = f32::from_bits(bits.wrapping_sub((e as u32) << 23));
+    let s = (m - 1.0) / (m + 1.0);
+    let s2 = s * s;
+    // 2/ln2 · (s + s³/3 + s⁵/5 + s⁷/7 + s⁹/9)
+    let p = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0))));
+    e as f32 + s * p * (2.0 / std::f32::consts::LN_2)
+}
+
+/// 2^z, flushed to 0 below 2^−126 and clamped at 2^127.
+#[inline(always)]
+fn exp2(z: f32) -> f32 {
+    let z = z.clamp(-127.0, 127.0);
+    // floor without a libm call: truncate, then step down for negatives.
+    let t = z as i32 as f32;
+    let fl = if t > z { t - 1.0 } else { t };
+    let f = z - fl - 0.5; // in [−0.5, 0.5)
+    let u = f * std::f32::consts::LN_2;
+    // e^u, Taylor to u⁷ (|u| ≤ 0.347: error < 1e-8), times √2 = 2^0.5.
+    let p = 1.0
+        + u * (1.0
+            + u * (0.5
+                + u * (1.0 / 6.0
+                    + u * (1.0 / 24.0
+                        + u * (1.0 / 120.0 + u * (1.0 / 720.0 + u * (1.0 / 5040.0)))))));
+    let scale = if fl <= -127.0 {
+        0.0
+    } else {
+        f32::from_bits((((fl as i32) + 127) as u32) << 23)
+    };
+    p * std::f32::consts::SQRT_2 * scale
 }
 
 #[cfg(test)]
@@ -532,6 +629,26 @@ mod tests {
         };
         l.lights[0].enabled = true;
         l
+    }
+
+    #[test]
+    fn fast_pow_is_close_to_powf() {
+        assert_eq!(pow(0.0, 0.0), 1.0);
+        assert_eq!(pow(0.0, 5.0), 0.0);
+        assert_eq!(pow(0.3, 0.0), 1.0);
+        let mut worst = 0.0f64;
+        for i in 1..=1000 {
+            let x = i as f32 / 1000.0;
+            for y in [0.5f32, 1.0, 2.0, 5.0, 20.0, 50.0, 127.5, 128.0] {
+                let want = (x as f64).powf(y as f64);
+                let got = pow(x, y) as f64;
+                // Absolute error on the [0,1] colour scale, in 1/255 units.
+                worst = worst.max((got - want).abs() * 255.0);
+            }
+        }
+        assert!(worst < 0.01, "worst error {worst} / 255");
+        assert!((pow(2.0, 3.0) - 8.0).abs() < 1e-5);
+        assert!((pow(0.9962, 128.0) - 0.9962f32.powf(128.0)).abs() < 1e-5);
     }
 
     #[test]

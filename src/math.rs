@@ -189,9 +189,19 @@ impl Mat4 {
 }
 
 /// Round to nearest, ties to even (C `rintf`), the rounding llvmpipe uses.
+/// Adding and subtracting 2²³ rounds in the FPU's default mode, so this
+/// compiles to two adds where `round_ties_even` would call `rintf` on CPUs
+/// without SSE4.1 in the target (exact for every f32: beyond 2²³ all
+/// values are integers already; NaN and infinities pass through).
 #[inline]
 pub fn rne(x: f32) -> f32 {
-    x.round_ties_even()
+    const TWO23: f32 = 8_388_608.0;
+    let a = x.abs();
+    if a < TWO23 {
+        ((a + TWO23) - TWO23).copysign(x)
+    } else {
+        x
+    }
 }
 
 /// float → unorm8 as llvmpipe does it: `rne(clamp(c,0,1)·255)` (FINDINGS §2.1).
@@ -217,6 +227,26 @@ pub fn unorm24(z: f32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rne_matches_round_ties_even() {
+        for x in [
+            0.5f32, 1.5, 2.5, -0.5, -1.5, -2.5, 0.49999997, 8388607.5, -8388607.5, 8388608.0,
+            1.0e9, -0.3, 0.0, -0.0, 254.5, 255.5, 127.49999,
+        ] {
+            assert_eq!(rne(x).to_bits(), x.round_ties_even().to_bits(), "{x}");
+        }
+        let mut v = 1u32;
+        for _ in 0..200_000 {
+            v = v.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let x = f32::from_bits(v);
+            if x.is_finite() {
+                assert_eq!(rne(x).to_bits(), x.round_ties_even().to_bits(), "{x}");
+            }
+        }
+        assert!(rne(f32::NAN).is_nan());
+        assert_eq!(rne(f32::INFINITY), f32::INFINITY);
+    }
 
     #[test]
     fn unorm8_matches_llvmpipe_thresholds() {

@@ -68,9 +68,9 @@ pub struct Transform {
     pub mode: MatrixMode,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
+    /// One texture matrix stack per unit (the active unit's is current:
+    /// `State::texture.active`).
     pub texture: Vec<MatrixStack>,
-    /// GL_ACTIVE_TEXTURE index (selects the texture matrix stack).
-    pub active_texture: usize,
 }
 
 impl Default for Transform {
@@ -82,7 +82,6 @@ impl Default for Transform {
             texture: (0..MAX_TEXTURE_UNITS)
                 .map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH))
                 .collect(),
-            active_texture: 0,
         }
     }
 }
@@ -281,6 +280,7 @@ pub struct State {
     pub unpack: PixelStore,
     pub raster: Raster,
     pub light: crate::light::Lighting,
+    pub texture: crate::texture::Texturing,
 }
 
 impl State {
@@ -312,6 +312,7 @@ impl State {
             unpack: PixelStore::default(),
             raster: Raster::default(),
             light: crate::light::Lighting::default(),
+            texture: crate::texture::Texturing::default(),
         }
     }
 }

@@ -83,15 +83,15 @@ impl Context {
             GL_MATRIX_MODE => (Enum, vec![e(t.mode.gl())]),
             GL_MODELVIEW_MATRIX => (Float, mat(t.modelview.top())),
             GL_PROJECTION_MATRIX => (Float, mat(t.projection.top())),
-            GL_TEXTURE_MATRIX => (Float, mat(t.texture[t.active_texture].top())),
+            GL_TEXTURE_MATRIX => (Float, mat(t.texture[st.texture.active].top())),
             GL_TRANSPOSE_MODELVIEW_MATRIX => (Float, mat(&t.modelview.top().transpose())),
             GL_TRANSPOSE_PROJECTION_MATRIX => (Float, mat(&t.projection.top().transpose())),
             GL_TRANSPOSE_TEXTURE_MATRIX => {
-                (Float, mat(&t.texture[t.active_texture].top().transpose()))
+                (Float, mat(&t.texture[st.texture.active].top().transpose()))
             }
             GL_MODELVIEW_STACK_DEPTH => (Int, vec![t.modelview.stack.len() as f64]),
             GL_PROJECTION_STACK_DEPTH => (Int, vec![t.projection.stack.len() as f64]),
-            GL_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[t.active_texture].stack.len() as f64]),
+            GL_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[st.texture.active].stack.len() as f64]),
             GL_MAX_MODELVIEW_STACK_DEPTH => (Int, vec![t.modelview.max as f64]),
             GL_MAX_PROJECTION_STACK_DEPTH => (Int, vec![t.projection.max as f64]),
             GL_MAX_TEXTURE_STACK_DEPTH => (Int, vec![t.texture[0].max as f64]),
@@ -193,7 +193,7 @@ impl Context {
         match mode {
             MatrixMode::Modelview => t.modelview.stack.len(),
             MatrixMode::Projection => t.projection.stack.len(),
-            MatrixMode::Texture => t.texture[t.active_texture].stack.len(),
+            MatrixMode::Texture => t.texture[self.st.texture.active].stack.len(),
         }
     }
 }

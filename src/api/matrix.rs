@@ -9,11 +9,12 @@ use crate::state::MatrixStack;
 
 impl Context {
     fn stack_mut(&mut self) -> &mut MatrixStack {
+        let unit = self.st.texture.active;
         let t = &mut self.st.transform;
         match t.mode {
             MatrixMode::Modelview => &mut t.modelview,
             MatrixMode::Projection => &mut t.projection,
-            MatrixMode::Texture => &mut t.texture[t.active_texture],
+            MatrixMode::Texture => &mut t.texture[unit],
         }
     }
 
@@ -160,7 +161,7 @@ impl Context {
         match mode {
             MatrixMode::Modelview => t.modelview.top().0,
             MatrixMode::Projection => t.projection.top().0,
-            MatrixMode::Texture => t.texture[t.active_texture].top().0,
+            MatrixMode::Texture => t.texture[self.st.texture.active].top().0,
         }
     }
 }

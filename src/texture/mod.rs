@@ -5,4 +5,43 @@
 #![allow(dead_code)]
 
 pub mod format;
+pub mod namespace;
 pub mod object;
+
+use object::TexTarget;
+
+/// GL_MAX_TEXTURE_UNITS (as llvmpipe).
+pub const MAX_UNITS: usize = crate::state::MAX_TEXTURE_UNITS;
+
+/// The texture state of one unit (GL 1.5 table 6.x "texture" group).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct TexUnit {
+    /// GL_TEXTURE_1D/2D/3D/CUBE_MAP enables, by `TexTarget::index`.
+    pub enabled: [bool; 4],
+    /// Bound texture names, by `TexTarget::index` (0: the default texture).
+    pub bound: [u32; 4],
+}
+
+impl TexUnit {
+    /// The target texturing uses when several are enabled: cube map over
+    /// 3D over 2D over 1D (GL 1.5 §3.8.15).
+    pub fn active_target(&self) -> Option<TexTarget> {
+        [
+            TexTarget::CubeMap,
+            TexTarget::T3D,
+            TexTarget::T2D,
+            TexTarget::T1D,
+        ]
+        .into_iter()
+        .find(|t| self.enabled[t.index()])
+    }
+}
+
+/// Texture units and the active-unit selectors.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Texturing {
+    /// glActiveTexture (server) and glClientActiveTexture (client) units.
+    pub active: usize,
+    pub client_active: usize,
+    pub units: [TexUnit; MAX_UNITS],
+}
