@@ -291,7 +291,10 @@ impl Context {
             } else {
                 None
             },
-            color_sum: self.st.light.enabled && self.st.light.separate_specular,
+            varyings: crate::raster::setup::Varyings {
+                color_sum: self.st.light.enabled && self.st.light.separate_specular,
+                tex_units: 0,
+            },
         }
     }
 

@@ -13,7 +13,7 @@ use crate::enums::{Face, FrontFace, Primitive};
 use crate::light::LitColor;
 use crate::math::Mat4;
 use crate::raster::fragment::FragState;
-use crate::raster::setup::{self, Rect, WinVert, NV};
+use crate::raster::setup::{self, Attrs, Rect, WinVert, NV};
 use crate::raster::Scene;
 use crate::tnl::ClipVert;
 
@@ -77,13 +77,7 @@ fn to_window(ps: &PrimState, c: &ClipVert) -> WinVert {
     let y = ny.mul_add(-hh, (ps.fb_h as f32 - vy) - hh);
     let [n, f] = ps.depth_range;
     let z = nz.mul_add((f - n) * 0.5, (f + n) * 0.5);
-    WinVert {
-        x,
-        y,
-        z,
-        oow,
-        v: c.v,
-    }
+    WinVert { x, y, z, oow }
 }
 
 /// Processes one batch of transformed vertices drawn with `mode`.
@@ -130,7 +124,6 @@ impl<'a> Assembler<'a> {
                     y: f32::NAN,
                     z: 0.0,
                     oow: 0.0,
-                    v: c.v,
                 }
             }
         }));
@@ -239,6 +232,7 @@ impl<'a> Assembler<'a> {
             return;
         }
         let flat = self.flat_color(v, b);
+        let (mut pa, mut pb) = (v[a].v, v[b].v);
         let (wa, wb) = if ca | cb == 0 {
             (self.win[a], self.win[b])
         } else {
@@ -266,19 +260,26 @@ impl<'a> Assembler<'a> {
                 }
             }
             let ea = if ca != 0 {
-                self.clip_window(&interp(t0, p, q))
+                let c = interp(t0, p, q);
+                pa = c.v;
+                self.clip_window(&c)
             } else {
                 self.win[a]
             };
             let eb = if cb != 0 {
-                self.clip_window(&interp(t1, q, p))
+                let c = interp(t1, q, p);
+                pb = c.v;
+                self.clip_window(&c)
             } else {
                 self.win[b]
             };
             (ea, eb)
         };
         let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
-        if let Some(l) = setup::setup_line(&wa, &wb, flat.as_ref(), sum, clip, fb_h, self.state) {
+        let attrs = [&pa, &pb];
+        if let Some(l) =
+            setup::setup_line(&wa, &wb, attrs, flat.as_ref(), sum, clip, fb_h, self.state)
+        {
             self.scene.add_line(l);
         }
     }
@@ -295,12 +296,11 @@ impl<'a> Assembler<'a> {
             y: c.clip[1] * oow * -hh + ((self.ps.fb_h as f32 - vy) - hh),
             z: c.clip[2] * oow * ((f - n) * 0.5) + (f + n) * 0.5,
             oow,
-            v: c.v,
         }
     }
 
     fn sum(&self) -> bool {
-        self.ps.frag.color_sum
+        self.ps.frag.varyings.color_sum
     }
 
     /// Whether triangle `idx` faces back, for two-sided lighting: from the
@@ -336,11 +336,8 @@ impl<'a> Assembler<'a> {
                 let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
                 let flat = self.ps.flat.then(|| bv[pvk].v);
                 if mask == 0 {
-                    let w = idx.map(|i| WinVert {
-                        v: crate::tnl::lit_attrs(&back[i]),
-                        ..self.win[i]
-                    });
-                    self.emit_tri(&w, flat.as_ref());
+                    let w = idx.map(|i| self.win[i]);
+                    self.emit_tri(&w, [&bv[0].v, &bv[1].v, &bv[2].v], flat.as_ref());
                 } else {
                     let win = idx.map(|i| self.win[i]);
                     self.clip_tri(&bv, &win, mask, flat.as_ref());
@@ -351,7 +348,7 @@ impl<'a> Assembler<'a> {
         let flat = self.flat_color(v, pv);
         if mask == 0 {
             let w = idx.map(|i| self.win[i]);
-            self.emit_tri(&w, flat.as_ref());
+            self.emit_tri(&w, idx.map(|i| &v[i].v), flat.as_ref());
             return;
         }
         let cv = idx.map(|i| v[i]);
@@ -426,11 +423,12 @@ impl<'a> Assembler<'a> {
         // Mesa emits the clipped polygon as (i−1, i, 0) so the provoking
         // vertex stays last.
         for i in 2..w.len() {
-            self.emit_tri(&[w[i - 1], w[i], w[0]], flat);
+            let a = [&poly[i - 1].0.v, &poly[i].0.v, &poly[0].0.v];
+            self.emit_tri(&[w[i - 1], w[i], w[0]], a, flat);
         }
     }
 
-    fn emit_tri(&mut self, w: &[WinVert; 3], flat: Option<&[f32; NV]>) {
+    fn emit_tri(&mut self, w: &[WinVert; 3], a: [&Attrs; 3], flat: Option<&[f32; NV]>) {
         if let Some(cull) = self.ps.cull {
             let area = setup::snapped_area(w);
             // area > 0 ⇔ counter-clockwise in GL window coordinates.
@@ -444,7 +442,9 @@ impl<'a> Assembler<'a> {
                 return;
             }
         }
-        if let Some(t) = setup::setup_tri(w, flat, self.sum(), self.ps.clip, self.state) {
+        let var = self.ps.frag.varyings;
+        let (clip, state) = (self.ps.clip, self.state);
+        if let Some(t) = setup::setup_tri(w, a, flat, &var, clip, state, &mut self.scene.planes) {
             self.scene.add_tri(t);
         }
     }

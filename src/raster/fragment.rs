@@ -2,6 +2,7 @@
 //! colours, as llvmpipe does them (FINDINGS §5): the immutable snapshot of
 //! the state they need, and the operations themselves.
 
+use super::setup::Varyings;
 use crate::enums::{BlendFactor, CompareFunc};
 
 /// The state per-fragment operations need; captured when a primitive is
@@ -15,8 +16,9 @@ pub struct FragState {
     /// Colour write mask as a byte mask over the packed RGBA word.
     pub color_mask: u32,
     pub blend: Option<(BlendFactor, BlendFactor)>,
-    /// Colour sum (§3.9): the secondary colour is added to the primary.
-    pub color_sum: bool,
+    /// The attributes primitives interpolate; `color_sum`: the secondary
+    /// colour is added to the primary (§3.9).
+    pub varyings: Varyings,
 }
 
 /// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`

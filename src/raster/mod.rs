@@ -12,7 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::math::{unorm24, unorm8};
 use fragment::FragState;
-use setup::{slot, Line, Point, Rect, Shade, Tri};
+use setup::{slot, Line, Plane, Point, Rect, Tri};
 
 /// A glClear restricted to a rectangle (scissor) with its masks.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,6 +38,8 @@ pub enum Cmd {
 pub struct Scene {
     pub states: Vec<FragState>,
     pub tris: Vec<Tri>,
+    /// Attribute planes of the triangles (`Tri::planes`).
+    pub planes: Vec<Plane>,
     pub lines: Vec<Line>,
     pub points: Vec<Point>,
     pub clears: Vec<Clear>,
@@ -58,6 +60,7 @@ impl Scene {
         Scene {
             states: Vec::new(),
             tris: Vec::new(),
+            planes: Vec::new(),
             lines: Vec::new(),
             points: Vec::new(),
             clears: Vec::new(),
@@ -78,6 +81,7 @@ impl Scene {
     pub fn reset(&mut self) {
         self.states.clear();
         self.tris.clear();
+        self.planes.clear();
         self.lines.clear();
         self.points.clear();
         self.clears.clear();
@@ -228,7 +232,9 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
             Cmd::Clear(i) => clear_tile(&scene.clears[i as usize], tile),
             Cmd::Tri(i) => {
                 let t = &scene.tris[i as usize];
-                raster_tri(t, &scene.states[t.state as usize], tile)
+                let st = &scene.states[t.state as usize];
+                let planes = &scene.planes[t.planes as usize..][..st.varyings.count()];
+                raster_tri(t, planes, st, tile)
             }
             Cmd::Line(i) => {
                 let l = &scene.lines[i as usize];
@@ -306,11 +312,19 @@ fn unorm24_v(z: f32) -> u32 {
 // Lane loops index several per-lane arrays at once.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
+fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
     let r = t.bbox.intersect(&tile_rect(tile));
     if r.is_empty() {
         return;
     }
+    // Flat colour planes are constants: convert once.
+    let flat = t.flat.then(|| {
+        let mut a = [0.0f32; setup::NV];
+        for k in 0..st.varyings.color_planes() {
+            a[k] = p[k].a0;
+        }
+        setup::flat_rgba(&a, st.varyings.color_sum)
+    });
     let [e0, e1, e2] = t.edges;
     let Tile { color, depth, .. } = tile;
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
@@ -353,17 +367,16 @@ fn raster_tri(t: &Tri, st: &FragState, tile: &mut Tile) {
                 }
             }
             if mask != 0 {
-                match &t.shade {
-                    Shade::Flat(c) => {
-                        for l in 0..n {
-                            if mask & (1 << l) != 0 {
-                                st.write_color(color, i0 + l, *c);
-                            }
+                if let Some(c) = flat {
+                    for l in 0..n {
+                        if mask & (1 << l) != 0 {
+                            st.write_color(color, i0 + l, c);
                         }
                     }
-                    Shade::Smooth(p) => {
+                } else {
+                    {
                         let mut c = [[0u32; BLOCK]; 4];
-                        if st.color_sum {
+                        if st.varyings.color_sum {
                             // Primary + secondary, each interpolated, summed in float.
                             for l in 0..BLOCK {
                                 let w = 1.0f32 / t.oow.eval(fx[l], fy);
@@ -441,7 +454,7 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
                 let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
                 let a = |k: usize| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w;
                 let s = |k: usize| {
-                    if st.color_sum {
+                    if st.varyings.color_sum {
                         a(slot::SECONDARY + k)
                     } else {
                         0.0

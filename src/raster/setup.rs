@@ -5,8 +5,11 @@
 
 use crate::math::{rne, unorm8};
 
+/// Texture units whose coordinates the rasterizer interpolates.
+pub const TEX_UNITS: usize = 4;
+
 /// Number of attribute slots of a vertex (see [`slot`]).
-pub const NV: usize = 8;
+pub const NV: usize = slot::TEX + 4 * TEX_UNITS;
 
 /// Where the attributes of a vertex live in `WinVert::v` (and the
 /// transform stage's `ClipVert::v`); slot 7 is spare.
@@ -15,16 +18,42 @@ pub mod slot {
     pub const COLOR: usize = 0;
     /// Secondary colour RGB (GL 1.5 §3.9 colour sum).
     pub const SECONDARY: usize = 4;
+    /// Texture coordinates (s, t, r, q) of unit u at `TEX + 4u`.
+    pub const TEX: usize = 8;
 }
 
-/// Colour planes a triangle needs: primary RGBA, plus secondary RGB when
-/// the colour sum (§3.9) is on.
-#[inline]
-pub fn color_planes(sum: bool) -> usize {
-    if sum {
-        7
-    } else {
-        4
+/// The attributes a primitive interpolates, which decides its planes:
+/// primary RGBA, secondary RGB with the colour sum, s t r q per textured
+/// unit — in that order in the scene's plane pool.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Varyings {
+    pub color_sum: bool,
+    /// Bit u: unit u samples a texture.
+    pub tex_units: u8,
+}
+
+impl Varyings {
+    /// Colour planes: 4, or 7 with the colour sum.
+    #[inline]
+    pub fn color_planes(&self) -> usize {
+        if self.color_sum {
+            7
+        } else {
+            4
+        }
+    }
+
+    /// Number of planes.
+    #[inline]
+    pub fn count(&self) -> usize {
+        self.color_planes() + 4 * self.tex_units.count_ones() as usize
+    }
+
+    /// The attribute slot of each plane, in plane order.
+    pub fn slots(&self) -> impl Iterator<Item = usize> + '_ {
+        let units = (0..TEX_UNITS).filter(|u| self.tex_units & (1 << u) != 0);
+        (0..self.color_planes())
+            .chain(units.flat_map(|u| (0..4).map(move |k| slot::TEX + 4 * u + k)))
     }
 }
 
@@ -51,9 +80,10 @@ pub struct WinVert {
     pub z: f32,
     /// 1 / w_clip.
     pub oow: f32,
-    /// Attributes (`tnl::slot`), not yet divided by w.
-    pub v: [f32; NV],
 }
+
+/// The attributes of a vertex ([`slot`] layout), not yet divided by w.
+pub type Attrs = [f32; NV];
 
 /// An attribute plane: value at integer raster (x, y) =
 /// `fma(dady, y, fma(dadx, x, a0))` (origin at the centre of pixel (0,0)).
@@ -156,15 +186,6 @@ impl Rect {
     }
 }
 
-/// How a triangle's colour is produced.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shade {
-    /// Flat: one colour, already converted to RGBA8.
-    Flat([u8; 4]),
-    /// Smooth: planes of colour·(1/w), divided by the 1/w plane per pixel.
-    Smooth([Plane; NV]),
-}
-
 /// A set-up triangle, ready to rasterize in any tile.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tri {
@@ -172,7 +193,12 @@ pub struct Tri {
     pub bbox: Rect,
     pub z: Plane,
     pub oow: Plane,
-    pub shade: Shade,
+    /// First of its attribute planes in the scene's pool (`Varyings`
+    /// order): attribute·(1/w), divided by the 1/w plane per pixel — except
+    /// the colour planes of a flat triangle, which are constants.
+    pub planes: u32,
+    /// Flat shading: the colour planes hold the provoking vertex's colours.
+    pub flat: bool,
     pub state: u32,
 }
 
@@ -203,15 +229,17 @@ fn ceil_div(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
 
-/// Sets up a triangle. `flat` is the provoking vertex's attributes under
-/// GL_FLAT; `sum` says whether the secondary colour is added. Returns None
-/// for degenerate or fully clipped triangles.
+/// Sets up a triangle, appending its attribute planes to `pool`. `flat`
+/// is the provoking vertex's attributes under GL_FLAT. Returns None for
+/// degenerate or fully clipped triangles (and then adds no planes).
 pub fn setup_tri(
     v: &[WinVert; 3],
+    a: [&Attrs; 3],
     flat: Option<&[f32; NV]>,
-    sum: bool,
+    var: &Varyings,
     clip: Rect,
     state: u32,
+    pool: &mut Vec<Plane>,
 ) -> Option<Tri> {
     let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
@@ -271,22 +299,25 @@ pub fn setup_tri(
     let ps = PlaneSetup::new(x, y)?;
     let z = ps.plane(ord.map(|i| v[i].z));
     let oow = ps.plane(ord.map(|i| v[i].oow));
-    let shade = match flat {
-        Some(c) => Shade::Flat(flat_rgba(c, sum)),
-        None => {
-            let mut planes = [Plane::default(); NV];
-            for (k, p) in planes.iter_mut().enumerate().take(color_planes(sum)) {
-                *p = ps.plane(ord.map(|i| v[i].v[k] * v[i].oow));
-            }
-            Shade::Smooth(planes)
-        }
-    };
+    let start = pool.len() as u32;
+    let ncol = var.color_planes();
+    for (n, k) in var.slots().enumerate() {
+        pool.push(match flat {
+            Some(c) if n < ncol => Plane {
+                a0: c[k],
+                dadx: 0.0,
+                dady: 0.0,
+            },
+            _ => ps.plane(ord.map(|i| a[i][k] * v[i].oow)),
+        });
+    }
     Some(Tri {
         edges,
         bbox: bb,
         z,
         oow,
-        shade,
+        planes: start,
+        flat: flat.is_some(),
         state,
     })
 }
@@ -312,9 +343,11 @@ pub struct Line {
 }
 
 /// Sets up a line between two raster-space vertices; `fb_h` converts to GL y.
+#[allow(clippy::too_many_arguments)]
 pub fn setup_line(
     a: &WinVert,
     b: &WinVert,
+    attrs: [&Attrs; 2],
     flat: Option<&[f32; NV]>,
     sum: bool,
     clip: Rect,
@@ -380,7 +413,7 @@ pub fn setup_line(
     if first > last {
         return None;
     }
-    let pv = |w: &WinVert| std::array::from_fn(|k| w.v[k] * w.oow);
+    let pv = |w: &WinVert, v: &Attrs| std::array::from_fn(|k| v[k] * w.oow);
     Some(Line {
         p0,
         p1,
@@ -389,7 +422,7 @@ pub fn setup_line(
         last,
         z: [a.z, b.z],
         oow: [a.oow, b.oow],
-        v: [pv(a), pv(b)],
+        v: [pv(a, attrs[0]), pv(b, attrs[1])],
         flat: flat.map(|c| flat_rgba(c, sum)),
         clip,
         state,
@@ -444,9 +477,10 @@ mod tests {
             y,
             z: 0.5,
             oow: 1.0,
-            v: [1.0; NV],
         }
     }
+
+    const ONES: Attrs = [1.0; NV];
 
     const BIG: Rect = Rect {
         x0: 0,
@@ -479,7 +513,18 @@ mod tests {
         ];
         let mut px = Vec::new();
         for t in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
-            px.extend(covered(&setup_tri(&t, None, false, BIG, 0).unwrap()));
+            px.extend(covered(
+                &setup_tri(
+                    &t,
+                    [&ONES; 3],
+                    None,
+                    &Varyings::default(),
+                    BIG,
+                    0,
+                    &mut Vec::new(),
+                )
+                .unwrap(),
+            ));
         }
         px.sort();
         let before = px.len();
@@ -501,8 +546,30 @@ mod tests {
         let a = [wv(1.3, 2.7), wv(20.1, 5.5), wv(9.9, 30.2)];
         let b = [a[0], a[2], a[1]];
         assert_eq!(
-            covered(&setup_tri(&a, None, false, BIG, 0).unwrap()),
-            covered(&setup_tri(&b, None, false, BIG, 0).unwrap())
+            covered(
+                &setup_tri(
+                    &a,
+                    [&ONES; 3],
+                    None,
+                    &Varyings::default(),
+                    BIG,
+                    0,
+                    &mut Vec::new()
+                )
+                .unwrap()
+            ),
+            covered(
+                &setup_tri(
+                    &b,
+                    [&ONES; 3],
+                    None,
+                    &Varyings::default(),
+                    BIG,
+                    0,
+                    &mut Vec::new()
+                )
+                .unwrap()
+            )
         );
     }
 
@@ -516,7 +583,14 @@ mod tests {
             let a1 = (i + 1) as f32 / n as f32 * std::f32::consts::TAU;
             let p0 = wv(31.7 + 25.0 * a0.cos(), 32.2 + 25.0 * a0.sin());
             let p1 = wv(31.7 + 25.0 * a1.cos(), 32.2 + 25.0 * a1.sin());
-            if let Some(t) = setup_tri(&[c, p0, p1], None, false, BIG, 0) {
+            if let Some(t) = setup_tri(
+                &[c, p0, p1],
+                None,
+                &Varyings::default(),
+                BIG,
+                0,
+                &mut Vec::new(),
+            ) {
                 for p in covered(&t) {
                     *hits.entry(p).or_insert(0) += 1;
                 }
@@ -533,6 +607,7 @@ mod tests {
             setup_line(
                 &wv(x0, 16.0 - 0.5),
                 &wv(x1, 16.0 - 0.5),
+                [&ONES; 2],
                 None,
                 false,
                 BIG,
@@ -550,6 +625,16 @@ mod tests {
         let l = line(1.75, 5.75);
         assert_eq!((l.first, l.last), (1, 4));
         // 0.6 px long, inside one pixel's diamond: nothing (FINDINGS §4.2).
-        assert!(setup_line(&wv(3.2, 10.5), &wv(3.8, 10.5), None, false, BIG, 16, 0).is_none());
+        assert!(setup_line(
+            &wv(3.2, 10.5),
+            &wv(3.8, 10.5),
+            [&ONES; 2],
+            None,
+            false,
+            BIG,
+            16,
+            0
+        )
+        .is_none());
     }
 }
