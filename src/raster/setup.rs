@@ -585,6 +585,7 @@ mod tests {
             let p1 = wv(31.7 + 25.0 * a1.cos(), 32.2 + 25.0 * a1.sin());
             if let Some(t) = setup_tri(
                 &[c, p0, p1],
+                [&ONES; 3],
                 None,
                 &Varyings::default(),
                 BIG,
