@@ -11,7 +11,10 @@ use crate::raster::fragment::FragState;
 use crate::raster::setup::Rect;
 use crate::raster::{self, Scene};
 use crate::state::State;
+use crate::texture::namespace::{Namespace, SharedNamespace};
+use crate::texture::object::{TexObject, TexTarget};
 use crate::tnl::{ClipVert, Vertex};
+use std::sync::Arc;
 
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
@@ -26,9 +29,17 @@ pub struct ContextBuilder {
     accum_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
+    share: Option<SharedNamespace>,
 }
 
 impl ContextBuilder {
+    /// Shares texture objects with `other` (OSMesaCreateContextExt's
+    /// `sharelist`): names and objects are common to both (GL 1.5 §3.8.12).
+    pub fn share_with(mut self, other: &Context) -> Self {
+        self.share = Some(other.tex_ns.clone());
+        self
+    }
+
     /// Depth buffer bits: 0 for none; 16, 24 and 32 all give the 24-bit
     /// buffer Mesa's llvmpipe gives (FINDINGS §3.1).
     pub fn depth_bits(mut self, bits: u32) -> Self {
@@ -83,9 +94,13 @@ impl ContextBuilder {
             begin: None,
             verts: Vec::new(),
             mat_runs: Vec::new(),
+            tex_capture: 0,
+            tex_verts: Default::default(),
             clip_verts: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
+            tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
+            tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
         })
     }
 }
@@ -130,9 +145,17 @@ pub struct Context {
     pub(crate) verts: Vec<Vertex>,
     /// Materials set between glBegin and glEnd, by first vertex.
     pub(crate) mat_runs: Vec<MaterialRun>,
+    /// Units whose texture coordinates glVertex records (textured units),
+    /// and the coordinates recorded, per unit.
+    pub(crate) tex_capture: u8,
+    pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
     lit_front: Vec<LitColor>,
     lit_back: Vec<LitColor>,
+    /// Texture objects, shared with the contexts of a share list.
+    pub(crate) tex_ns: SharedNamespace,
+    /// The default textures (name 0) of each target; never shared.
+    pub(crate) tex_defaults: [Arc<TexObject>; 4],
 }
 
 impl Context {
@@ -146,6 +169,7 @@ impl Context {
             accum_bits: 0,
             threads: None,
             tile_size: 64,
+            share: None,
         }
     }
 

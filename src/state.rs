@@ -11,8 +11,9 @@ pub const MAX_MODELVIEW_DEPTH: usize = 32;
 pub const MAX_PROJECTION_DEPTH: usize = 32;
 /// GL_MAX_TEXTURE_STACK_DEPTH (Mesa: 10).
 pub const MAX_TEXTURE_DEPTH: usize = 10;
-/// GL_MAX_TEXTURE_UNITS (Mesa's fixed-function limit is 8).
-pub const MAX_TEXTURE_UNITS: usize = 8;
+/// GL_MAX_TEXTURE_UNITS: 4 (GL 1.5 requires 2; llvmpipe offers 8). Each
+/// unit's coordinates are interpolated attributes of every primitive.
+pub const MAX_TEXTURE_UNITS: usize = crate::raster::setup::TEX_UNITS;
 /// GL_MAX_VIEWPORT_DIMS (as Mesa 22 llvmpipe reports).
 pub const MAX_VIEWPORT_DIM: i32 = 16384;
 

@@ -15,6 +15,10 @@ impl Context {
         self.begin = Some(mode);
         self.verts.clear();
         self.mat_runs.clear();
+        self.tex_capture = self.textured_units();
+        for t in &mut self.tex_verts {
+            t.clear();
+        }
         Ok(())
     }
 
@@ -41,6 +45,12 @@ impl Context {
                 color: self.st.current.color,
                 normal: self.st.current.normal,
             });
+            let mut m = self.tex_capture;
+            while m != 0 {
+                let u = m.trailing_zeros() as usize;
+                m &= m - 1;
+                self.tex_verts[u].push(self.st.current.texcoord[u]);
+            }
         }
     }
 
@@ -65,6 +75,14 @@ impl Context {
     /// glTexCoord4f: texture coordinates of unit 0.
     pub fn tex_coord(&mut self, s: f32, t: f32, r: f32, q: f32) {
         self.st.current.texcoord[0] = [s, t, r, q];
+    }
+
+    /// glMultiTexCoord4f(GL_TEXTUREi, …): texture coordinates of unit i
+    /// (GL_INVALID_ENUM beyond GL_MAX_TEXTURE_UNITS). Legal anywhere.
+    pub fn multi_tex_coord(&mut self, target: u32, s: f32, t: f32, r: f32, q: f32) -> GlResult {
+        let u = crate::api::texture::unit_of(target)?;
+        self.st.current.texcoord[u] = [s, t, r, q];
+        Ok(())
     }
 
     /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) (GL 1.5 §2.10).

@@ -118,6 +118,31 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
             GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
+            GL_MAX_TEXTURE_UNITS => (Int, vec![crate::texture::MAX_UNITS as f64]),
+            GL_ACTIVE_TEXTURE => (Enum, vec![e(GL_TEXTURE0 + st.texture.active as u32)]),
+            GL_CLIENT_ACTIVE_TEXTURE => {
+                (Enum, vec![e(GL_TEXTURE0 + st.texture.client_active as u32)])
+            }
+            GL_TEXTURE_BINDING_1D
+            | GL_TEXTURE_BINDING_2D
+            | GL_TEXTURE_BINDING_3D
+            | GL_TEXTURE_BINDING_CUBE_MAP => {
+                let t = match pname {
+                    GL_TEXTURE_BINDING_1D => 0,
+                    GL_TEXTURE_BINDING_2D => 1,
+                    GL_TEXTURE_BINDING_3D => 2,
+                    _ => 3,
+                };
+                let name = st.texture.units[st.texture.active].bound[t];
+                (Int, vec![name as f64])
+            }
+            GL_MAX_TEXTURE_SIZE | GL_MAX_CUBE_MAP_TEXTURE_SIZE => {
+                (Int, vec![crate::texture::object::MAX_SIZE as f64])
+            }
+            GL_MAX_3D_TEXTURE_SIZE => (Int, vec![crate::texture::object::MAX_SIZE_3D as f64]),
+            GL_MAX_TEXTURE_LOD_BIAS => (Float, vec![crate::texture::sample::MAX_LOD_BIAS as f64]),
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => (Int, vec![0.0]),
+            GL_COMPRESSED_TEXTURE_FORMATS => (Int, vec![]),
             GL_DEPTH_FUNC => (Enum, vec![e(st.depth.func.gl())]),
             GL_DEPTH_WRITEMASK => (Bool, vec![b(st.depth.mask)]),
             GL_DEPTH_CLEAR_VALUE => (Normalized, vec![st.depth.clear]),

@@ -7,6 +7,7 @@ mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;
+mod texture;
 
 pub use begin_end::convert;
 pub use get::GetKind;

@@ -7,6 +7,7 @@
 pub mod format;
 pub mod namespace;
 pub mod object;
+pub mod sample;
 
 use object::TexTarget;
 

@@ -225,6 +225,12 @@ impl TexImage {
 /// Most levels a texture can have (log2(16384) + 1).
 pub const MAX_LEVELS: usize = 15;
 
+/// GL_MAX_TEXTURE_SIZE and GL_MAX_CUBE_MAP_TEXTURE_SIZE (as llvmpipe).
+pub const MAX_SIZE: i32 = 16384;
+
+/// GL_MAX_3D_TEXTURE_SIZE (as llvmpipe).
+pub const MAX_SIZE_3D: i32 = 2048;
+
 /// A texture object: images per face and level, and parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexObject {

@@ -1,0 +1,535 @@
+//! Texture sampling (GL 1.5 §3.8.6–3.8.9, §3.8.14) in llvmpipe's
+//! arithmetic (FINDINGS §6): level of detail from the finite differences
+//! of a 2×2 quad with a piecewise-linear log2, nearest texels by float
+//! floor, bilinear weights of 8 bits (ties to even) with the products
+//! rounded to 8 bits after each direction, wrap modes, mipmap level
+//! selection, cube-map faces, 3D textures and depth comparison.
+
+use super::format::BaseFormat;
+use super::object::{Filter, Params, TexImage, TexObject, TexTarget, Texels, Wrap};
+use crate::math::{rne, unorm8};
+
+/// GL_MAX_TEXTURE_LOD_BIAS (as llvmpipe).
+pub const MAX_LOD_BIAS: f32 = 16.0;
+
+/// `e + (m − 1)` for x = m·2^e, m ∈ [1,2): the piecewise-linear log2
+/// llvmpipe uses for the level of detail (FINDINGS §6.3).
+#[inline]
+pub fn fast_log2(x: f32) -> f32 {
+    if x <= 0.0 || x.is_nan() {
+        return -1000.0;
+    }
+    if x.is_infinite() {
+        return 1000.0;
+    }
+    let bits = x.to_bits();
+    let e = ((bits >> 23) & 0xff) as i32 - 127;
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    e as f32 + (m - 1.0)
+}
+
+/// A sampler: one texture object bound to one target, as a draw sees it.
+pub struct Sampler<'a> {
+    pub obj: &'a TexObject,
+    pub target: TexTarget,
+    /// The unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL).
+    pub unit_bias: f32,
+}
+
+/// Texture coordinates of one fragment after the division by q: s, t, r
+/// (the cube-map direction for cube maps).
+pub type Coord = [f32; 3];
+
+impl Sampler<'_> {
+    fn params(&self) -> &Params {
+        &self.obj.params
+    }
+
+    /// The base level image of face 0 (present: the texture is complete).
+    fn base_image(&self) -> &TexImage {
+        let base = self.params().base_level as usize;
+        self.obj.image(0, base).expect("complete texture")
+    }
+
+    /// The cube face and face coordinates for a direction (table 3.20);
+    /// ties go to the x, then the y axis.
+    pub fn cube_face(r: Coord) -> (usize, [f32; 2]) {
+        let [rx, ry, rz] = r;
+        let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+        let (face, sc, tc, ma) = if ax >= ay && ax >= az {
+            if rx >= 0.0 {
+                (0, -rz, -ry, ax)
+            } else {
+                (1, rz, -ry, ax)
+            }
+        } else if ay >= az {
+            if ry >= 0.0 {
+                (2, rx, rz, ay)
+            } else {
+                (3, rx, -rz, ay)
+            }
+        } else if rz >= 0.0 {
+            (4, rx, -ry, az)
+        } else {
+            (5, -rx, -ry, az)
+        };
+        let inv = if ma > 0.0 { 1.0 / ma } else { 0.0 };
+        (face, [0.5 * (sc * inv + 1.0), 0.5 * (tc * inv + 1.0)])
+    }
+
+    /// λ of §3.8.8 for a quad whose coordinates at its top-left pixel and
+    /// its right and lower neighbours are `c00`, `c10`, `c01`:
+    /// ρ² = max of the squared texel-space derivative lengths (Euclidean),
+    /// λ = ½·fastlog2(ρ²) + biases (clamped to ±GL_MAX_TEXTURE_LOD_BIAS),
+    /// clamped to [GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD].
+    pub fn lambda(&self, c00: Coord, c10: Coord, c01: Coord) -> f32 {
+        let (c00, c10, c01) = if self.target == TexTarget::CubeMap {
+            // Derivatives of the face coordinates, on the reference
+            // pixel's face.
+            let (f, a) = Self::cube_face(c00);
+            let on_face = |c: Coord| face_coords(f, c);
+            let b = on_face(c10);
+            let d = on_face(c01);
+            ([a[0], a[1], 0.0], [b[0], b[1], 0.0], [d[0], d[1], 0.0])
+        } else {
+            (c00, c10, c01)
+        };
+        let img = self.base_image();
+        let dims = self.target.dims();
+        let size = [
+            img.inner(0, dims) as f32,
+            img.inner(1, dims) as f32,
+            img.inner(2, dims) as f32,
+        ];
+        let n = if self.target == TexTarget::CubeMap {
+            2
+        } else {
+            dims
+        };
+        let mut rx = 0.0f32;
+        let mut ry = 0.0f32;
+        for k in 0..n {
+            let dx = (c10[k] - c00[k]) * size[k];
+            let dy = (c01[k] - c00[k]) * size[k];
+            rx += dx * dx;
+            ry += dy * dy;
+        }
+        let rho2 = rx.max(ry);
+        let p = self.params();
+        let bias = (p.lod_bias + self.unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+        let l = 0.5 * fast_log2(rho2) + bias;
+        l.max(p.min_lod).min(p.max_lod)
+    }
+
+    /// The filtered texel for coordinates `c` at level of detail `lambda`,
+    /// as RGBA8 laid out by `BaseFormat::texel` (depth textures: the
+    /// comparison result or the depth, by GL_DEPTH_TEXTURE_MODE).
+    pub fn sample(&self, c: Coord, lambda: f32) -> [u8; 4] {
+        let p = self.params();
+        let (face, st) = if self.target == TexTarget::CubeMap {
+            let (f, a) = Self::cube_face(c);
+            (f, [a[0], a[1], 0.0])
+        } else {
+            (0, c)
+        };
+        // §3.8.9: the switch-over point c.
+        let c_switch = if p.mag_filter == Filter::Linear
+            && matches!(
+                p.min_filter,
+                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
+            ) {
+            0.5
+        } else {
+            0.0
+        };
+        let base = p.base_level as usize;
+        if lambda <= c_switch {
+            return self.filter_level(face, base, st, p.mag_filter == Filter::Linear);
+        }
+        let q = self.obj.last_level().unwrap_or(base);
+        let linear = matches!(
+            p.min_filter,
+            Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
+        );
+        match p.min_filter {
+            Filter::Nearest | Filter::Linear => self.filter_level(face, base, st, linear),
+            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
+                // Equation 3.23.
+                let d = if lambda <= 0.5 {
+                    base
+                } else {
+                    let d = ((base as f32 + lambda + 0.5).ceil() - 1.0).max(base as f32);
+                    (d as usize).min(q)
+                };
+                self.filter_level(face, d, st, linear)
+            }
+            Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
+                // Equations 3.24–3.25, then τ = (1 − frac λ)·τ1 + frac λ·τ2.
+                let lb = base as f32 + lambda;
+                if lb >= q as f32 {
+                    return self.filter_level(face, q, st, linear);
+                }
+                let d1 = (lb.floor() as usize).max(base);
+                let t1 = self.filter_level(face, d1, st, linear);
+                let t2 = self.filter_level(face, (d1 + 1).min(q), st, linear);
+                let w = weight8(lambda - lambda.floor());
+                std::array::from_fn(|k| lerp8(t1[k], t2[k], w))
+            }
+        }
+    }
+
+    fn filter_level(&self, face: usize, level: usize, c: Coord, linear: bool) -> [u8; 4] {
+        let Some(img) = self.obj.image(face, level) else {
+            return [0, 0, 0, 255];
+        };
+        let dims = if self.target == TexTarget::CubeMap {
+            2
+        } else {
+            self.target.dims()
+        };
+        let p = self.params();
+        let fetch = Fetch {
+            img,
+            p,
+            dims,
+            r: c[2],
+        };
+        if linear {
+            fetch.linear(c)
+        } else {
+            fetch.nearest(c)
+        }
+    }
+}
+
+/// Face coordinates of direction `c` on face `f` (table 3.20), without
+/// choosing the face.
+fn face_coords(f: usize, c: Coord) -> [f32; 2] {
+    let [rx, ry, rz] = c;
+    let (sc, tc, ma) = match f {
+        0 => (-rz, -ry, rx),
+        1 => (rz, -ry, -rx),
+        2 => (rx, rz, ry),
+        3 => (rx, -rz, -ry),
+        4 => (rx, -ry, rz),
+        _ => (-rx, -ry, -rz),
+    };
+    let inv = if ma != 0.0 { 1.0 / ma.abs() } else { 0.0 };
+    [0.5 * (sc * inv + 1.0), 0.5 * (tc * inv + 1.0)]
+}
+
+/// An 8-bit interpolation weight: rne(f·256) (FINDINGS §6.2).
+#[inline]
+fn weight8(f: f32) -> u32 {
+    rne(f * 256.0).clamp(0.0, 256.0) as u32
+}
+
+/// `(a·(256 − w) + b·w + 128) >> 8` (FINDINGS §6.2).
+#[inline]
+fn lerp8(a: u8, b: u8, w: u32) -> u8 {
+    ((a as u32 * (256 - w) + b as u32 * w + 128) >> 8) as u8
+}
+
+/// Texel addressing of one image.
+struct Fetch<'a> {
+    img: &'a TexImage,
+    p: &'a Params,
+    dims: usize,
+    /// The r coordinate (depth comparison reference).
+    r: f32,
+}
+
+/// A texel index along one axis, or None for the border colour.
+type Idx = Option<i32>;
+
+impl Fetch<'_> {
+    fn size(&self, k: usize) -> i32 {
+        self.img.inner(k, self.dims)
+    }
+
+    /// Nearest texel index of coordinate `s` along axis `k` (§3.8.8
+    /// equations 3.19–3.21, FINDINGS §6.1: floor in float).
+    fn nearest_index(&self, s: f32, k: usize) -> Idx {
+        let n = self.size(k);
+        let wrap = self.p.wrap[k];
+        let s = match wrap {
+            Wrap::Clamp | Wrap::ClampToEdge => s.clamp(0.0, 1.0),
+            Wrap::MirroredRepeat => mirror(s),
+            _ => s,
+        };
+        let i = floor_i(s * n as f32);
+        match wrap {
+            Wrap::Repeat => Some(i.rem_euclid(n)),
+            Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+            _ => Some(i.clamp(0, n - 1)),
+        }
+    }
+
+    /// The two texel indices and the 8-bit weight of the second for
+    /// linear filtering along axis `k` (u = s·size − ½, equation 3.22).
+    fn linear_index(&self, s: f32, k: usize) -> (Idx, Idx, u32) {
+        let n = self.size(k);
+        let wrap = self.p.wrap[k];
+        let s = match wrap {
+            Wrap::Clamp => s.clamp(0.0, 1.0),
+            Wrap::ClampToEdge => s.clamp(0.0, 1.0),
+            Wrap::MirroredRepeat => mirror(s),
+            _ => s,
+        };
+        let mut u = s * n as f32 - 0.5;
+        if matches!(wrap, Wrap::ClampToEdge | Wrap::MirroredRepeat) {
+            u = u.clamp(0.0, (n - 1) as f32);
+        }
+        let i0 = floor_i(u);
+        let w = weight8(u - i0 as f32);
+        let i1 = i0.wrapping_add(1);
+        let pick = |i: i32| -> Idx {
+            match wrap {
+                Wrap::Repeat => Some(i.rem_euclid(n)),
+                Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+                _ => Some(i.clamp(0, n - 1)),
+            }
+        };
+        (pick(i0), pick(i1), w)
+    }
+
+    /// The texel at (i, j, k), or the border colour.
+    fn texel(&self, i: Idx, j: Idx, k: Idx) -> [u8; 4] {
+        let b = self.img.border;
+        match (i, j, k) {
+            (Some(i), Some(j), Some(k)) => {
+                let idx = self.img.index(
+                    i + b,
+                    j + b * (self.dims > 1) as i32,
+                    k + b * (self.dims > 2) as i32,
+                );
+                match &self.img.texels {
+                    Texels::Rgba8(t) => t[idx],
+                    Texels::Depth(d) => self.depth_texel(d[idx]),
+                }
+            }
+            _ => self.border(),
+        }
+    }
+
+    fn border(&self) -> [u8; 4] {
+        match &self.img.texels {
+            Texels::Depth(_) => self.depth_texel(self.p.border_color[0]),
+            Texels::Rgba8(_) => self.img.base.texel(self.p.border_color).map(unorm8),
+        }
+    }
+
+    /// A depth texel as a colour: compared with r under
+    /// GL_COMPARE_R_TO_TEXTURE (§3.8.14), then spread by
+    /// GL_DEPTH_TEXTURE_MODE (§3.8.5).
+    fn depth_texel(&self, d: f32) -> [u8; 4] {
+        let v = if self.p.compare {
+            let r = self.r.clamp(0.0, 1.0);
+            if self.p.compare_func.test(r, d) {
+                255
+            } else {
+                0
+            }
+        } else {
+            unorm8(d)
+        };
+        match self.p.depth_mode {
+            BaseFormat::Intensity => [v; 4],
+            BaseFormat::Alpha => [0, 0, 0, v],
+            _ => [v, v, v, 255],
+        }
+    }
+
+    fn nearest(&self, c: Coord) -> [u8; 4] {
+        let i = self.nearest_index(c[0], 0);
+        let j = if self.dims > 1 {
+            self.nearest_index(c[1], 1)
+        } else {
+            Some(0)
+        };
+        let k = if self.dims > 2 {
+            self.nearest_index(c[2], 2)
+        } else {
+            Some(0)
+        };
+        self.texel(i, j, k)
+    }
+
+    /// Bilinear (trilinear in 3D): along s within each row first, rounded
+    /// to 8 bits, then along t, then r (FINDINGS §6.2).
+    fn linear(&self, c: Coord) -> [u8; 4] {
+        let (i0, i1, ws) = self.linear_index(c[0], 0);
+        let (j0, j1, wt) = if self.dims > 1 {
+            self.linear_index(c[1], 1)
+        } else {
+            (Some(0), Some(0), 0)
+        };
+        let (k0, k1, wr) = if self.dims > 2 {
+            self.linear_index(c[2], 2)
+        } else {
+            (Some(0), Some(0), 0)
+        };
+        let row = |j: Idx, k: Idx| -> [u8; 4] {
+            let a = self.texel(i0, j, k);
+            let b = self.texel(i1, j, k);
+            std::array::from_fn(|n| lerp8(a[n], b[n], ws))
+        };
+        let slice = |k: Idx| -> [u8; 4] {
+            if self.dims == 1 {
+                return row(Some(0), k);
+            }
+            let a = row(j0, k);
+            let b = row(j1, k);
+            std::array::from_fn(|n| lerp8(a[n], b[n], wt))
+        };
+        if self.dims < 3 {
+            return slice(Some(0));
+        }
+        let a = slice(k0);
+        let b = slice(k1);
+        std::array::from_fn(|n| lerp8(a[n], b[n], wr))
+    }
+}
+
+/// GL_MIRRORED_REPEAT's coordinate folding (§3.8.7): frac(s) on even
+/// periods, 1 − frac(s) on odd ones.
+fn mirror(s: f32) -> f32 {
+    let f = s.floor();
+    let fr = s - f;
+    if (f as i64) & 1 == 0 {
+        fr
+    } else {
+        1.0 - fr
+    }
+}
+
+/// floor(x) as an integer, saturating (NaN → 0).
+#[inline]
+fn floor_i(x: f32) -> i32 {
+    let f = x.floor();
+    if f.is_nan() {
+        0
+    } else {
+        f.clamp(i32::MIN as f32 / 2.0, i32::MAX as f32 / 2.0) as i32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gl::*;
+    use std::sync::Arc;
+
+    fn tex2d(w: i32, h: i32, f: impl Fn(i32, i32) -> [u8; 4]) -> TexObject {
+        let mut o = TexObject::new(TexTarget::T2D);
+        let mut t = Vec::new();
+        for j in 0..h {
+            for i in 0..w {
+                t.push(f(i, j));
+            }
+        }
+        o.faces[0][0] = Some(Arc::new(TexImage {
+            size: [w, h, 1],
+            border: 0,
+            internal_format: GL_RGBA as i32,
+            base: BaseFormat::Rgba,
+            texels: Texels::Rgba8(t),
+        }));
+        o.params.min_filter = Filter::Nearest;
+        o.params.mag_filter = Filter::Nearest;
+        o
+    }
+
+    fn sampler(o: &TexObject) -> Sampler<'_> {
+        Sampler {
+            obj: o,
+            target: TexTarget::T2D,
+            unit_bias: 0.0,
+        }
+    }
+
+    #[test]
+    fn fast_log2_is_piecewise_linear() {
+        assert_eq!(fast_log2(1.0), 0.0);
+        assert_eq!(fast_log2(4.0), 2.0);
+        assert_eq!(fast_log2(3.0), 1.5);
+        // FINDINGS §6.3: f = 1.25 → ½·fastlog2(1.5625) = 0.28125.
+        assert!((0.5 * fast_log2(1.5625) - 0.28125).abs() < 1e-6);
+    }
+
+    #[test]
+    fn nearest_takes_the_upper_texel_on_a_boundary() {
+        // FINDINGS §6.1: s exactly on a texel boundary → the upper texel.
+        let o = tex2d(8, 1, |i, _| [i as u8 * 10, 0, 0, 255]);
+        let s = sampler(&o);
+        assert_eq!(s.sample([3.0 / 8.0, 0.5, 0.0], -1.0)[0], 30);
+        assert_eq!(s.sample([3.0 / 8.0 - 1.0 / 4096.0, 0.5, 0.0], -1.0)[0], 20);
+        // REPEAT wraps, CLAMP_TO_EDGE clamps.
+        assert_eq!(s.sample([1.0 + 1.0 / 16.0, 0.5, 0.0], -1.0)[0], 0);
+    }
+
+    #[test]
+    fn bilinear_weights_are_8_bit_ties_to_even() {
+        // A 2×1 black/white texture magnified: (255·w + 128) >> 8.
+        let mut o = tex2d(2, 1, |i, _| [if i == 1 { 255 } else { 0 }, 0, 0, 255]);
+        o.params.mag_filter = Filter::Linear;
+        o.params.wrap = [Wrap::ClampToEdge; 3];
+        let s = sampler(&o);
+        // u = s·2 − 0.5 = 0.25 → w = 64 → (255·64 + 128) >> 8 = 64.
+        assert_eq!(s.sample([0.375, 0.5, 0.0], -1.0)[0], 64);
+        // frac = (k + 5/8)/256 with k even rounds up, odd rounds down
+        // only at exact ties; check a tie: frac = 0.5/256 → w = 0 (even).
+        let u = 0.5 / 256.0;
+        let sc = (u + 0.5) / 2.0;
+        assert_eq!(s.sample([sc, 0.5, 0.0], -1.0)[0], 0);
+    }
+
+    #[test]
+    fn mipmap_levels_follow_lambda() {
+        let mut o = TexObject::new(TexTarget::T2D);
+        for (l, size) in [(0, 8), (1, 4), (2, 2), (3, 1)] {
+            o.faces[0][l] = Some(Arc::new(TexImage {
+                size: [size, size, 1],
+                border: 0,
+                internal_format: GL_RGBA as i32,
+                base: BaseFormat::Rgba,
+                texels: Texels::Rgba8(vec![[l as u8 * 60, 0, 0, 255]; (size * size) as usize]),
+            }));
+        }
+        o.params.min_filter = Filter::NearestMipmapNearest;
+        let s = sampler(&o);
+        let c = [0.5, 0.5, 0.0];
+        assert_eq!(s.sample(c, 0.4)[0], 0);
+        assert_eq!(s.sample(c, 0.6)[0], 60);
+        assert_eq!(s.sample(c, 1.6)[0], 120);
+        assert_eq!(s.sample(c, 9.0)[0], 180);
+        o.params.min_filter = Filter::NearestMipmapLinear;
+        let s = sampler(&o);
+        // With a LINEAR magnification filter c = 0.5 (§3.8.9): λ = 0.5
+        // still magnifies.
+        assert_eq!(s.sample(c, 0.5)[0], 0);
+        // λ = 0.75 between levels 0 and 1: w = 192 → (60·192 + 128) >> 8 = 45.
+        assert_eq!(s.sample(c, 0.75)[0], 45);
+        // λ from a quad minifying by 2: ρ = 2 → λ = 1.
+        let l = s.lambda([0.0; 3], [2.0 / 8.0, 0.0, 0.0], [0.0, 2.0 / 8.0, 0.0]);
+        assert!((l - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn cube_faces_follow_table_3_20() {
+        assert_eq!(Sampler::cube_face([1.0, 0.0, 0.0]), (0, [0.5, 0.5]));
+        assert_eq!(Sampler::cube_face([-1.0, 0.5, 0.0]).0, 1);
+        assert_eq!(Sampler::cube_face([0.0, 2.0, 1.0]), (2, [0.5, 0.75]));
+        assert_eq!(Sampler::cube_face([0.0, 0.0, -3.0]).0, 5);
+    }
+
+    #[test]
+    fn border_colour_outside_clamp_to_border() {
+        let mut o = tex2d(4, 4, |_, _| [255, 255, 255, 255]);
+        o.params.wrap = [Wrap::ClampToBorder; 3];
+        o.params.border_color = [0.0, 0.0, 1.0, 1.0];
+        let s = sampler(&o);
+        assert_eq!(s.sample([1.2, 0.5, 0.0], -1.0), [0, 0, 255, 255]);
+        assert_eq!(s.sample([0.5, 0.5, 0.0], -1.0), [255; 4]);
+    }
+}
