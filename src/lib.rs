@@ -23,6 +23,7 @@ pub use api::{BufferFormat, GetKind};
 pub use context::{Context, ContextBuilder};
 pub use enums::*;
 pub use error::{Error, GlResult};
+pub use texture::object::TexTarget;
 
 /// Integer → float colour conversions of GL 1.5 table 2.9.
 pub mod convert {

@@ -8,5 +8,7 @@ mod commands;
 mod immediate;
 mod lighting;
 mod missing;
+mod multitex;
 mod osmesa;
+mod texture;
 mod types;

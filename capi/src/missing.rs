@@ -22,22 +22,7 @@ pub extern "C" fn glAlphaFunc(_func: GLenum, _ref: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glAreTexturesResident(
-    _n: GLsizei,
-    _textures: *const GLuint,
-    _residences: *mut GLboolean,
-) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glArrayElement(_i: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBindTexture(_target: GLenum, _texture: GLuint) {
     crate::boundary::missing();
 }
 
@@ -150,11 +135,6 @@ pub extern "C" fn glCopyTexSubImage2D(
 
 #[no_mangle]
 pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteTextures(_n: GLsizei, _textures: *const GLuint) {
     crate::boundary::missing();
 }
 
@@ -311,11 +291,6 @@ pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
 }
 
 #[no_mangle]
-pub extern "C" fn glGenTextures(_n: GLsizei, _textures: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
     crate::boundary::missing();
 }
@@ -417,16 +392,6 @@ pub extern "C" fn glGetTexLevelParameteriv(
 }
 
 #[no_mangle]
-pub extern "C" fn glGetTexParameterfv(_target: GLenum, _pname: GLenum, _params: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexParameteriv(_target: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glIndexMask(_mask: GLuint) {
     crate::boundary::missing();
 }
@@ -498,12 +463,6 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 
 #[no_mangle]
 pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glIsTexture(_texture: GLuint) -> GLboolean {
     crate::boundary::missing();
     0
 }
@@ -700,15 +659,6 @@ pub extern "C" fn glPopClientAttrib() {
 
 #[no_mangle]
 pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPrioritizeTextures(
-    _n: GLsizei,
-    _textures: *const GLuint,
-    _priorities: *const GLfloat,
-) {
     crate::boundary::missing();
 }
 
@@ -968,26 +918,6 @@ pub extern "C" fn glTexImage2D(
 }
 
 #[no_mangle]
-pub extern "C" fn glTexParameterf(_target: GLenum, _pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexParameterfv(_target: GLenum, _pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexParameteri(_target: GLenum, _pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexParameteriv(_target: GLenum, _pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glTexSubImage1D(
     _target: GLenum,
     _level: GLint,
@@ -1090,16 +1020,6 @@ pub extern "C" fn glTexSubImage3D(
 // GL_VERSION_1_3
 
 #[no_mangle]
-pub extern "C" fn glActiveTexture(_texture: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glClientActiveTexture(_texture: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glCompressedTexImage1D(
     _target: GLenum,
     _level: GLint,
@@ -1188,184 +1108,6 @@ pub extern "C" fn glCompressedTexSubImage3D(
 
 #[no_mangle]
 pub extern "C" fn glGetCompressedTexImage(_target: GLenum, _level: GLint, _img: *mut GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1d(_target: GLenum, _s: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1dv(_target: GLenum, _v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1f(_target: GLenum, _s: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1fv(_target: GLenum, _v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1i(_target: GLenum, _s: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1iv(_target: GLenum, _v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1s(_target: GLenum, _s: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord1sv(_target: GLenum, _v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2d(_target: GLenum, _s: GLdouble, _t: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2dv(_target: GLenum, _v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2f(_target: GLenum, _s: GLfloat, _t: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2fv(_target: GLenum, _v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2i(_target: GLenum, _s: GLint, _t: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2iv(_target: GLenum, _v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2s(_target: GLenum, _s: GLshort, _t: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord2sv(_target: GLenum, _v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3d(_target: GLenum, _s: GLdouble, _t: GLdouble, _r: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3dv(_target: GLenum, _v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3f(_target: GLenum, _s: GLfloat, _t: GLfloat, _r: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3fv(_target: GLenum, _v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3i(_target: GLenum, _s: GLint, _t: GLint, _r: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3iv(_target: GLenum, _v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3s(_target: GLenum, _s: GLshort, _t: GLshort, _r: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord3sv(_target: GLenum, _v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4d(
-    _target: GLenum,
-    _s: GLdouble,
-    _t: GLdouble,
-    _r: GLdouble,
-    _q: GLdouble,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4dv(_target: GLenum, _v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4f(
-    _target: GLenum,
-    _s: GLfloat,
-    _t: GLfloat,
-    _r: GLfloat,
-    _q: GLfloat,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4fv(_target: GLenum, _v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4i(_target: GLenum, _s: GLint, _t: GLint, _r: GLint, _q: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4iv(_target: GLenum, _v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4s(
-    _target: GLenum,
-    _s: GLshort,
-    _t: GLshort,
-    _r: GLshort,
-    _q: GLshort,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiTexCoord4sv(_target: GLenum, _v: *const GLshort) {
     crate::boundary::missing();
 }
 

@@ -307,14 +307,14 @@ static void expect_missing(void)
     GLuint names[4] = {0};
     glFogf(GL_FOG_DENSITY, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glFogf");
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glTexImage2D");
+    glAccum(GL_ACCUM, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
-    glGenTextures(4, names);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenTextures");
-    glGenTextures(-1, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenTextures(-1, NULL)");
+    glGenQueries(4, names);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
+    glGenQueries(-1, NULL);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
     glStencilFunc(GL_ALWAYS, 0, 0xFF);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glStencilFunc");
     glPointSize(2.0f);
@@ -325,14 +325,14 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
     glBlendColor(1, 1, 1, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBlendColor");
-    glActiveTexture(GL_TEXTURE1);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glActiveTexture");
+    glPixelZoom(2.0f, 2.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     CHECK(glGenLists(1) == 0, "unimplemented glGenLists returns 0");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenLists");
-    CHECK(glIsTexture(1) == GL_FALSE, "unimplemented glIsTexture returns FALSE");
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glIsTexture");
+    CHECK(glIsList(1) == GL_FALSE, "unimplemented glIsList returns FALSE");
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glIsList");
     CHECK(glRenderMode(GL_SELECT) == 0, "unimplemented glRenderMode returns 0");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glRenderMode");
     (void)names;
@@ -1133,7 +1133,7 @@ static void section_fuzz(void)
         case 24:
             switch (rnd() % 4) {
             case 0: glFogf(e1, rnd_float()); break;
-            case 1: glTexParameteri(e1, e2, rnd_size()); break;
+            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
             case 2: glAlphaFunc(e1, rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }

@@ -1,0 +1,231 @@
+//! gl* entry points of texture objects and parameters (GL 1.5 §3.8.4,
+//! §3.8.12, §2.7): thin wrappers over the core.
+#![allow(non_snake_case)]
+
+use crate::boundary::{run, run_ret, slice_mut};
+use crate::types::*;
+use sgl::gl::*;
+use sgl::*;
+
+/// Reads `n` values from a C array; None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to at least `n` values.
+unsafe fn read<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL, and the caller promises n readable values.
+        Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
+    }
+}
+
+fn outside(c: &Context) -> Result<(), Error> {
+    if c.in_begin_end() {
+        Err(Error::InvalidOperation)
+    } else {
+        Ok(())
+    }
+}
+
+/// # Safety
+/// `textures` is NULL or has room for `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    run(|c| {
+        let names = c.gen_textures(n)?;
+        // SAFETY: caller contract.
+        if let Some(out) = unsafe { slice_mut(textures, names.len()) } {
+            out.copy_from_slice(&names);
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `textures` is NULL or holds `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    run(|c| {
+        outside(c)?;
+        if n < 0 {
+            return Err(Error::InvalidValue);
+        }
+        // SAFETY: caller contract.
+        match unsafe { read(textures, n as usize) } {
+            Some(v) => c.delete_textures(&v),
+            None => Ok(()),
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    run(|c| {
+        outside(c)?;
+        c.bind_texture(TexTarget::try_from(target)?, texture)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    run_ret(GL_FALSE as GLboolean, |c| {
+        Ok(c.is_texture(texture)? as GLboolean)
+    })
+}
+
+/// # Safety
+/// `textures` and `priorities` are NULL or hold `n` values each.
+#[no_mangle]
+pub unsafe extern "C" fn glPrioritizeTextures(
+    n: GLsizei,
+    textures: *const GLuint,
+    priorities: *const GLclampf,
+) {
+    run(|c| {
+        outside(c)?;
+        if n < 0 {
+            return Err(Error::InvalidValue);
+        }
+        // SAFETY: caller contract.
+        let (t, p) = unsafe { (read(textures, n as usize), read(priorities, n as usize)) };
+        match (t, p) {
+            (Some(t), Some(p)) => c.prioritize_textures(&t, &p),
+            _ => Ok(()),
+        }
+    })
+}
+
+/// # Safety
+/// `textures` holds `n` names and `residences` has room for `n` booleans
+/// (either may be NULL: nothing is read or written).
+#[no_mangle]
+pub unsafe extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
+    run_ret(GL_FALSE as GLboolean, |c| {
+        outside(c)?;
+        if n < 0 {
+            return Err(Error::InvalidValue);
+        }
+        // SAFETY: caller contract.
+        let names = unsafe { read(textures, n as usize) }.unwrap_or_default();
+        // All resident: GL_TRUE, and `residences` is left alone (as the
+        // reference page allows).
+        let _ = residences;
+        Ok(c.are_textures_resident(&names)? as GLboolean)
+    })
+}
+
+fn tex_param(target: GLenum, pname: GLenum, v: &[f32]) {
+    run(|c| {
+        outside(c)?;
+        let t = TexTarget::try_from(target)?;
+        if pname == GL_TEXTURE_BORDER_COLOR && v.len() < 4 {
+            return Err(Error::InvalidEnum);
+        }
+        c.tex_parameter(t, pname, v)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    tex_param(target, pname, &[param])
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    tex_param(target, pname, &[param as f32])
+}
+
+fn param_count(pname: GLenum) -> usize {
+    if pname == GL_TEXTURE_BORDER_COLOR {
+        4
+    } else {
+        1
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, param_count(pname)) } {
+        tex_param(target, pname, &v)
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, param_count(pname)) } {
+        // Table 2.9 for the integer border colour; the rest directly.
+        let f: Vec<f32> = if pname == GL_TEXTURE_BORDER_COLOR {
+            v.iter().map(|&x| convert::int(x)).collect()
+        } else {
+            v.iter().map(|&x| x as f32).collect()
+        };
+        tex_param(target, pname, &f)
+    }
+}
+
+/// Writes the values of a glGetTexParameter query converted by `conv`.
+///
+/// # Safety
+/// `out` is NULL or has room for every value.
+unsafe fn get_param<T>(
+    target: GLenum,
+    pname: GLenum,
+    out: *mut T,
+    conv: impl Fn(GetKind, f64) -> T,
+) {
+    run(|c| {
+        outside(c)?;
+        let (k, v) = c.get_tex_parameter(TexTarget::try_from(target)?, pname)?;
+        // SAFETY: caller contract.
+        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = conv(k, s);
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_param(target, pname, params, |_, x| x as f32) }
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_param(target, pname, params, |k, x| {
+            convert::to_int(x, k == GetKind::Normalized)
+        })
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    run(|c| {
+        outside(c)?;
+        c.active_texture(texture)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glClientActiveTexture(texture: GLenum) {
+    run(|c| c.client_active_texture(texture))
+}
