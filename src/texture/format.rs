@@ -97,10 +97,9 @@ pub fn base_of(internal: i32) -> GlResult<BaseFormat> {
         | GL_COMPRESSED_RGB => Rgb,
         GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12
         | GL_RGBA16 | GL_COMPRESSED_RGBA => Rgba,
-        GL_DEPTH_COMPONENT
-        | GL_DEPTH_COMPONENT16
-        | GL_DEPTH_COMPONENT24
-        | GL_DEPTH_COMPONENT32 => Depth,
+        GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT16 | GL_DEPTH_COMPONENT24 | GL_DEPTH_COMPONENT32 => {
+            Depth
+        }
         _ => return Err(Error::InvalidValue),
     })
 }
