@@ -317,8 +317,9 @@ impl Context {
             },
             varyings: crate::raster::setup::Varyings {
                 color_sum: self.st.light.enabled && self.st.light.separate_specular,
-                tex_units: 0,
+                tex_units: self.tex_capture,
             },
+            tex: self.tex_stages(self.tex_capture),
         }
     }
 
@@ -347,6 +348,9 @@ impl Context {
             lighter.shade(verts, runs, &mut front, &mut back);
         }
         crate::tnl::transform(&mvp, verts, lit.then_some(&front[..]), &mut cv);
+        if self.tex_capture != 0 {
+            self.texcoords_into(verts, &mut cv);
+        }
         let v = &self.st.viewport;
         let p = &self.st.polygon;
         let ps = PrimState {
@@ -374,5 +378,43 @@ impl Context {
         self.lit_front = front;
         self.lit_back = back;
         self.maybe_flush();
+    }
+
+    /// Texture coordinates of the textured units into the vertices'
+    /// attribute slots: recorded coordinates, generated ones where texgen
+    /// is on (§2.11.4), then the unit's texture matrix (§2.11.2).
+    fn texcoords_into(&self, verts: &[Vertex], cv: &mut [ClipVert]) {
+        use crate::raster::setup::slot;
+        let mv = self.st.transform.modelview.top();
+        let mut eye: Vec<[f32; 4]> = Vec::new();
+        let mut eye_n: Vec<[f32; 3]> = Vec::new();
+        let mut gen: Vec<[f32; 4]> = Vec::new();
+        let mut m = self.tex_capture;
+        while m != 0 {
+            let u = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let mut coords: &[[f32; 4]] = &self.tex_verts[u];
+            let g = &self.st.texture.units[u].gen;
+            if g.any_enabled() {
+                if g.needs_eye() && eye.is_empty() {
+                    eye.extend(verts.iter().map(|v| mv.transform(v.obj)));
+                }
+                if g.needs_normal() && eye_n.is_empty() {
+                    let x = crate::light::NormalXform::new(&self.st.light, mv);
+                    eye_n.extend(verts.iter().map(|v| x.apply(v.normal)));
+                }
+                let obj: Vec<[f32; 4]> = verts.iter().map(|v| v.obj).collect();
+                gen.clear();
+                gen.resize(coords.len(), [0.0; 4]);
+                g.generate(&obj, &eye, &eye_n, coords, &mut gen);
+                coords = &gen;
+            }
+            let tm = self.st.transform.texture[u].top();
+            let identity = *tm == crate::math::Mat4::IDENTITY;
+            for (c, &t) in cv.iter_mut().zip(coords) {
+                let t = if identity { t } else { tm.transform(t) };
+                c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+            }
+        }
     }
 }

@@ -148,6 +148,10 @@ pub enum Cap {
     ColorMaterial,
     Normalize,
     RescaleNormal,
+    /// GL_TEXTURE_1D/2D/3D/CUBE_MAP of the active texture unit.
+    Texture(crate::texture::object::TexTarget),
+    /// GL_TEXTURE_GEN_S/T/R/Q (0..4) of the active texture unit.
+    TexGen(u8),
 }
 
 impl TryFrom<u32> for Cap {
@@ -164,6 +168,13 @@ impl TryFrom<u32> for Cap {
             GL_COLOR_MATERIAL => Cap::ColorMaterial,
             GL_NORMALIZE => Cap::Normalize,
             GL_RESCALE_NORMAL => Cap::RescaleNormal,
+            GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
+                Cap::Texture(crate::texture::object::TexTarget::try_from(v)?)
+            }
+            GL_TEXTURE_GEN_S => Cap::TexGen(0),
+            GL_TEXTURE_GEN_T => Cap::TexGen(1),
+            GL_TEXTURE_GEN_R => Cap::TexGen(2),
+            GL_TEXTURE_GEN_Q => Cap::TexGen(3),
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -184,6 +195,8 @@ impl Cap {
             Cap::ColorMaterial => GL_COLOR_MATERIAL,
             Cap::Normalize => GL_NORMALIZE,
             Cap::RescaleNormal => GL_RESCALE_NORMAL,
+            Cap::Texture(t) => t.gl(),
+            Cap::TexGen(i) => GL_TEXTURE_GEN_S + i as u32,
         }
     }
 
@@ -214,14 +227,6 @@ impl Cap {
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE
                 | GL_STENCIL_TEST
-                | GL_TEXTURE_1D
-                | GL_TEXTURE_2D
-                | GL_TEXTURE_3D
-                | GL_TEXTURE_CUBE_MAP
-                | GL_TEXTURE_GEN_Q
-                | GL_TEXTURE_GEN_R
-                | GL_TEXTURE_GEN_S
-                | GL_TEXTURE_GEN_T
         )
     }
 }

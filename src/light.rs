@@ -225,13 +225,49 @@ pub fn rescale_factor(n: &[[f32; 3]; 3]) -> f32 {
     }
 }
 
+/// The transformation of normals to eye space (GL 1.5 §2.11.3): the
+/// inverse transpose of the modelview, then GL_NORMALIZE or
+/// GL_RESCALE_NORMAL. Lighting and texture coordinate generation share it.
+#[derive(Clone, Copy, Debug)]
+pub struct NormalXform {
+    m: [[f32; 3]; 3],
+    normalize: bool,
+    rescale: Option<f32>,
+}
+
+impl NormalXform {
+    pub fn new(l: &Lighting, mv: &Mat4) -> Self {
+        let m = normal_matrix(mv);
+        // GL_NORMALIZE wins over GL_RESCALE_NORMAL: normalizing already
+        // gives unit normals.
+        let rescale = (l.rescale_normal && !l.normalize).then(|| rescale_factor(&m));
+        NormalXform {
+            m,
+            normalize: l.normalize,
+            rescale,
+        }
+    }
+
+    #[inline]
+    pub fn apply(&self, v: [f32; 3]) -> [f32; 3] {
+        let nm = &self.m;
+        let t: [f32; 3] =
+            std::array::from_fn(|r| nm[r][0] * v[0] + nm[r][1] * v[1] + nm[r][2] * v[2]);
+        if self.normalize {
+            normalize3(t)
+        } else if let Some(f) = self.rescale {
+            t.map(|c| c * f)
+        } else {
+            t
+        }
+    }
+}
+
 /// Everything one batch's lighting needs, captured from the state.
 pub struct Lighter {
     lights: Vec<LightSetup>,
     mv: Mat4,
-    normal: [[f32; 3]; 3],
-    normalize: bool,
-    rescale: Option<f32>,
+    xform: NormalXform,
     needs_eye: bool,
     local_viewer: bool,
     two_side: bool,
@@ -242,7 +278,6 @@ pub struct Lighter {
 
 impl Lighter {
     pub fn new(l: &Lighting, mv: &Mat4) -> Self {
-        let normal = normal_matrix(mv);
         let mut needs_eye = l.local_viewer;
         let lights: Vec<LightSetup> = l
             .lights
@@ -272,15 +307,10 @@ impl Lighter {
                 }
             })
             .collect();
-        // GL_NORMALIZE wins over GL_RESCALE_NORMAL: normalizing already
-        // gives unit normals (§2.11.3).
-        let rescale = (l.rescale_normal && !l.normalize).then(|| rescale_factor(&normal));
         Lighter {
             lights,
             mv: *mv,
-            normal,
-            normalize: l.normalize,
-            rescale,
+            xform: NormalXform::new(l, mv),
             needs_eye,
             local_viewer: l.local_viewer,
             two_side: l.two_side,
@@ -306,17 +336,8 @@ impl Lighter {
     ) {
         let n = verts.len();
         let mut s = Soa::new(n);
-        // Eye-space normals (§2.11.3).
-        let nm = &self.normal;
         for (i, v) in verts.iter().enumerate() {
-            let v = v.normal;
-            let mut t: [f32; 3] =
-                std::array::from_fn(|r| nm[r][0] * v[0] + nm[r][1] * v[1] + nm[r][2] * v[2]);
-            if self.normalize {
-                t = normalize3(t);
-            } else if let Some(f) = self.rescale {
-                t = t.map(|c| c * f);
-            }
+            let t = self.xform.apply(v.normal);
             for k in 0..3 {
                 s.n[k][i] = t[k];
             }

@@ -18,7 +18,7 @@ use crate::raster::Scene;
 use crate::tnl::ClipVert;
 
 /// What primitive processing needs of the GL state, captured per batch.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct PrimState {
     pub viewport: [f32; 4],
     pub depth_range: [f32; 2],

@@ -206,13 +206,15 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_COLOR_MATERIAL, Cap::ColorMaterial),
         (GL_NORMALIZE, Cap::Normalize),
         (GL_RESCALE_NORMAL, Cap::RescaleNormal),
+        (GL_TEXTURE_2D, Cap::Texture(TexTarget::T2D)),
+        (GL_TEXTURE_CUBE_MAP, Cap::Texture(TexTarget::CubeMap)),
+        (GL_TEXTURE_GEN_Q, Cap::TexGen(3)),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
     for v in [
-        GL_TEXTURE_2D,
         GL_FOG,
         GL_STENCIL_TEST,
         GL_ALPHA_TEST,
@@ -413,7 +415,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_TEXTURE_2D, GL_FOG, GL_STENCIL_TEST, GL_ALPHA_TEST] {
+    for cap in [GL_FOG, GL_STENCIL_TEST, GL_ALPHA_TEST] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

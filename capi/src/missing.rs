@@ -336,31 +336,6 @@ pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetTexEnvfv(_target: GLenum, _pname: GLenum, _params: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexEnviv(_target: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexGendv(_coord: GLenum, _pname: GLenum, _params: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexGenfv(_coord: GLenum, _pname: GLenum, _params: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexGeniv(_coord: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetTexImage(
     _target: GLenum,
     _level: GLint,
@@ -835,56 +810,6 @@ pub extern "C" fn glTexCoordPointer(
     _stride: GLsizei,
     _pointer: *const GLvoid,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexEnvf(_target: GLenum, _pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexEnvfv(_target: GLenum, _pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexEnvi(_target: GLenum, _pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexEnviv(_target: GLenum, _pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGend(_coord: GLenum, _pname: GLenum, _param: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGendv(_coord: GLenum, _pname: GLenum, _params: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGenf(_coord: GLenum, _pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGenfv(_coord: GLenum, _pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGeni(_coord: GLenum, _pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexGeniv(_coord: GLenum, _pname: GLenum, _params: *const GLint) {
     crate::boundary::missing();
 }
 

@@ -229,3 +229,205 @@ pub extern "C" fn glActiveTexture(texture: GLenum) {
 pub extern "C" fn glClientActiveTexture(texture: GLenum) {
     run(|c| c.client_active_texture(texture))
 }
+
+// ---- glTexEnv, glTexGen ----
+
+fn env_count(pname: GLenum) -> usize {
+    if pname == GL_TEXTURE_ENV_COLOR {
+        4
+    } else {
+        1
+    }
+}
+
+fn tex_env(target: GLenum, pname: GLenum, v: &[f32]) {
+    run(|c| {
+        outside(c)?;
+        if v.len() < env_count(pname) {
+            return Err(Error::InvalidEnum);
+        }
+        c.tex_env(target, pname, v)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    tex_env(target, pname, &[param])
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    tex_env(target, pname, &[param as f32])
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, env_count(pname)) } {
+        tex_env(target, pname, &v)
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, env_count(pname)) } {
+        let f: Vec<f32> = if pname == GL_TEXTURE_ENV_COLOR {
+            v.iter().map(|&x| convert::int(x)).collect()
+        } else {
+            v.iter().map(|&x| x as f32).collect()
+        };
+        tex_env(target, pname, &f)
+    }
+}
+
+/// # Safety
+/// `out` is NULL or has room for every value.
+unsafe fn get_env<T>(target: GLenum, pname: GLenum, out: *mut T, conv: impl Fn(GetKind, f64) -> T) {
+    run(|c| {
+        outside(c)?;
+        let (k, v) = c.get_tex_env(target, pname)?;
+        // SAFETY: caller contract.
+        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = conv(k, s);
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_env(target, pname, params, |_, x| x as f32) }
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_env(target, pname, params, |k, x| {
+            convert::to_int(x, k == GetKind::Normalized)
+        })
+    }
+}
+
+fn gen_count(pname: GLenum) -> usize {
+    if pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE {
+        4
+    } else {
+        1
+    }
+}
+
+fn tex_gen(coord: GLenum, pname: GLenum, v: &[f64]) {
+    run(|c| {
+        outside(c)?;
+        if v.len() < gen_count(pname) {
+            return Err(Error::InvalidEnum);
+        }
+        c.tex_gen(coord, pname, v)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    tex_gen(coord, pname, &[param as f64])
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    tex_gen(coord, pname, &[param as f64])
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    tex_gen(coord, pname, &[param])
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, gen_count(pname)) } {
+        tex_gen(
+            coord,
+            pname,
+            &v.iter().map(|&x| x as f64).collect::<Vec<_>>(),
+        )
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, gen_count(pname)) } {
+        tex_gen(
+            coord,
+            pname,
+            &v.iter().map(|&x| x as f64).collect::<Vec<_>>(),
+        )
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { read(params, gen_count(pname)) } {
+        tex_gen(coord, pname, &v)
+    }
+}
+
+/// # Safety
+/// `out` is NULL or has room for every value.
+unsafe fn get_gen<T>(coord: GLenum, pname: GLenum, out: *mut T, conv: impl Fn(f64) -> T) {
+    run(|c| {
+        outside(c)?;
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: caller contract.
+        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = conv(s);
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_gen(coord, pname, params, |x| convert::to_int(x, false)) }
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_gen(coord, pname, params, |x| x as f32) }
+}
+
+/// # Safety
+/// `params` is NULL or has room for the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_gen(coord, pname, params, |x| x) }
+}

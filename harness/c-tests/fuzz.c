@@ -863,9 +863,9 @@ static void section_fuzz(void)
                 want = GL_NO_ERROR;
             else if (in_set(e1, not_caps, 12))
                 want = GL_INVALID_ENUM;
-            else if (e1 == GL_LIGHTING)
+            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D)
                 want = GL_NO_ERROR;
-            else if (e1 == GL_TEXTURE_2D || e1 == GL_FOG)
+            else if (e1 == GL_FOG)
                 want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "gl%sable(0x%x)", op ? "Dis" : "En", e1);
             break;

@@ -33,6 +33,7 @@ impl Context {
         self.verts = verts;
         self.verts.clear();
         self.mat_runs.clear();
+        self.tex_capture = 0;
         Ok(())
     }
 

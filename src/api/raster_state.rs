@@ -36,6 +36,14 @@ impl Context {
             }
             Cap::Normalize => l.normalize = on,
             Cap::RescaleNormal => l.rescale_normal = on,
+            Cap::Texture(t) => {
+                let u = self.st.texture.active;
+                self.st.texture.units[u].enabled[t.index()] = on;
+            }
+            Cap::TexGen(i) => {
+                let u = self.st.texture.active;
+                self.st.texture.units[u].gen.coords[i as usize & 3].enabled = on;
+            }
         }
         Ok(())
     }
@@ -65,6 +73,14 @@ impl Context {
             Cap::ColorMaterial => l.color_material,
             Cap::Normalize => l.normalize,
             Cap::RescaleNormal => l.rescale_normal,
+            Cap::Texture(t) => {
+                let u = &self.st.texture.units[self.st.texture.active];
+                u.enabled[t.index()]
+            }
+            Cap::TexGen(i) => {
+                let u = &self.st.texture.units[self.st.texture.active];
+                u.gen.coords[i as usize & 3].enabled
+            }
         }
     }
 

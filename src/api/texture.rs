@@ -296,3 +296,83 @@ impl Context {
         m
     }
 }
+
+impl Context {
+    /// The snapshot of the textured units in `mask` for a draw.
+    pub(crate) fn tex_stages(&self, mask: u8) -> Option<crate::texture::StagesRef> {
+        if mask == 0 {
+            return None;
+        }
+        let mut v = Vec::new();
+        for (u, unit) in self.st.texture.units.iter().enumerate() {
+            if mask & (1 << u) == 0 {
+                continue;
+            }
+            let Some(target) = unit.active_target() else {
+                continue;
+            };
+            let obj = self.texture_of(u, target);
+            let img_base = obj
+                .image(0, obj.params.base_level as usize)
+                .map(|i| i.base)
+                .unwrap_or(BaseFormat::Rgba);
+            let base = if img_base == BaseFormat::Depth {
+                obj.params.depth_mode
+            } else {
+                img_base
+            };
+            v.push(crate::texture::Stage {
+                unit: u,
+                obj,
+                target,
+                base,
+                env: unit.env,
+            });
+        }
+        Some(crate::texture::StagesRef(Arc::new(crate::texture::Stages(
+            v,
+        ))))
+    }
+}
+
+impl Context {
+    /// glTexEnv{if}[v] for the active unit (`target` GL_TEXTURE_ENV or
+    /// GL_TEXTURE_FILTER_CONTROL; enums as floats, integer colours already
+    /// mapped by table 2.9).
+    pub fn tex_env(&mut self, target: u32, pname: u32, params: &[f32]) -> GlResult {
+        self.outside_begin_end()?;
+        let u = self.st.texture.active;
+        let mut env = self.st.texture.units[u].env;
+        env.set(target, pname, params, MAX_UNITS)?;
+        self.st.texture.units[u].env = env;
+        Ok(())
+    }
+
+    /// glGetTexEnv{if}v of the active unit.
+    pub fn get_tex_env(&self, target: u32, pname: u32) -> GlResult<(GetKind, Vec<f64>)> {
+        self.outside_begin_end()?;
+        self.st.texture.units[self.st.texture.active]
+            .env
+            .get(target, pname)
+    }
+
+    /// glTexGen{ifd}[v] for the active unit: GL_EYE_PLANE is transformed
+    /// by the inverse of the current modelview (§2.11.4).
+    pub fn tex_gen(&mut self, coord: u32, pname: u32, params: &[f64]) -> GlResult {
+        self.outside_begin_end()?;
+        let mv = *self.st.transform.modelview.top();
+        let u = self.st.texture.active;
+        let mut g = self.st.texture.units[u].gen;
+        g.set(coord, pname, params, &mv)?;
+        self.st.texture.units[u].gen = g;
+        Ok(())
+    }
+
+    /// glGetTexGen{ifd}v of the active unit.
+    pub fn get_tex_gen(&self, coord: u32, pname: u32) -> GlResult<Vec<f64>> {
+        self.outside_begin_end()?;
+        self.st.texture.units[self.st.texture.active]
+            .gen
+            .get(coord, pname)
+    }
+}

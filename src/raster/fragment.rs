@@ -7,7 +7,7 @@ use crate::enums::{BlendFactor, CompareFunc};
 
 /// The state per-fragment operations need; captured when a primitive is
 /// binned, immutable while tiles are rasterized.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FragState {
     /// Depth test enabled *and* a depth buffer present.
     pub depth_test: bool,
@@ -19,6 +19,8 @@ pub struct FragState {
     /// The attributes primitives interpolate; `color_sum`: the secondary
     /// colour is added to the primary (§3.9).
     pub varyings: Varyings,
+    /// The textured units (None: untextured).
+    pub tex: Option<crate::texture::StagesRef>,
 }
 
 /// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`

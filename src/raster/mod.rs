@@ -6,6 +6,7 @@
 
 pub mod fragment;
 pub mod setup;
+pub mod textured;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -94,7 +95,7 @@ impl Scene {
     /// The index of `st` in this scene, adding it if it differs from the last one.
     pub fn state_index(&mut self, st: &FragState) -> u32 {
         if self.states.last() != Some(st) {
-            self.states.push(*st);
+            self.states.push(st.clone());
         }
         (self.states.len() - 1) as u32
     }
@@ -317,6 +318,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
     if r.is_empty() {
         return;
     }
+    let tex = textured::TexShader::new(st, t.flat);
     // Flat colour planes are constants: convert once.
     let flat = t.flat.then(|| {
         let mut a = [0.0f32; setup::NV];
@@ -367,7 +369,14 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                 }
             }
             if mask != 0 {
-                if let Some(c) = flat {
+                if let Some(sh) = &tex {
+                    for l in 0..n {
+                        if mask & (1 << l) != 0 {
+                            let rgba = sh.shade(p, &t.oow, x + l as i32, y);
+                            st.write_color(color, i0 + l, rgba);
+                        }
+                    }
+                } else if let Some(c) = flat {
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
                             st.write_color(color, i0 + l, c);

@@ -24,6 +24,9 @@ pub struct TexUnit {
     pub enabled: [bool; 4],
     /// Bound texture names, by `TexTarget::index` (0: the default texture).
     pub bound: [u32; 4],
+    pub env: env::TexEnv,
+    /// Coordinate generation, with the GL_TEXTURE_GEN_* enables.
+    pub gen: texgen::TexGen,
 }
 
 impl TexUnit {
@@ -48,4 +51,40 @@ pub struct Texturing {
     pub active: usize,
     pub client_active: usize,
     pub units: [TexUnit; MAX_UNITS],
+}
+
+/// What one textured unit contributes to a draw, as the rasterizer sees it:
+/// the object (its images and parameters at the time of the draw), the
+/// target, the base format texture functions use, the environment.
+#[derive(Clone, Debug)]
+pub struct Stage {
+    pub unit: usize,
+    pub obj: std::sync::Arc<object::TexObject>,
+    pub target: TexTarget,
+    /// The base format of the level-base image; a depth texture's
+    /// GL_DEPTH_TEXTURE_MODE (§3.8.5).
+    pub base: format::BaseFormat,
+    pub env: env::TexEnv,
+}
+
+/// The textured units of a draw, in unit order, shared by every primitive
+/// of the draw. Compared by identity.
+#[derive(Clone, Debug)]
+pub struct Stages(pub Vec<Stage>);
+
+/// A shared `Stages`, equal only to itself (a draw's snapshot).
+#[derive(Clone, Debug)]
+pub struct StagesRef(pub std::sync::Arc<Stages>);
+
+impl PartialEq for StagesRef {
+    fn eq(&self, other: &Self) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl std::ops::Deref for StagesRef {
+    type Target = Stages;
+    fn deref(&self) -> &Stages {
+        &self.0
+    }
 }
