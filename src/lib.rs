@@ -12,6 +12,10 @@ mod enums;
 mod error;
 mod framebuffer;
 mod math;
+// glReadPixels uses pack; unpack and the float paths wait for glTexImage*
+// and glDrawPixels.
+#[allow(dead_code)]
+mod pixel;
 mod prim;
 mod raster;
 mod state;
