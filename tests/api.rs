@@ -180,8 +180,15 @@ fn read_pixels_colour_formats_float() {
     use PixelFormat as F;
     let mut gl = readback_ctx();
     let fl = PixelType::Float;
-    // Table 2.9: an 8-bit component k is the float k / 255.
-    let want = |c: &[u8]| c.iter().map(|&k| c8(k)).collect::<Vec<_>>();
+    // Table 2.9's k / 255, computed as Mesa does: k · (1/255) in f32,
+    // which differs from the quotient for 30, 50, 100, 200, 250
+    // (harness/c-tests/probes/pixel_pack.c J).
+    let want = |c: &[u8]| {
+        c.iter()
+            .map(|&k| k as f32 * (1.0 / 255.0))
+            .collect::<Vec<_>>()
+    };
+    assert_ne!(want(&[30])[0], 30.0 / 255.0);
     assert_eq!(
         floats(&read(&mut gl, 0, 2, F::Rgba, fl)),
         [want(&A), want(&B)].concat()
@@ -195,8 +202,9 @@ fn read_pixels_colour_formats_float() {
         want(&[30, 20, 10, 40, 50, 100, 200, 250])
     );
     assert_eq!(floats(&read(&mut gl, 0, 2, F::Alpha, fl)), want(&[40, 250]));
+    // L = R + G + B summed in f32 (Mesa: 0x1.e1e1e4p-3, pixel_pack.c E).
     let l = floats(&read(&mut gl, 0, 2, F::Luminance, fl));
-    assert!((l[0] - 60.0 / 255.0).abs() < 1e-6, "L = {}", l[0]);
+    assert_eq!(l[0], f32::from_bits(0x3e70_f0f2), "L = {}", l[0]);
     assert_eq!(l[1], 1.0, "L is clamped to 1");
 }
 
@@ -227,6 +235,45 @@ fn read_pixels_colour_formats_unsigned_short() {
 }
 
 #[test]
+fn read_pixels_signed_and_wide_types_convert_like_mesa() {
+    // Measured on Mesa 22.3.6 llvmpipe (harness/c-tests/probes/pixel_pack.c
+    // J): an 8-bit component k reads back as BYTE (127k + 127)/255, SHORT
+    // (32767k + 127)/255, INT 8421504k + k/2, UNSIGNED_INT 0x01010101k,
+    // and 10-bit fields as 4k + k/64.
+    use PixelFormat as F;
+    let mut gl = readback_ctx();
+    let ks: Vec<u32> = A.iter().chain(&B).map(|&k| k as u32).collect();
+    let b = read(&mut gl, 0, 2, F::Rgba, PixelType::Byte);
+    assert_eq!(
+        b,
+        ks.iter()
+            .map(|k| ((127 * k + 127) / 255) as u8)
+            .collect::<Vec<_>>()
+    );
+    let s = read(&mut gl, 0, 2, F::Rgba, PixelType::Short);
+    let want: Vec<u16> = ks
+        .iter()
+        .map(|k| ((32767 * k + 127) / 255) as u16)
+        .collect();
+    assert_eq!(u16s(&s), want);
+    let i = read(&mut gl, 0, 2, F::Rgba, PixelType::Int);
+    assert_eq!(
+        u32s(&i),
+        ks.iter().map(|k| 8_421_504 * k + k / 2).collect::<Vec<_>>()
+    );
+    let u = read(&mut gl, 0, 2, F::Rgba, PixelType::UnsignedInt);
+    assert_eq!(
+        u32s(&u),
+        ks.iter().map(|k| 0x0101_0101 * k).collect::<Vec<_>>()
+    );
+    let p = read(&mut gl, 0, 1, F::Rgba, PixelType::UnsignedInt1010102);
+    let f = |k: u32| 4 * k + k / 64;
+    // A: 40 in 2 bits is (3·40 + 127)/255 = 0.
+    let want = (f(10) << 22) | (f(20) << 12) | (f(30) << 2);
+    assert_eq!(u32s(&p), [want]);
+}
+
+#[test]
 fn read_pixels_depth_and_stencil() {
     let mut gl = readback_ctx();
     let d = PixelFormat::DepthComponent;
@@ -250,6 +297,12 @@ fn read_pixels_depth_and_stencil() {
         u16s(&read(&mut gl, 0, 4, d, PixelType::UnsignedShort)),
         [0x4000, 0x8000, 0xFFFF, 0]
     );
+    // UNSIGNED_BYTE truncates ⌊255 f⌋ as Mesa does (0.25 → 63, 0.5 → 127:
+    // pixel_pack.c K, K2).
+    assert_eq!(
+        read(&mut gl, 0, 4, d, PixelType::UnsignedByte),
+        [0x3F, 0x7F, 0xFF, 0]
+    );
     // The raw buffer agrees (bottom row first).
     let raw = gl.depth_buffer();
     assert_eq!(&raw[..4], &[0x40_0000, 0x80_0000, 0xFF_FFFF, 0]);
@@ -267,6 +320,13 @@ fn read_pixels_depth_and_stencil() {
             PixelType::UnsignedByte
         ),
         [0x5A; 4]
+    );
+    // Table 4.5 masks BYTE indices with 2^7 − 1 (Mesa: 200 → 72, pixel_pack.c G2).
+    gl.clear_stencil(200).unwrap();
+    gl.clear(GL_STENCIL_BUFFER_BIT).unwrap();
+    assert_eq!(
+        read(&mut gl, 0, 2, PixelFormat::StencilIndex, PixelType::Byte),
+        [72, 72]
     );
     // GL_PACK_SWAP_BYTES reverses the bytes of each element.
     gl.pixel_store(GL_PACK_SWAP_BYTES, 1.0).unwrap();

@@ -1,6 +1,7 @@
 //! Pixel storage and readback (GL 1.5 §3.6.1, §4.3.2): glPixelStore,
-//! glReadPixels, and the copies between the framebuffer and an OSMesa
-//! caller's buffer or an `image::RgbaImage`.
+//! glReadPixels (placement and conversions in `crate::pixel`), and the
+//! copies between the framebuffer and an OSMesa caller's buffer or an
+//! `image::RgbaImage`.
 
 use crate::context::Context;
 use crate::enums::{PixelFormat, PixelType};
@@ -118,7 +119,8 @@ impl Context {
 
     /// glReadPixels into `out`, which must hold at least
     /// [`Context::read_pixels_size`] bytes (else GL_INVALID_OPERATION).
-    /// Pixels outside the framebuffer leave `out` untouched.
+    /// Pixels outside the framebuffer leave `out` untouched. The
+    /// conversions are `pixel::pack`'s, Mesa's (L = R + G + B).
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(
         &mut self,
@@ -152,27 +154,15 @@ impl Context {
         match format {
             PixelFormat::DepthComponent => {
                 let z = self.gather(vx, vy, vw, vh, |t, i| t.depth[i]);
-                if legacy_differs(format, ty) {
-                    legacy::pack(&ps, &vis, legacy::Src::Depth(&z), out)
-                } else {
-                    pack::pack_depth24(&ps, &vis, &z, out)
-                }
+                pack::pack_depth24(&ps, &vis, &z, out)
             }
             PixelFormat::StencilIndex => {
                 let s = self.gather(vx, vy, vw, vh, |t, i| t.stencil[i] as u32);
-                if legacy_differs(format, ty) {
-                    legacy::pack(&ps, &vis, legacy::Src::Index(&s), out)
-                } else {
-                    pack::pack_index(&ps, &vis, &s, out)
-                }
+                pack::pack_index(&ps, &vis, &s, out)
             }
             _ => {
                 let c = self.gather(vx, vy, vw, vh, |t, i| unpack_rgba(t.color[i]));
-                if legacy_differs(format, ty) {
-                    legacy::pack(&ps, &vis, legacy::Src::Color(&c), out)
-                } else {
-                    pack::pack_rgba8(&ps, &vis, &c, Luminance::Sum, out)
-                }
+                pack::pack_rgba8(&ps, &vis, &c, Luminance::Sum, out)
             }
         }
     }
@@ -340,322 +330,5 @@ fn visible_store(ps: &PixelStore, w: i32, dx: i32, dy: i32) -> PixelStore {
         skip_pixels: ps.skip_pixels.saturating_add(dx),
         skip_rows: ps.skip_rows.saturating_add(dy),
         ..*ps
-    }
-}
-
-/// Format/type pairs whose glReadPixels output softgl keeps from before
-/// `crate::pixel` existed, although Mesa gives other values (measured by
-/// harness/c-tests/probes/pixel_pack.c, sections J, K2, G2): colour as
-/// FLOAT (k/255 where Mesa has k·(1/255)), UNSIGNED_INT, BYTE, SHORT, INT
-/// and the 10-bit packed types; depth as UNSIGNED_BYTE and UNSIGNED_SHORT;
-/// stencil as BYTE (unmasked). Every other pair goes through
-/// `pixel::pack`, whose output for them is the old one.
-fn legacy_differs(format: PixelFormat, ty: PixelType) -> bool {
-    use PixelType as T;
-    match format {
-        PixelFormat::DepthComponent => matches!(ty, T::UnsignedByte | T::UnsignedShort),
-        PixelFormat::StencilIndex => ty == T::Byte,
-        _ => matches!(
-            ty,
-            T::Float
-                | T::UnsignedInt
-                | T::Byte
-                | T::Short
-                | T::Int
-                | T::UnsignedInt1010102
-                | T::UnsignedInt2101010Rev
-        ),
-    }
-}
-
-/// The conversions glReadPixels used before `crate::pixel`, unchanged
-/// (GL 1.5 table 4.6 literally, f = k/255): used for the pairs of
-/// [`legacy_differs`], and in the tests as the oracle that the other pairs
-/// did not change.
-mod legacy {
-    use super::*;
-
-    pub enum Src<'a> {
-        Color(&'a [[u8; 4]]),
-        Depth(&'a [u32]),
-        Index(&'a [u32]),
-    }
-
-    pub fn pack(ps: &PixelStore, img: &ClientImage, src: Src, out: &mut [u8]) -> GlResult {
-        let lay = Layout::new(ps, img)?;
-        lay.check_len(out.len())?;
-        let swap = lay.swap;
-        let w = lay.width;
-        lay.for_each_row_mut(out, |r, row| {
-            for (k, dst) in row.chunks_exact_mut(lay.group).enumerate() {
-                let g = r * w + k;
-                match &src {
-                    Src::Color(c) => pack_color(dst, img.format, img.ty, c[g], swap),
-                    Src::Depth(z) => pack_depth(dst, img.ty, z[g], swap),
-                    Src::Index(s) => pack_index(dst, img.ty, s[g], swap),
-                }
-            }
-        });
-        Ok(())
-    }
-
-    /// Components per pixel of a client format, or None for the index formats
-    /// handled separately.
-    fn components(f: PixelFormat) -> usize {
-        match f {
-            PixelFormat::ColorIndex
-            | PixelFormat::StencilIndex
-            | PixelFormat::DepthComponent
-            | PixelFormat::Red
-            | PixelFormat::Green
-            | PixelFormat::Blue
-            | PixelFormat::Alpha
-            | PixelFormat::Luminance => 1,
-            PixelFormat::LuminanceAlpha => 2,
-            PixelFormat::Rgb | PixelFormat::Bgr => 3,
-            PixelFormat::Rgba | PixelFormat::Bgra => 4,
-        }
-    }
-
-    /// Bit layout of a packed type: component widths from the most significant
-    /// bits down (or from the least significant up for the _REV types).
-    fn packed_layout(t: PixelType) -> Option<(usize, &'static [u32], bool)> {
-        use PixelType::*;
-        Some(match t {
-            UnsignedByte332 => (1, &[3, 3, 2], false),
-            UnsignedByte233Rev => (1, &[3, 3, 2], true),
-            UnsignedShort565 => (2, &[5, 6, 5], false),
-            UnsignedShort565Rev => (2, &[5, 6, 5], true),
-            UnsignedShort4444 => (2, &[4, 4, 4, 4], false),
-            UnsignedShort4444Rev => (2, &[4, 4, 4, 4], true),
-            UnsignedShort5551 => (2, &[5, 5, 5, 1], false),
-            UnsignedShort1555Rev => (2, &[5, 5, 5, 1], true),
-            UnsignedInt8888 => (4, &[8, 8, 8, 8], false),
-            UnsignedInt8888Rev => (4, &[8, 8, 8, 8], true),
-            UnsignedInt1010102 => (4, &[10, 10, 10, 2], false),
-            UnsignedInt2101010Rev => (4, &[10, 10, 10, 2], true),
-            _ => return None,
-        })
-    }
-
-    fn type_size(t: PixelType) -> usize {
-        match t {
-            PixelType::UnsignedByte | PixelType::Byte | PixelType::Bitmap => 1,
-            PixelType::UnsignedShort | PixelType::Short => 2,
-            PixelType::UnsignedInt | PixelType::Int | PixelType::Float => 4,
-            p => packed_layout(p).map(|l| l.0).unwrap_or(1),
-        }
-    }
-
-    /// Packs one float component (already in [0,1], or [-1,1]) into `t`.
-    fn put_component(out: &mut [u8], t: PixelType, c: f32, swap: bool) {
-        let bytes: Vec<u8> = match t {
-            PixelType::UnsignedByte => vec![crate::math::unorm8(c)],
-            PixelType::Byte => vec![(((255.0 * c) as i32 - 1) / 2) as i8 as u8],
-            PixelType::UnsignedShort => ((c.clamp(0.0, 1.0) * 65535.0).round_ties_even() as u16)
-                .to_ne_bytes()
-                .to_vec(),
-            PixelType::Short => ((((65535.0 * c) as i32 - 1) / 2) as i16)
-                .to_ne_bytes()
-                .to_vec(),
-            PixelType::UnsignedInt => ((c.clamp(0.0, 1.0) as f64 * 4_294_967_295.0).round() as u32)
-                .to_ne_bytes()
-                .to_vec(),
-            PixelType::Int => ((2_147_483_647.0 * c as f64) as i32).to_ne_bytes().to_vec(),
-            PixelType::Float => c.to_ne_bytes().to_vec(),
-            _ => vec![0],
-        };
-        put_bytes(out, &bytes, swap);
-    }
-
-    /// Stores one element's native-endian bytes, reversed with GL_PACK_SWAP_BYTES.
-    fn put_bytes(dst: &mut [u8], b: &[u8], swap: bool) {
-        let n = b.len();
-        for i in 0..n {
-            dst[i] = if swap { b[n - 1 - i] } else { b[i] };
-        }
-    }
-
-    fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], swap: bool) {
-        let f = c.map(|v| v as f32 / 255.0);
-        let comps: &[f32] = &match format {
-            PixelFormat::Red => [f[0], 0.0, 0.0, 0.0],
-            PixelFormat::Green => [f[1], 0.0, 0.0, 0.0],
-            PixelFormat::Blue => [f[2], 0.0, 0.0, 0.0],
-            PixelFormat::Alpha => [f[3], 0.0, 0.0, 0.0],
-            // GL 1.5 §4.3.2: L = R + G + B, clamped.
-            PixelFormat::Luminance => [(f[0] + f[1] + f[2]).min(1.0), 0.0, 0.0, 0.0],
-            PixelFormat::LuminanceAlpha => [(f[0] + f[1] + f[2]).min(1.0), f[3], 0.0, 0.0],
-            PixelFormat::Rgb | PixelFormat::Rgba => f,
-            PixelFormat::Bgr | PixelFormat::Bgra => [f[2], f[1], f[0], f[3]],
-            _ => [0.0; 4],
-        };
-        let n = components(format);
-        if let Some((size, bits, rev)) = packed_layout(ty) {
-            let mut v: u32 = 0;
-            let mut shift = 0u32;
-            // Non-REV: the first component takes the most significant bits.
-            let order: Vec<usize> = if rev {
-                (0..bits.len()).collect()
-            } else {
-                (0..bits.len()).rev().collect()
-            };
-            for &k in &order {
-                let b = bits[k];
-                let max = (1u32 << b) - 1;
-                let q = (comps[k].clamp(0.0, 1.0) * max as f32).round_ties_even() as u32;
-                v |= q << shift;
-                shift += b;
-            }
-            let elem: Vec<u8> = match size {
-                1 => vec![v as u8],
-                2 => (v as u16).to_ne_bytes().to_vec(),
-                _ => v.to_ne_bytes().to_vec(),
-            };
-            put_bytes(dst, &elem, swap);
-            return;
-        }
-        let es = type_size(ty);
-        if ty == PixelType::UnsignedByte {
-            for k in 0..n {
-                dst[k] = match format {
-                    PixelFormat::Luminance | PixelFormat::LuminanceAlpha if k == 0 => {
-                        crate::math::unorm8(comps[0])
-                    }
-                    _ => (comps[k] * 255.0).round() as u8,
-                };
-            }
-            return;
-        }
-        for k in 0..n {
-            put_component(&mut dst[k * es..(k + 1) * es], ty, comps[k], swap);
-        }
-    }
-
-    fn pack_depth(dst: &mut [u8], ty: PixelType, z24: u32, swap: bool) {
-        // FINDINGS §3.1: UINT = (z << 8) | (z >> 16); FLOAT = z / (2^24 − 1).
-        let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
-        match ty {
-            PixelType::UnsignedInt => put(dst, &((z24 << 8) | (z24 >> 16)).to_ne_bytes()),
-            PixelType::UnsignedShort => put(dst, &((z24 >> 8) as u16).to_ne_bytes()),
-            PixelType::UnsignedByte => dst[0] = (z24 >> 16) as u8,
-            _ => {
-                let f = (z24 as f64 / 16_777_215.0) as f32;
-                put_component(dst, ty, f, swap)
-            }
-        }
-    }
-
-    fn pack_index(dst: &mut [u8], ty: PixelType, s: u32, swap: bool) {
-        let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
-        match ty {
-            PixelType::UnsignedByte | PixelType::Byte => dst[0] = s as u8,
-            PixelType::UnsignedShort | PixelType::Short => put(dst, &(s as u16).to_ne_bytes()),
-            PixelType::UnsignedInt | PixelType::Int => put(dst, &s.to_ne_bytes()),
-            PixelType::Float => put(dst, &(s as f32).to_ne_bytes()),
-            _ => {}
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const FORMATS: [PixelFormat; 12] = [
-        PixelFormat::StencilIndex,
-        PixelFormat::DepthComponent,
-        PixelFormat::Red,
-        PixelFormat::Green,
-        PixelFormat::Blue,
-        PixelFormat::Alpha,
-        PixelFormat::Rgb,
-        PixelFormat::Rgba,
-        PixelFormat::Bgr,
-        PixelFormat::Bgra,
-        PixelFormat::Luminance,
-        PixelFormat::LuminanceAlpha,
-    ];
-
-    fn types() -> Vec<PixelType> {
-        (0..0x9000u32)
-            .filter_map(|v| PixelType::try_from(v).ok())
-            .filter(|&t| t != PixelType::Bitmap)
-            .collect()
-    }
-
-    /// xorshift bytes.
-    fn noise(n: usize) -> Vec<u8> {
-        let mut s = 0x2545_f491u32;
-        (0..n)
-            .map(|_| {
-                s ^= s << 13;
-                s ^= s >> 17;
-                s ^= s << 5;
-                (s >> 8) as u8
-            })
-            .collect()
-    }
-
-    #[test]
-    fn pixel_pack_reproduces_the_old_readback_where_it_is_used() {
-        // Every pair glReadPixels sends through `pixel::pack` gives the bytes
-        // the old conversions gave: every byte value in every channel, 4096
-        // random pixels (luminance sums), depths and stencil values.
-        let mut colors: Vec<[u8; 4]> = (0..=255u8)
-            .map(|i| [i, i.wrapping_mul(7), i.wrapping_mul(13), 255 - i])
-            .collect();
-        colors.extend(
-            noise(4 * 4096)
-                .chunks_exact(4)
-                .map(|c| [c[0], c[1], c[2], c[3]]),
-        );
-        let n = colors.len();
-        let depths: Vec<u32> = noise(4 * n)
-            .chunks_exact(4)
-            .map(|c| u32::from_le_bytes([c[0], c[1], c[2], 0]))
-            .chain([0, 0xff_ffff, 0x80_0000, 0x40_0000])
-            .take(n)
-            .collect();
-        let stencil: Vec<u32> = (0..n as u32).map(|i| i & 0xff).collect();
-        let mut checked = 0;
-        for swap in [false, true] {
-            let ps = PixelStore {
-                swap_bytes: swap,
-                alignment: 1,
-                ..PixelStore::default()
-            };
-            for f in FORMATS {
-                for t in types() {
-                    if layout::validate(f, t).is_err() || legacy_differs(f, t) {
-                        continue;
-                    }
-                    let img = ClientImage::new_2d(f, t, n, 1);
-                    let size = Layout::new(&ps, &img).unwrap().size;
-                    let (mut new, mut old) = (vec![0u8; size], vec![0u8; size]);
-                    let (a, b) = match f {
-                        PixelFormat::DepthComponent => (
-                            pack::pack_depth24(&ps, &img, &depths, &mut new),
-                            legacy::pack(&ps, &img, legacy::Src::Depth(&depths), &mut old),
-                        ),
-                        PixelFormat::StencilIndex => (
-                            pack::pack_index(&ps, &img, &stencil, &mut new),
-                            legacy::pack(&ps, &img, legacy::Src::Index(&stencil), &mut old),
-                        ),
-                        _ => (
-                            pack::pack_rgba8(&ps, &img, &colors, Luminance::Sum, &mut new),
-                            legacy::pack(&ps, &img, legacy::Src::Color(&colors), &mut old),
-                        ),
-                    };
-                    a.unwrap();
-                    b.unwrap();
-                    assert!(new == old, "{f:?} {t:?} swap {swap}");
-                    checked += 1;
-                }
-            }
-        }
-        // Colour: UB, US in 10 formats, 4 + 6·2 packed pairs; depth 5 types;
-        // stencil 6 types; with and without swapping.
-        assert_eq!(checked, 2 * (20 + 16 + 5 + 6));
     }
 }
