@@ -13,6 +13,10 @@ mod error;
 mod framebuffer;
 mod light;
 mod math;
+// glReadPixels uses pack; unpack and the float paths wait for glTexImage*
+// and glDrawPixels.
+#[allow(dead_code)]
+mod pixel;
 mod prim;
 mod raster;
 mod state;

@@ -1,12 +1,16 @@
 //! Pixel storage and readback (GL 1.5 §3.6.1, §4.3.2): glPixelStore,
-//! glReadPixels, and the copies between the framebuffer and an OSMesa
-//! caller's buffer or an `image::RgbaImage`.
+//! glReadPixels (placement and conversions in `crate::pixel`), and the
+//! copies between the framebuffer and an OSMesa caller's buffer or an
+//! `image::RgbaImage`.
 
 use crate::context::Context;
 use crate::enums::{PixelFormat, PixelType};
 use crate::error::{Error, GlResult};
-use crate::framebuffer::unpack_rgba;
+use crate::framebuffer::{unpack_rgba, Tile};
 use crate::gl::*;
+use crate::pixel::layout::{self, Layout};
+use crate::pixel::pack::{self, Luminance};
+use crate::pixel::ClientImage;
 use crate::state::PixelStore;
 
 /// Layouts of an OSMesa colour buffer (all 8 bits per channel except 565).
@@ -28,133 +32,6 @@ impl BufferFormat {
             BufferFormat::Rgb | BufferFormat::Bgr => 3,
             BufferFormat::Rgb565 => 2,
         }
-    }
-}
-
-/// Components per pixel of a client format, or None for the index formats
-/// handled separately.
-fn components(f: PixelFormat) -> usize {
-    match f {
-        PixelFormat::ColorIndex
-        | PixelFormat::StencilIndex
-        | PixelFormat::DepthComponent
-        | PixelFormat::Red
-        | PixelFormat::Green
-        | PixelFormat::Blue
-        | PixelFormat::Alpha
-        | PixelFormat::Luminance => 1,
-        PixelFormat::LuminanceAlpha => 2,
-        PixelFormat::Rgb | PixelFormat::Bgr => 3,
-        PixelFormat::Rgba | PixelFormat::Bgra => 4,
-    }
-}
-
-/// Bit layout of a packed type: component widths from the most significant
-/// bits down (or from the least significant up for the _REV types).
-fn packed_layout(t: PixelType) -> Option<(usize, &'static [u32], bool)> {
-    use PixelType::*;
-    Some(match t {
-        UnsignedByte332 => (1, &[3, 3, 2], false),
-        UnsignedByte233Rev => (1, &[3, 3, 2], true),
-        UnsignedShort565 => (2, &[5, 6, 5], false),
-        UnsignedShort565Rev => (2, &[5, 6, 5], true),
-        UnsignedShort4444 => (2, &[4, 4, 4, 4], false),
-        UnsignedShort4444Rev => (2, &[4, 4, 4, 4], true),
-        UnsignedShort5551 => (2, &[5, 5, 5, 1], false),
-        UnsignedShort1555Rev => (2, &[5, 5, 5, 1], true),
-        UnsignedInt8888 => (4, &[8, 8, 8, 8], false),
-        UnsignedInt8888Rev => (4, &[8, 8, 8, 8], true),
-        UnsignedInt1010102 => (4, &[10, 10, 10, 2], false),
-        UnsignedInt2101010Rev => (4, &[10, 10, 10, 2], true),
-        _ => return None,
-    })
-}
-
-fn type_size(t: PixelType) -> usize {
-    match t {
-        PixelType::UnsignedByte | PixelType::Byte | PixelType::Bitmap => 1,
-        PixelType::UnsignedShort | PixelType::Short => 2,
-        PixelType::UnsignedInt | PixelType::Int | PixelType::Float => 4,
-        p => packed_layout(p).map(|l| l.0).unwrap_or(1),
-    }
-}
-
-/// Where each row of a client image starts (GL 1.5 §3.6.4, §4.3.2).
-pub(crate) struct ClientLayout {
-    pub offset: usize,
-    pub stride: usize,
-    pub group: usize,
-    pub elem: usize,
-    /// Bytes the client buffer must hold.
-    pub size: usize,
-}
-
-pub(crate) fn client_layout(
-    ps: &PixelStore,
-    w: usize,
-    h: usize,
-    f: PixelFormat,
-    t: PixelType,
-) -> ClientLayout {
-    let elem = type_size(t);
-    let group = if packed_layout(t).is_some() {
-        elem
-    } else {
-        elem * components(f)
-    };
-    let l = if ps.row_length > 0 {
-        ps.row_length as usize
-    } else {
-        w
-    };
-    let a = ps.alignment as usize;
-    let row_bytes = l * group;
-    let stride = if elem >= a {
-        row_bytes
-    } else {
-        row_bytes.div_ceil(a) * a
-    };
-    let offset = ps.skip_rows as usize * stride + ps.skip_pixels as usize * group;
-    let size = if w == 0 || h == 0 {
-        0
-    } else {
-        offset + (h - 1) * stride + w * group
-    };
-    ClientLayout {
-        offset,
-        stride,
-        group,
-        elem,
-        size,
-    }
-}
-
-/// Packs one float component (already in [0,1], or [-1,1]) into `t`.
-fn put_component(out: &mut [u8], t: PixelType, c: f32, swap: bool) {
-    let bytes: Vec<u8> = match t {
-        PixelType::UnsignedByte => vec![crate::math::unorm8(c)],
-        PixelType::Byte => vec![(((255.0 * c) as i32 - 1) / 2) as i8 as u8],
-        PixelType::UnsignedShort => ((c.clamp(0.0, 1.0) * 65535.0).round_ties_even() as u16)
-            .to_ne_bytes()
-            .to_vec(),
-        PixelType::Short => ((((65535.0 * c) as i32 - 1) / 2) as i16)
-            .to_ne_bytes()
-            .to_vec(),
-        PixelType::UnsignedInt => ((c.clamp(0.0, 1.0) as f64 * 4_294_967_295.0).round() as u32)
-            .to_ne_bytes()
-            .to_vec(),
-        PixelType::Int => ((2_147_483_647.0 * c as f64) as i32).to_ne_bytes().to_vec(),
-        PixelType::Float => c.to_ne_bytes().to_vec(),
-        _ => vec![0],
-    };
-    put_bytes(out, &bytes, swap);
-}
-
-/// Stores one element's native-endian bytes, reversed with GL_PACK_SWAP_BYTES.
-fn put_bytes(dst: &mut [u8], b: &[u8], swap: bool) {
-    let n = b.len();
-    for i in 0..n {
-        dst[i] = if swap { b[n - 1 - i] } else { b[i] };
     }
 }
 
@@ -220,7 +97,8 @@ impl Context {
         if w <= 0 || h <= 0 {
             return 0;
         }
-        client_layout(&self.st.pack, w as usize, h as usize, format, ty).size
+        let img = ClientImage::new_2d(format, ty, w as usize, h as usize);
+        Layout::new(&self.st.pack, &img).map_or(0, |l| l.size)
     }
 
     fn check_read(&self, w: i32, h: i32, format: PixelFormat, ty: PixelType) -> GlResult {
@@ -228,20 +106,7 @@ impl Context {
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
         }
-        if ty == PixelType::Bitmap
-            && !matches!(format, PixelFormat::ColorIndex | PixelFormat::StencilIndex)
-        {
-            return Err(Error::InvalidEnum);
-        }
-        if let Some((_, bits, _)) = packed_layout(ty) {
-            let ok = match bits.len() {
-                3 => matches!(format, PixelFormat::Rgb),
-                _ => matches!(format, PixelFormat::Rgba | PixelFormat::Bgra),
-            };
-            if !ok {
-                return Err(Error::InvalidOperation);
-            }
-        }
+        layout::validate(format, ty)?;
         match format {
             // RGBA contexts have no colour indices (GL 1.5 §4.3.2).
             PixelFormat::ColorIndex => Err(Error::InvalidOperation),
@@ -254,7 +119,8 @@ impl Context {
 
     /// glReadPixels into `out`, which must hold at least
     /// [`Context::read_pixels_size`] bytes (else GL_INVALID_OPERATION).
-    /// Pixels outside the framebuffer leave `out` untouched.
+    /// Pixels outside the framebuffer leave `out` untouched. The
+    /// conversions are `pixel::pack`'s, Mesa's (L = R + G + B).
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(
         &mut self,
@@ -270,46 +136,58 @@ impl Context {
         if w == 0 || h == 0 {
             return Ok(());
         }
-        let lay = client_layout(&self.st.pack, w as usize, h as usize, format, ty);
-        if out.len() < lay.size {
-            return Err(Error::InvalidOperation);
-        }
+        let img = ClientImage::new_2d(format, ty, w as usize, h as usize);
+        Layout::new(&self.st.pack, &img)?.check_len(out.len())?;
         self.flush_scene();
-        let swap = self.st.pack.swap_bytes && lay.elem > 1;
-        let fb_h = self.fb.height;
-        let fb_w = self.fb.width;
         // Visible part of the rectangle, GL window coordinates.
         let gx0 = x.max(0);
-        let gx1 = x.saturating_add(w).min(fb_w);
+        let gx1 = x.saturating_add(w).min(self.fb.width);
         let gy0 = y.max(0);
-        let gy1 = y.saturating_add(h).min(fb_h);
+        let gy1 = y.saturating_add(h).min(self.fb.height);
         if gx0 >= gx1 || gy0 >= gy1 {
             return Ok(());
         }
-        for gy in gy0..gy1 {
-            let row = fb_h - 1 - gy;
-            let dst_row = lay.offset + (gy - y) as usize * lay.stride;
-            self.fb
-                .for_each_span(gx0, row, gx1 - gx0, 1, |tile, _, sx, n, i| {
-                    for k in 0..n as usize {
-                        let px = sx + k as i32;
-                        let o = dst_row + (px - x) as usize * lay.group;
-                        let dst = &mut out[o..o + lay.group];
-                        match format {
-                            PixelFormat::DepthComponent => {
-                                let z = tile.depth[i + k];
-                                pack_depth(dst, ty, z, swap);
-                            }
-                            PixelFormat::StencilIndex => {
-                                let s = tile.stencil[i + k] as u32;
-                                pack_index(dst, ty, s, swap);
-                            }
-                            _ => pack_color(dst, format, ty, unpack_rgba(tile.color[i + k]), swap),
-                        }
-                    }
-                });
+        // Pack just the visible groups, as a sub-image of the client's.
+        let ps = visible_store(&self.st.pack, w, gx0 - x, gy0 - y);
+        let vis = ClientImage::new_2d(format, ty, (gx1 - gx0) as usize, (gy1 - gy0) as usize);
+        let (vx, vy, vw, vh) = (gx0, gy0, gx1 - gx0, gy1 - gy0);
+        match format {
+            PixelFormat::DepthComponent => {
+                let z = self.gather(vx, vy, vw, vh, |t, i| t.depth[i]);
+                pack::pack_depth24(&ps, &vis, &z, out)
+            }
+            PixelFormat::StencilIndex => {
+                let s = self.gather(vx, vy, vw, vh, |t, i| t.stencil[i] as u32);
+                pack::pack_index(&ps, &vis, &s, out)
+            }
+            _ => {
+                let c = self.gather(vx, vy, vw, vh, |t, i| unpack_rgba(t.color[i]));
+                pack::pack_rgba8(&ps, &vis, &c, Luminance::Sum, out)
+            }
         }
-        Ok(())
+    }
+
+    /// One value per pixel of the GL window rectangle (x, y, w, h), which
+    /// lies inside the framebuffer: rows bottom first, as client images.
+    fn gather<T: Copy + Default>(
+        &self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        get: impl Fn(&Tile, usize) -> T,
+    ) -> Vec<T> {
+        let fb_h = self.fb.height;
+        let mut v = vec![T::default(); (w * h) as usize];
+        // GL rows y..y+h are raster rows fb_h-y-h .. fb_h-y-1.
+        self.fb
+            .for_each_span(x, fb_h - y - h, w, h, |tile, row, sx, n, i| {
+                let o = ((fb_h - 1 - row - y) * w + (sx - x)) as usize;
+                for k in 0..n as usize {
+                    v[o + k] = get(tile, i + k);
+                }
+            });
+        v
     }
 
     /// The colour buffer as an image, top row first. Finishes drawing first.
@@ -444,83 +322,13 @@ impl Context {
     }
 }
 
-fn pack_color(dst: &mut [u8], format: PixelFormat, ty: PixelType, c: [u8; 4], swap: bool) {
-    let f = c.map(|v| v as f32 / 255.0);
-    let comps: &[f32] = &match format {
-        PixelFormat::Red => [f[0], 0.0, 0.0, 0.0],
-        PixelFormat::Green => [f[1], 0.0, 0.0, 0.0],
-        PixelFormat::Blue => [f[2], 0.0, 0.0, 0.0],
-        PixelFormat::Alpha => [f[3], 0.0, 0.0, 0.0],
-        // GL 1.5 §4.3.2: L = R + G + B, clamped.
-        PixelFormat::Luminance => [(f[0] + f[1] + f[2]).min(1.0), 0.0, 0.0, 0.0],
-        PixelFormat::LuminanceAlpha => [(f[0] + f[1] + f[2]).min(1.0), f[3], 0.0, 0.0],
-        PixelFormat::Rgb | PixelFormat::Rgba => f,
-        PixelFormat::Bgr | PixelFormat::Bgra => [f[2], f[1], f[0], f[3]],
-        _ => [0.0; 4],
-    };
-    let n = components(format);
-    if let Some((size, bits, rev)) = packed_layout(ty) {
-        let mut v: u32 = 0;
-        let mut shift = 0u32;
-        // Non-REV: the first component takes the most significant bits.
-        let order: Vec<usize> = if rev {
-            (0..bits.len()).collect()
-        } else {
-            (0..bits.len()).rev().collect()
-        };
-        for &k in &order {
-            let b = bits[k];
-            let max = (1u32 << b) - 1;
-            let q = (comps[k].clamp(0.0, 1.0) * max as f32).round_ties_even() as u32;
-            v |= q << shift;
-            shift += b;
-        }
-        let elem: Vec<u8> = match size {
-            1 => vec![v as u8],
-            2 => (v as u16).to_ne_bytes().to_vec(),
-            _ => v.to_ne_bytes().to_vec(),
-        };
-        put_bytes(dst, &elem, swap);
-        return;
-    }
-    let es = type_size(ty);
-    if ty == PixelType::UnsignedByte {
-        for k in 0..n {
-            dst[k] = match format {
-                PixelFormat::Luminance | PixelFormat::LuminanceAlpha if k == 0 => {
-                    crate::math::unorm8(comps[0])
-                }
-                _ => (comps[k] * 255.0).round() as u8,
-            };
-        }
-        return;
-    }
-    for k in 0..n {
-        put_component(&mut dst[k * es..(k + 1) * es], ty, comps[k], swap);
-    }
-}
-
-fn pack_depth(dst: &mut [u8], ty: PixelType, z24: u32, swap: bool) {
-    // FINDINGS §3.1: UINT = (z << 8) | (z >> 16); FLOAT = z / (2^24 − 1).
-    let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
-    match ty {
-        PixelType::UnsignedInt => put(dst, &((z24 << 8) | (z24 >> 16)).to_ne_bytes()),
-        PixelType::UnsignedShort => put(dst, &((z24 >> 8) as u16).to_ne_bytes()),
-        PixelType::UnsignedByte => dst[0] = (z24 >> 16) as u8,
-        _ => {
-            let f = (z24 as f64 / 16_777_215.0) as f32;
-            put_component(dst, ty, f, swap)
-        }
-    }
-}
-
-fn pack_index(dst: &mut [u8], ty: PixelType, s: u32, swap: bool) {
-    let put = |dst: &mut [u8], b: &[u8]| put_bytes(dst, b, swap);
-    match ty {
-        PixelType::UnsignedByte | PixelType::Byte => dst[0] = s as u8,
-        PixelType::UnsignedShort | PixelType::Short => put(dst, &(s as u16).to_ne_bytes()),
-        PixelType::UnsignedInt | PixelType::Int => put(dst, &s.to_ne_bytes()),
-        PixelType::Float => put(dst, &(s as f32).to_ne_bytes()),
-        _ => {}
+/// The pack parameters that place the visible (dx, dy)-offset part of a
+/// `w`-wide glReadPixels rectangle where the whole rectangle would put it.
+fn visible_store(ps: &PixelStore, w: i32, dx: i32, dy: i32) -> PixelStore {
+    PixelStore {
+        row_length: if ps.row_length > 0 { ps.row_length } else { w },
+        skip_pixels: ps.skip_pixels.saturating_add(dx),
+        skip_rows: ps.skip_rows.saturating_add(dy),
+        ..*ps
     }
 }
