@@ -101,6 +101,7 @@ impl ContextBuilder {
             lit_back: Vec::new(),
             tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
+            tex_proxies: TexTarget::ALL.map(TexObject::new),
         })
     }
 }
@@ -156,6 +157,8 @@ pub struct Context {
     pub(crate) tex_ns: SharedNamespace,
     /// The default textures (name 0) of each target; never shared.
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
+    /// The proxy textures of each target (sizes only, §3.8.11).
+    pub(crate) tex_proxies: [TexObject; 4],
 }
 
 impl Context {

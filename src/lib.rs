@@ -24,6 +24,7 @@ mod texture;
 mod tnl;
 
 pub use api::{BufferFormat, GetKind};
+pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder};
 pub use enums::*;
 pub use error::{Error, GlResult};

@@ -10,5 +10,6 @@ mod lighting;
 mod missing;
 mod multitex;
 mod osmesa;
+mod teximage;
 mod texture;
 mod types;

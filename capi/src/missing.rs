@@ -81,59 +81,6 @@ pub extern "C" fn glCopyPixels(
 }
 
 #[no_mangle]
-pub extern "C" fn glCopyTexImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _border: GLint,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCopyTexImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _border: GLint,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCopyTexSubImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCopyTexSubImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
@@ -332,37 +279,6 @@ pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
 
 #[no_mangle]
 pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexImage(
-    _target: GLenum,
-    _level: GLint,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *mut GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexLevelParameterfv(
-    _target: GLenum,
-    _level: GLint,
-    _pname: GLenum,
-    _params: *mut GLfloat,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetTexLevelParameteriv(
-    _target: GLenum,
-    _level: GLint,
-    _pname: GLenum,
-    _params: *mut GLint,
-) {
     crate::boundary::missing();
 }
 
@@ -814,63 +730,6 @@ pub extern "C" fn glTexCoordPointer(
 }
 
 #[no_mangle]
-pub extern "C" fn glTexImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLint,
-    _width: GLsizei,
-    _border: GLint,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _border: GLint,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexSubImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _width: GLsizei,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexSubImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glVertexPointer(
     _size: GLint,
     _type: GLenum,
@@ -881,21 +740,6 @@ pub extern "C" fn glVertexPointer(
 }
 
 // GL_VERSION_1_2
-
-#[no_mangle]
-pub extern "C" fn glCopyTexSubImage3D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _zoffset: GLint,
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-) {
-    crate::boundary::missing();
-}
 
 #[no_mangle]
 pub extern "C" fn glDrawRangeElements(
@@ -909,132 +753,7 @@ pub extern "C" fn glDrawRangeElements(
     crate::boundary::missing();
 }
 
-#[no_mangle]
-pub extern "C" fn glTexImage3D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _depth: GLsizei,
-    _border: GLint,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glTexSubImage3D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _zoffset: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _depth: GLsizei,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
 // GL_VERSION_1_3
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _width: GLsizei,
-    _border: GLint,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _width: GLsizei,
-    _height: GLsizei,
-    _border: GLint,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexImage3D(
-    _target: GLenum,
-    _level: GLint,
-    _internalformat: GLenum,
-    _width: GLsizei,
-    _height: GLsizei,
-    _depth: GLsizei,
-    _border: GLint,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexSubImage1D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _width: GLsizei,
-    _format: GLenum,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexSubImage2D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCompressedTexSubImage3D(
-    _target: GLenum,
-    _level: GLint,
-    _xoffset: GLint,
-    _yoffset: GLint,
-    _zoffset: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _depth: GLsizei,
-    _format: GLenum,
-    _imageSize: GLsizei,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetCompressedTexImage(_target: GLenum, _level: GLint, _img: *mut GLvoid) {
-    crate::boundary::missing();
-}
 
 #[no_mangle]
 pub extern "C" fn glSampleCoverage(_value: GLfloat, _invert: GLboolean) {

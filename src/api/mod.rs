@@ -7,8 +7,10 @@ mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;
+mod teximage;
 mod texture;
 
 pub use begin_end::convert;
 pub use get::GetKind;
 pub use pixels::BufferFormat;
+pub use teximage::{ImageTarget, PixelData};
