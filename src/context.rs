@@ -19,6 +19,23 @@ use std::sync::Arc;
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
+/// A texture object namespace that several contexts can share (a share
+/// list), before or after they exist.
+#[derive(Clone, Debug)]
+pub struct TextureNamespace(SharedNamespace);
+
+impl TextureNamespace {
+    pub fn new() -> Self {
+        TextureNamespace(Namespace::new_shared())
+    }
+}
+
+impl Default for TextureNamespace {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// Configuration of a context's buffers and rasterizer.
 #[derive(Clone, Debug)]
 pub struct ContextBuilder {
@@ -37,6 +54,12 @@ impl ContextBuilder {
     /// `sharelist`): names and objects are common to both (GL 1.5 §3.8.12).
     pub fn share_with(mut self, other: &Context) -> Self {
         self.share = Some(other.tex_ns.clone());
+        self
+    }
+
+    /// Uses `ns` for texture objects, shared with every context using it.
+    pub fn share_namespace(mut self, ns: &TextureNamespace) -> Self {
+        self.share = Some(ns.0.clone());
         self
     }
 
@@ -184,6 +207,11 @@ impl Context {
     /// Framebuffer height in pixels.
     pub fn height(&self) -> u32 {
         self.fb.height as u32
+    }
+
+    /// The texture namespace this context uses (to share it).
+    pub fn texture_namespace(&self) -> TextureNamespace {
+        TextureNamespace(self.tex_ns.clone())
     }
 
     /// Rasterizer threads in use.

@@ -25,7 +25,7 @@ mod tnl;
 
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
-pub use context::{Context, ContextBuilder};
+pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};
 pub use texture::object::TexTarget;

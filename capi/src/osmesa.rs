@@ -10,7 +10,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::boundary::{current_ptr, set_current};
 use crate::types::*;
 use sgl::gl::*;
-use sgl::{BufferFormat, Context};
+use sgl::{BufferFormat, Context, TextureNamespace};
 
 pub const OSMESA_BGRA: GLenum = 0x1;
 pub const OSMESA_ARGB: GLenum = 0x2;
@@ -50,6 +50,8 @@ pub struct OsmesaContext {
     y_up: bool,
     /// Backing store handed out by OSMesaGetDepthBuffer.
     depth_copy: Vec<u32>,
+    /// Texture objects, shared with the `sharelist` context given at creation.
+    textures: TextureNamespace,
 }
 
 impl OsmesaContext {
@@ -115,7 +117,26 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
 }
 
-fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint) -> *mut OsmesaContext {
+/// The texture namespace of a new context: its `sharelist`'s, or a new one.
+///
+/// # Safety
+/// `share` is NULL or a live context from OSMesaCreateContext*.
+unsafe fn namespace_of(share: *mut OsmesaContext) -> TextureNamespace {
+    if share.is_null() {
+        TextureNamespace::new()
+    } else {
+        // SAFETY: caller contract.
+        unsafe { (*share).textures.clone() }
+    }
+}
+
+fn create(
+    format: GLenum,
+    depth: GLint,
+    stencil: GLint,
+    accum: GLint,
+    textures: TextureNamespace,
+) -> *mut OsmesaContext {
     let fmt = match format {
         GL_RGBA => BufferFormat::Rgba,
         OSMESA_BGRA => BufferFormat::Bgra,
@@ -143,29 +164,41 @@ fn create(format: GLenum, depth: GLint, stencil: GLint, accum: GLint) -> *mut Os
         row_length: 0,
         y_up: true,
         depth_copy: Vec::new(),
+        textures,
     }))
 }
 
 /// OSMesaCreateContext(format, sharelist): depth 16, stencil 8 as Mesa does.
+///
+/// # Safety
+/// `sharelist` is NULL or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContext(
+pub unsafe extern "C" fn OSMesaCreateContext(
     format: GLenum,
-    _sharelist: *mut OsmesaContext,
+    sharelist: *mut OsmesaContext,
 ) -> *mut OsmesaContext {
-    guard(std::ptr::null_mut(), || create(format, 16, 8, 0))
+    // SAFETY: forwarded caller contract.
+    guard(std::ptr::null_mut(), || {
+        create(format, 16, 8, 0, unsafe { namespace_of(sharelist) })
+    })
 }
 
 /// OSMesaCreateContextExt.
+///
+/// # Safety
+/// `sharelist` is NULL or a live context.
 #[no_mangle]
-pub extern "C" fn OSMesaCreateContextExt(
+pub unsafe extern "C" fn OSMesaCreateContextExt(
     format: GLenum,
     depth_bits: GLint,
     stencil_bits: GLint,
     accum_bits: GLint,
-    _sharelist: *mut OsmesaContext,
+    sharelist: *mut OsmesaContext,
 ) -> *mut OsmesaContext {
     guard(std::ptr::null_mut(), || {
-        create(format, depth_bits, stencil_bits, accum_bits)
+        // SAFETY: forwarded caller contract.
+        let ns = unsafe { namespace_of(sharelist) };
+        create(format, depth_bits, stencil_bits, accum_bits, ns)
     })
 }
 
@@ -176,7 +209,7 @@ pub extern "C" fn OSMesaCreateContextExt(
 #[no_mangle]
 pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attribs: *const i32,
-    _sharelist: *mut OsmesaContext,
+    sharelist: *mut OsmesaContext,
 ) -> *mut OsmesaContext {
     guard(std::ptr::null_mut(), || {
         let (mut format, mut depth, mut stencil, mut accum) = (GL_RGBA, 24, 8, 0);
@@ -219,7 +252,10 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
         if (major, minor) > (1, 5) {
             return std::ptr::null_mut();
         }
-        create(format, depth, stencil, accum)
+        // SAFETY: forwarded caller contract.
+        create(format, depth, stencil, accum, unsafe {
+            namespace_of(sharelist)
+        })
     })
 }
 
@@ -291,6 +327,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                     .depth_bits(c.depth_bits)
                     .stencil_bits(c.stencil_bits)
                     .accum_bits(c.accum_bits)
+                    .share_namespace(&c.textures)
                     .build();
                 match built {
                     Ok(g) => c.gl = Some(g),

@@ -23,6 +23,8 @@ struct Built {
     lighting: PathBuf,
     /// lighting.c linked with the system libOSMesa, where installed.
     lighting_mesa: Option<PathBuf>,
+    texture: PathBuf,
+    texture_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -63,11 +65,32 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let texture = out.join("texture");
+        compile_c(
+            &src.join("texture.c"),
+            &texture,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let texture_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("texture-mesa");
+            compile_c(
+                &src.join("texture.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
             threads,
             lighting,
             lighting_mesa,
+            texture,
+            texture_mesa,
             out,
         }
     })
@@ -160,6 +183,23 @@ fn lighting_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 60);
         }
         None => eprintln!("system libOSMesa not installed: lighting checks not run on Mesa"),
+    }
+}
+
+#[test]
+fn texture_errors_and_queries() {
+    let out = run(&built().texture, &[], 70);
+    assert!(out.contains("ok a texture of the share list is a texture here"));
+}
+
+/// The texture expectations hold on Mesa too (minus the marked ones).
+#[test]
+fn texture_expectations_hold_on_mesa() {
+    match &built().texture_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 70);
+        }
+        None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
     }
 }
 
