@@ -246,7 +246,11 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let st = &scene.states[p.state as usize];
                 let idx = tile.index(p.x, p.y);
                 let Tile { color, depth, .. } = tile;
-                st.apply(color, depth, idx, unorm24(p.z), p.color);
+                let rgba = match textured::TexShader::new(st, false) {
+                    Some(sh) => sh.shade_attrs(&p.attrs, &p.attrs),
+                    None => p.color,
+                };
+                st.apply(color, depth, idx, unorm24(p.z), rgba);
             }
         }
     }
@@ -433,6 +437,18 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
         (fb_h - clip.y1, fb_h - 1 - clip.y0)
     };
     let (first, last) = (l.first.max(lo), l.last.min(hi));
+    let tex = textured::TexShader::new(st, l.flat.is_some());
+    let major = if l.x_major { dx } else { dy };
+    // Attributes at parameter t, perspective-corrected (flat colours kept).
+    let attrs_at = |t: f32| -> [f32; setup::NV] {
+        let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
+        let mut a: [f32; setup::NV] =
+            std::array::from_fn(|k| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w);
+        if let Some(f) = l.flat_attrs {
+            a[..8].copy_from_slice(&f);
+        }
+        a
+    };
     let Tile { color, depth, .. } = tile;
     for i in first..=last {
         let c = i as f32 + 0.5;
@@ -457,24 +473,29 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
             continue;
         }
         let z = unorm24(l.z[0] + t * (l.z[1] - l.z[0]));
-        let rgba = match l.flat {
-            Some(c) => c,
-            None => {
-                let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
-                let a = |k: usize| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w;
-                let s = |k: usize| {
-                    if st.varyings.color_sum {
-                        a(slot::SECONDARY + k)
-                    } else {
-                        0.0
-                    }
-                };
-                [
-                    unorm8(a(0) + s(0)),
-                    unorm8(a(1) + s(1)),
-                    unorm8(a(2) + s(2)),
-                    unorm8(a(3)),
-                ]
+        let rgba = if let Some(sh) = &tex {
+            // One pixel on along the major axis gives the LOD derivative.
+            sh.shade_attrs(&attrs_at(t), &attrs_at(t + 1.0 / major))
+        } else {
+            match l.flat {
+                Some(c) => c,
+                None => {
+                    let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
+                    let a = |k: usize| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w;
+                    let s = |k: usize| {
+                        if st.varyings.color_sum {
+                            a(slot::SECONDARY + k)
+                        } else {
+                            0.0
+                        }
+                    };
+                    [
+                        unorm8(a(0) + s(0)),
+                        unorm8(a(1) + s(1)),
+                        unorm8(a(2) + s(2)),
+                        unorm8(a(3)),
+                    ]
+                }
             }
         };
         let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;

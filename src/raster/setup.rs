@@ -338,6 +338,9 @@ pub struct Line {
     /// Attributes·(1/w) at both ends, or the flat colour.
     pub v: [[f32; NV]; 2],
     pub flat: Option<[u8; 4]>,
+    /// The provoking vertex's colour attributes (slots 0..8) under flat
+    /// shading, for texture environments that need the float colour.
+    pub flat_attrs: Option<[f32; 8]>,
     pub clip: Rect,
     pub state: u32,
 }
@@ -424,6 +427,7 @@ pub fn setup_line(
         oow: [a.oow, b.oow],
         v: [pv(a, attrs[0]), pv(b, attrs[1])],
         flat: flat.map(|c| flat_rgba(c, sum)),
+        flat_attrs: flat.map(|c| std::array::from_fn(|k| c[k])),
         clip,
         state,
     })
@@ -437,6 +441,8 @@ pub struct Point {
     pub y: i32,
     pub z: f32,
     pub color: [u8; 4],
+    /// The vertex's attributes (for texturing).
+    pub attrs: Attrs,
     pub state: u32,
 }
 
@@ -463,6 +469,7 @@ pub fn setup_point(
         y,
         z: v.z,
         color: flat_rgba(attrs, sum),
+        attrs: *attrs,
         state,
     })
 }

@@ -51,7 +51,7 @@ impl<'a> TexShader<'a> {
         ]
     }
 
-    /// The fragment colour at raster pixel (x, y) as RGBA8.
+    /// The fragment colour at raster pixel (x, y) of a triangle as RGBA8.
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32) -> [u8; 4] {
         let (fx, fy) = (x as f32, y as f32);
         let w = 1.0 / oow.eval(fx, fy);
@@ -63,8 +63,56 @@ impl<'a> TexShader<'a> {
             }
         };
         let cf = [attr(0), attr(1), attr(2), attr(3)];
+        let sec = if self.color_sum {
+            [attr(4), attr(5), attr(6)]
+        } else {
+            [0.0; 3]
+        };
         // The quad's top-left pixel and its neighbours give the derivatives.
         let (qx, qy) = ((x & !1) as f32, (y & !1) as f32);
+        self.fragment(cf, sec, |i| {
+            let quad = [
+                self.coord(p, oow, i, qx, qy),
+                self.coord(p, oow, i, qx + 1.0, qy),
+                self.coord(p, oow, i, qx, qy + 1.0),
+            ];
+            (self.coord(p, oow, i, fx, fy), quad)
+        })
+    }
+
+    /// The fragment colour of a line or point: `attrs` holds the
+    /// fragment's attributes (slot layout), `next` those one pixel further
+    /// along the line's major axis (the same for a point, which then
+    /// samples at magnification).
+    pub fn shade_attrs(&self, attrs: &[f32], next: &[f32]) -> [u8; 4] {
+        use super::setup::slot;
+        let cf = [attrs[0], attrs[1], attrs[2], attrs[3]];
+        let sec = if self.color_sum {
+            [attrs[4], attrs[5], attrs[6]]
+        } else {
+            [0.0; 3]
+        };
+        let proj = |a: &[f32], u: usize| -> Coord {
+            let b = slot::TEX + 4 * u;
+            let iq = 1.0 / a[b + 3];
+            [a[b] * iq, a[b + 1] * iq, a[b + 2] * iq]
+        };
+        self.fragment(cf, sec, |i| {
+            let u = self.stages[i].unit;
+            let c = proj(attrs, u);
+            (c, [c, proj(next, u), c])
+        })
+    }
+
+    /// Texturing of one fragment: every stage's texel (coordinates and the
+    /// LOD quad from `coords(stage)`), the environments in unit order, the
+    /// colour sum.
+    fn fragment(
+        &self,
+        cf: [f32; 4],
+        sec: [f32; 3],
+        coords: impl Fn(usize) -> (Coord, [Coord; 3]),
+    ) -> [u8; 4] {
         let mut texels: [Option<([f32; 4], crate::texture::format::BaseFormat)>; MAX_UNITS] =
             [None; MAX_UNITS];
         for (i, s) in self.stages.iter().enumerate() {
@@ -73,11 +121,8 @@ impl<'a> TexShader<'a> {
                 target: s.target,
                 unit_bias: s.env.lod_bias,
             };
-            let c00 = self.coord(p, oow, i, qx, qy);
-            let c10 = self.coord(p, oow, i, qx + 1.0, qy);
-            let c01 = self.coord(p, oow, i, qx, qy + 1.0);
+            let (c, [c00, c10, c01]) = coords(i);
             let lambda = sampler.lambda(c00, c10, c01);
-            let c = self.coord(p, oow, i, fx, fy);
             let t = sampler.sample(c, lambda);
             texels[s.unit] = Some((t.map(|v| v as f32 * (1.0 / 255.0)), s.base));
         }
@@ -86,10 +131,9 @@ impl<'a> TexShader<'a> {
             let (ct, base) = texels[s.unit].expect("sampled above");
             cp = s.env.apply(base, cf, cp, ct, &texels);
         }
-        if self.color_sum {
-            for (k, c) in cp.iter_mut().take(3).enumerate() {
-                *c += attr(4 + k);
-            }
+        // The colour sum follows texturing (§3.9).
+        for (c, s) in cp.iter_mut().zip(sec) {
+            *c += s;
         }
         cp.map(unorm8)
     }
