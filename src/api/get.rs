@@ -24,8 +24,16 @@ pub enum GetKind {
 pub const VENDOR: &str = "softgl\0";
 pub const RENDERER: &str = "softgl tiled software rasterizer\0";
 pub const VERSION: &str = "1.5 softgl 0.1.0\0";
-/// No extensions are implemented yet.
-pub const EXTENSIONS: &str = "\0";
+/// Extensions whose functionality is GL 1.5 core here and that add no
+/// entry points of their own (so a program that checks the string finds
+/// what it needs, and never a suffixed function softgl lacks).
+pub const EXTENSIONS: &str = "GL_ARB_depth_texture GL_ARB_shadow GL_ARB_texture_border_clamp \
+GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine \
+GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 GL_ARB_texture_mirrored_repeat \
+GL_ARB_texture_non_power_of_two GL_EXT_bgra GL_EXT_packed_pixels GL_EXT_rescale_normal \
+GL_EXT_separate_specular_color GL_EXT_texture_edge_clamp GL_EXT_texture_env_add \
+GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_texture_lod_bias \
+GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod\0";
 
 impl Context {
     /// glGetString (the string has a trailing NUL for the C ABI).
