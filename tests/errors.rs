@@ -1591,3 +1591,105 @@ fn lighting_inside_begin_end() {
         vec![0.8, 0.8, 0.8, 1.0]
     );
 }
+
+// ---------------------------------------------------------------- texturing
+
+#[test]
+fn texture_errors_leave_state_unchanged() {
+    let mut gl = ctx(4, 4);
+    let before = snapshot(&gl);
+    let t2 = TexTarget::T2D;
+    let bad_params: &[(u32, f32, Error)] = &[
+        (GL_TEXTURE_MIN_FILTER, GL_REPEAT as f32, Error::InvalidEnum),
+        (
+            GL_TEXTURE_MAG_FILTER,
+            GL_NEAREST_MIPMAP_NEAREST as f32,
+            Error::InvalidEnum,
+        ),
+        (GL_TEXTURE_WRAP_S, GL_LINEAR as f32, Error::InvalidEnum),
+        (GL_TEXTURE_WRAP_R, 0.5, Error::InvalidEnum),
+        (GL_TEXTURE_BASE_LEVEL, -1.0, Error::InvalidValue),
+        (GL_TEXTURE_MAX_LEVEL, -0.5, Error::InvalidValue),
+        (GL_TEXTURE_COMPARE_FUNC, GL_FRONT as f32, Error::InvalidEnum),
+        (GL_DEPTH_TEXTURE_MODE, GL_RGB as f32, Error::InvalidEnum),
+        (GL_TEXTURE_ENV_MODE, GL_MODULATE as f32, Error::InvalidEnum),
+    ];
+    for &(p, v, e) in bad_params {
+        assert_eq!(gl.tex_parameter(t2, p, &[v]), Err(e), "{p:#x} {v}");
+    }
+    let px = [0u8; 64];
+    let p = PixelData {
+        format: PixelFormat::Rgba,
+        ty: PixelType::UnsignedByte,
+        data: Some(&px),
+    };
+    let img = ImageTarget::Tex(t2, 0);
+    assert_eq!(
+        gl.tex_image(img, -1, GL_RGBA as i32, [2, 2, 1], 0, &p),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.tex_image(img, 0, GL_RGBA as i32, [2, 2, 1], 2, &p),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.tex_image(img, 0, 5, [2, 2, 1], 0, &p),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.tex_image(img, 0, GL_RGBA as i32, [-2, 2, 1], 0, &p),
+        Err(Error::InvalidValue)
+    );
+    let cube = ImageTarget::Tex(TexTarget::CubeMap, 3);
+    assert_eq!(
+        gl.tex_image(cube, 0, GL_RGBA as i32, [4, 2, 1], 0, &p),
+        Err(Error::InvalidValue)
+    );
+    let sub = gl.tex_sub_image(img, 0, [0, 0, 0], [1, 1, 1], &p);
+    assert_eq!(
+        sub,
+        Err(Error::InvalidOperation),
+        "sub-image of an undefined level"
+    );
+    assert_eq!(
+        gl.tex_env(GL_TEXTURE_ENV, GL_RGB_SCALE, &[3.0]),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        gl.tex_env(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, &[GL_ADD as f32]),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.tex_gen(GL_R, GL_TEXTURE_GEN_MODE, &[GL_SPHERE_MAP as f64]),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(gl.active_texture(GL_TEXTURE0 + 4), Err(Error::InvalidEnum));
+    assert_eq!(gl.gen_textures(-1), Err(Error::InvalidValue));
+    assert_same_state(&before, &snapshot(&gl), "erroring texture calls");
+    assert_eq!(
+        gl.get_tex_level_parameter(img, 0, GL_TEXTURE_WIDTH)
+            .unwrap()
+            .1,
+        vec![0.0]
+    );
+    // Between glBegin and glEnd.
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.bind_texture(t2, 1), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.tex_parameter(t2, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32]),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.tex_image(img, 0, GL_RGBA as i32, [2, 2, 1], 0, &p),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &[GL_ADD as f32]),
+        Err(Error::InvalidOperation)
+    );
+    // glMultiTexCoord is legal there.
+    gl.multi_tex_coord(GL_TEXTURE1, 0.5, 0.25, 0.0, 1.0)
+        .unwrap();
+    gl.end().unwrap();
+    assert_same_state(&before, &snapshot(&gl), "texture calls inside begin/end");
+}
