@@ -48,6 +48,10 @@ const WORKLOADS: &[Workload] = &[
         name: "lit_spheres",
         frames: [100, 60],
     },
+    Workload {
+        name: "textured",
+        frames: [150, 30],
+    },
 ];
 
 const SIZES: [(u32, u32); 2] = [(640, 480), (1920, 1080)];
