@@ -374,10 +374,11 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             }
             if mask != 0 {
                 if let Some(sh) = &tex {
+                    let mut rgba = [[0u8; 4]; BLOCK];
+                    sh.shade_block(p, &t.oow, x, y, mask, &mut rgba);
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            let rgba = sh.shade(p, &t.oow, x + l as i32, y);
-                            st.write_color(color, i0 + l, rgba);
+                            st.write_color(color, i0 + l, rgba[l]);
                         }
                     }
                 } else if let Some(c) = flat {

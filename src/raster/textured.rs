@@ -14,6 +14,7 @@ use crate::texture::{Stage, MAX_UNITS};
 /// Everything a textured triangle's pixels need besides the planes.
 pub struct TexShader<'a> {
     stages: &'a [Stage],
+    samplers: [Option<Sampler<'a>>; MAX_UNITS],
     /// Plane index of each stage's s (t, r, q follow).
     first: [usize; MAX_UNITS],
     color_sum: bool,
@@ -29,8 +30,14 @@ impl<'a> TexShader<'a> {
             first[i] = next;
             next += 4;
         }
+        let samplers = std::array::from_fn(|i| {
+            stages
+                .get(i)
+                .map(|s| Sampler::new(&s.obj, s.target, s.env.lod_bias))
+        });
         Some(TexShader {
             stages,
+            samplers,
             first,
             color_sum: st.varyings.color_sum,
             flat,
@@ -38,7 +45,7 @@ impl<'a> TexShader<'a> {
     }
 
     /// Texture coordinates of stage `i` at pixel (x, y), divided by q.
-    #[inline]
+    #[inline(always)]
     fn coord(&self, p: &[Plane], oow: &Plane, i: usize, x: f32, y: f32) -> Coord {
         let w = 1.0 / oow.eval(x, y);
         let b = self.first[i];
@@ -51,33 +58,73 @@ impl<'a> TexShader<'a> {
         ]
     }
 
-    /// The fragment colour at raster pixel (x, y) of a triangle as RGBA8.
-    pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32) -> [u8; 4] {
-        let (fx, fy) = (x as f32, y as f32);
-        let w = 1.0 / oow.eval(fx, fy);
-        let attr = |k: usize| {
-            if self.flat {
-                p[k].a0
-            } else {
-                p[k].eval(fx, fy) * w
+    /// The fragment colours of a block of `BLOCK` pixels of row `y` from
+    /// `x` (only the lanes in `mask`): the level of detail once per 2×2
+    /// quad, from the finite differences at the quad's top-left pixel
+    /// (FINDINGS §6.3: constant per quad).
+    #[inline(always)]
+    pub fn shade_block<const BLOCK: usize>(
+        &self,
+        p: &[Plane],
+        oow: &Plane,
+        x: i32,
+        y: i32,
+        mask: u32,
+        out: &mut [[u8; 4]; BLOCK],
+    ) {
+        let qy = (y & !1) as f32;
+        let q0 = x & !1;
+        let mut lod = [[0.0f32; MAX_UNITS]; BLOCK];
+        let nq = ((x + BLOCK as i32 - 1 - q0) / 2 + 1) as usize;
+        for (j, l) in lod.iter_mut().enumerate().take(nq.min(BLOCK)) {
+            // Skip quads no covered lane belongs to.
+            let qx = q0 + 2 * j as i32;
+            let lanes = [qx - x, qx + 1 - x];
+            if !lanes
+                .iter()
+                .any(|&k| (0..BLOCK as i32).contains(&k) && mask & (1 << k) != 0)
+            {
+                continue;
             }
-        };
-        let cf = [attr(0), attr(1), attr(2), attr(3)];
-        let sec = if self.color_sum {
-            [attr(4), attr(5), attr(6)]
-        } else {
-            [0.0; 3]
-        };
-        // The quad's top-left pixel and its neighbours give the derivatives.
-        let (qx, qy) = ((x & !1) as f32, (y & !1) as f32);
-        self.fragment(cf, sec, |i| {
-            let quad = [
-                self.coord(p, oow, i, qx, qy),
-                self.coord(p, oow, i, qx + 1.0, qy),
-                self.coord(p, oow, i, qx, qy + 1.0),
-            ];
-            (self.coord(p, oow, i, fx, fy), quad)
-        })
+            let fq = qx as f32;
+            for (i, s) in self.samplers.iter().enumerate() {
+                if let Some(s) = s {
+                    l[i] = s.lambda(
+                        self.coord(p, oow, i, fq, qy),
+                        self.coord(p, oow, i, fq + 1.0, qy),
+                        self.coord(p, oow, i, fq, qy + 1.0),
+                    );
+                }
+            }
+        }
+        let fy = y as f32;
+        for (k, o) in out.iter_mut().enumerate() {
+            if mask & (1 << k) == 0 {
+                continue;
+            }
+            let px = x + k as i32;
+            let fx = px as f32;
+            let w = 1.0 / oow.eval(fx, fy);
+            let attr = |k: usize| {
+                if self.flat {
+                    p[k].a0
+                } else {
+                    p[k].eval(fx, fy) * w
+                }
+            };
+            let cf = [attr(0), attr(1), attr(2), attr(3)];
+            let sec = if self.color_sum {
+                [attr(4), attr(5), attr(6)]
+            } else {
+                [0.0; 3]
+            };
+            let j = ((px - q0) / 2) as usize;
+            let mut coords = [([0.0; 3], 0.0); MAX_UNITS];
+            for (i, c) in coords.iter_mut().enumerate().take(self.stages.len()) {
+                *c = (self.coord(p, oow, i, fx, fy), lod[j][i]);
+            }
+            *o = self.fragment(cf, sec, &coords);
+        }
     }
 
     /// The fragment colour of a line or point: `attrs` holds the
@@ -97,32 +144,27 @@ impl<'a> TexShader<'a> {
             let iq = 1.0 / a[b + 3];
             [a[b] * iq, a[b + 1] * iq, a[b + 2] * iq]
         };
-        self.fragment(cf, sec, |i| {
-            let u = self.stages[i].unit;
-            let c = proj(attrs, u);
-            (c, [c, proj(next, u), c])
-        })
+        let mut coords = [([0.0; 3], 0.0); MAX_UNITS];
+        for (i, (c, st)) in coords.iter_mut().zip(self.stages).enumerate() {
+            let v = proj(attrs, st.unit);
+            let lambda = self.samplers[i]
+                .as_ref()
+                .map_or(0.0, |s| s.lambda(v, proj(next, st.unit), v));
+            *c = (v, lambda);
+        }
+        self.fragment(cf, sec, &coords)
     }
 
     /// Texturing of one fragment: every stage's texel (coordinates and the
     /// LOD quad from `coords(stage)`), the environments in unit order, the
     /// colour sum.
-    fn fragment(
-        &self,
-        cf: [f32; 4],
-        sec: [f32; 3],
-        coords: impl Fn(usize) -> (Coord, [Coord; 3]),
-    ) -> [u8; 4] {
+    #[inline(always)]
+    fn fragment(&self, cf: [f32; 4], sec: [f32; 3], coords: &[(Coord, f32); MAX_UNITS]) -> [u8; 4] {
         let mut texels: [Option<([f32; 4], crate::texture::format::BaseFormat)>; MAX_UNITS] =
             [None; MAX_UNITS];
-        for (i, s) in self.stages.iter().enumerate() {
-            let sampler = Sampler {
-                obj: &s.obj,
-                target: s.target,
-                unit_bias: s.env.lod_bias,
-            };
-            let (c, [c00, c10, c01]) = coords(i);
-            let lambda = sampler.lambda(c00, c10, c01);
+        for (i, (s, sampler)) in self.stages.iter().zip(&self.samplers).enumerate() {
+            let Some(sampler) = sampler else { continue };
+            let (c, lambda) = coords[i];
             let t = sampler.sample(c, lambda);
             texels[s.unit] = Some((t.map(|v| v as f32 * (1.0 / 255.0)), s.base));
         }

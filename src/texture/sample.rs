@@ -14,7 +14,7 @@ pub const MAX_LOD_BIAS: f32 = 16.0;
 
 /// `e + (m − 1)` for x = m·2^e, m ∈ [1,2): the piecewise-linear log2
 /// llvmpipe uses for the level of detail (FINDINGS §6.3).
-#[inline]
+#[inline(always)]
 pub fn fast_log2(x: f32) -> f32 {
     if x <= 0.0 || x.is_nan() {
         return -1000.0;
@@ -34,18 +34,32 @@ pub struct Sampler<'a> {
     pub target: TexTarget,
     /// The unit's GL_TEXTURE_LOD_BIAS (GL_TEXTURE_FILTER_CONTROL).
     pub unit_bias: f32,
+    /// q of §3.8.8, the last mipmap level used.
+    q: usize,
 }
 
 /// Texture coordinates of one fragment after the division by q: s, t, r
 /// (the cube-map direction for cube maps).
 pub type Coord = [f32; 3];
 
-impl Sampler<'_> {
+impl<'a> Sampler<'a> {
+    pub fn new(obj: &'a TexObject, target: TexTarget, unit_bias: f32) -> Self {
+        let base = obj.params.base_level.max(0) as usize;
+        Sampler {
+            obj,
+            target,
+            unit_bias,
+            q: obj.last_level().unwrap_or(base),
+        }
+    }
+
+    #[inline(always)]
     fn params(&self) -> &Params {
         &self.obj.params
     }
 
     /// The base level image of face 0 (present: the texture is complete).
+    #[inline(always)]
     fn base_image(&self) -> &TexImage {
         let base = self.params().base_level as usize;
         self.obj.image(0, base).expect("complete texture")
@@ -82,6 +96,7 @@ impl Sampler<'_> {
     /// ρ² = max of the squared texel-space derivative lengths (Euclidean),
     /// λ = ½·fastlog2(ρ²) + biases (clamped to ±GL_MAX_TEXTURE_LOD_BIAS),
     /// clamped to [GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD].
+    #[inline(always)]
     pub fn lambda(&self, c00: Coord, c10: Coord, c01: Coord) -> f32 {
         let (c00, c10, c01) = if self.target == TexTarget::CubeMap {
             // Derivatives of the face coordinates, on the reference
@@ -124,6 +139,7 @@ impl Sampler<'_> {
     /// The filtered texel for coordinates `c` at level of detail `lambda`,
     /// as RGBA8 laid out by `BaseFormat::texel` (depth textures: the
     /// comparison result or the depth, by GL_DEPTH_TEXTURE_MODE).
+    #[inline(always)]
     pub fn sample(&self, c: Coord, lambda: f32) -> [u8; 4] {
         let p = self.params();
         let (face, st) = if self.target == TexTarget::CubeMap {
@@ -146,7 +162,7 @@ impl Sampler<'_> {
         if lambda <= c_switch {
             return self.filter_level(face, base, st, p.mag_filter == Filter::Linear);
         }
-        let q = self.obj.last_level().unwrap_or(base);
+        let q = self.q;
         let linear = matches!(
             p.min_filter,
             Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
@@ -178,6 +194,7 @@ impl Sampler<'_> {
         }
     }
 
+    #[inline(always)]
     fn filter_level(&self, face: usize, level: usize, c: Coord, linear: bool) -> [u8; 4] {
         let Some(img) = self.obj.image(face, level) else {
             return [0, 0, 0, 255];
@@ -219,13 +236,13 @@ fn face_coords(f: usize, c: Coord) -> [f32; 2] {
 }
 
 /// An 8-bit interpolation weight: rne(f·256) (FINDINGS §6.2).
-#[inline]
+#[inline(always)]
 fn weight8(f: f32) -> u32 {
     rne(f * 256.0).clamp(0.0, 256.0) as u32
 }
 
 /// `(a·(256 − w) + b·w + 128) >> 8` (FINDINGS §6.2).
-#[inline]
+#[inline(always)]
 fn lerp8(a: u8, b: u8, w: u32) -> u8 {
     ((a as u32 * (256 - w) + b as u32 * w + 128) >> 8) as u8
 }
@@ -243,12 +260,14 @@ struct Fetch<'a> {
 type Idx = Option<i32>;
 
 impl Fetch<'_> {
+    #[inline(always)]
     fn size(&self, k: usize) -> i32 {
         self.img.inner(k, self.dims)
     }
 
     /// Nearest texel index of coordinate `s` along axis `k` (§3.8.8
     /// equations 3.19–3.21, FINDINGS §6.1: floor in float).
+    #[inline(always)]
     fn nearest_index(&self, s: f32, k: usize) -> Idx {
         let n = self.size(k);
         let wrap = self.p.wrap[k];
@@ -267,6 +286,7 @@ impl Fetch<'_> {
 
     /// The two texel indices and the 8-bit weight of the second for
     /// linear filtering along axis `k` (u = s·size − ½, equation 3.22).
+    #[inline(always)]
     fn linear_index(&self, s: f32, k: usize) -> (Idx, Idx, u32) {
         let n = self.size(k);
         let wrap = self.p.wrap[k];
@@ -294,6 +314,7 @@ impl Fetch<'_> {
     }
 
     /// The texel at (i, j, k), or the border colour.
+    #[inline(always)]
     fn texel(&self, i: Idx, j: Idx, k: Idx) -> [u8; 4] {
         let b = self.img.border;
         match (i, j, k) {
@@ -340,6 +361,7 @@ impl Fetch<'_> {
         }
     }
 
+    #[inline(always)]
     fn nearest(&self, c: Coord) -> [u8; 4] {
         let i = self.nearest_index(c[0], 0);
         let j = if self.dims > 1 {
@@ -357,8 +379,23 @@ impl Fetch<'_> {
 
     /// Bilinear (trilinear in 3D): along s within each row first, rounded
     /// to 8 bits, then along t, then r (FINDINGS §6.2).
+    #[inline(always)]
     fn linear(&self, c: Coord) -> [u8; 4] {
         let (i0, i1, ws) = self.linear_index(c[0], 0);
+        if self.dims == 2 {
+            let (j0, j1, wt) = self.linear_index(c[1], 1);
+            // The common case: four texels inside an RGBA8 image.
+            if let (Some(i0), Some(i1), Some(j0), Some(j1), Texels::Rgba8(t)) =
+                (i0, i1, j0, j1, &self.img.texels)
+            {
+                let b = self.img.border;
+                let at = |i: i32, j: i32| t[self.img.index(i + b, j + b, 0)];
+                let (a, bb, cc, d) = (at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1));
+                return std::array::from_fn(|n| {
+                    lerp8(lerp8(a[n], bb[n], ws), lerp8(cc[n], d[n], ws), wt)
+                });
+            }
+        }
         let (j0, j1, wt) = if self.dims > 1 {
             self.linear_index(c[1], 1)
         } else {
@@ -403,14 +440,14 @@ fn mirror(s: f32) -> f32 {
     }
 }
 
-/// floor(x) as an integer, saturating (NaN → 0).
-#[inline]
+/// floor(x) as an integer, saturating (NaN → 0), without a libm call.
+#[inline(always)]
 fn floor_i(x: f32) -> i32 {
-    let f = x.floor();
-    if f.is_nan() {
-        0
+    let t = x as i32;
+    if (t as f32) > x {
+        t - 1
     } else {
-        f.clamp(i32::MIN as f32 / 2.0, i32::MAX as f32 / 2.0) as i32
+        t
     }
 }
 
@@ -441,11 +478,7 @@ mod tests {
     }
 
     fn sampler(o: &TexObject) -> Sampler<'_> {
-        Sampler {
-            obj: o,
-            target: TexTarget::T2D,
-            unit_bias: 0.0,
-        }
+        Sampler::new(o, TexTarget::T2D, 0.0)
     }
 
     #[test]
