@@ -15,7 +15,6 @@ mod light;
 mod math;
 // glReadPixels uses pack; unpack and the float paths wait for glTexImage*
 // and glDrawPixels.
-#[allow(dead_code)]
 mod pixel;
 mod prim;
 mod raster;
@@ -29,6 +28,10 @@ pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};
 pub use texture::object::TexTarget;
+
+pub use pixel::transfer::{
+    is_color_map as pixel_map_is_color, map_index as pixel_map_index, MAX_MAP as MAX_PIXEL_MAP,
+};
 
 /// Integer → float colour conversions of GL 1.5 table 2.9.
 pub mod convert {

@@ -282,6 +282,7 @@ pub struct State {
     pub raster: Raster,
     pub light: crate::light::Lighting,
     pub texture: crate::texture::Texturing,
+    pub transfer: crate::pixel::transfer::PixelTransfer,
 }
 
 impl State {
@@ -314,6 +315,7 @@ impl State {
             raster: Raster::default(),
             light: crate::light::Lighting::default(),
             texture: crate::texture::Texturing::default(),
+            transfer: Default::default(),
         }
     }
 }

@@ -449,3 +449,137 @@ pub unsafe extern "C" fn glReadPixels(
         }
     })
 }
+
+// ---- pixel transfer and pixel maps, §3.6.3, §3.6.5 ----
+
+#[no_mangle]
+pub extern "C" fn glPixelTransferf(pname: GLenum, param: GLfloat) {
+    run_outside(|c| c.pixel_transfer(pname, param))
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelTransferi(pname: GLenum, param: GLint) {
+    run_outside(|c| c.pixel_transfer(pname, param as f32))
+}
+
+/// Reads `n` map entries, converted; GL_INVALID_VALUE for a negative size.
+///
+/// # Safety
+/// `values` is NULL or holds `size` entries.
+unsafe fn pixel_map<T: Copy>(
+    map: GLenum,
+    size: GLsizei,
+    values: *const T,
+    conv: impl Fn(T, bool) -> f32,
+) {
+    run_outside(|c| {
+        let i = sgl::pixel_map_index(map)?;
+        if !(1..=sgl::MAX_PIXEL_MAP as GLsizei).contains(&size) {
+            return Err(Error::InvalidValue);
+        }
+        if values.is_null() {
+            return Ok(());
+        }
+        // SAFETY: caller contract: `size` readable entries.
+        let v = unsafe { std::slice::from_raw_parts(values, size as usize) };
+        let color = sgl::pixel_map_is_color(i);
+        let f: Vec<f32> = v.iter().map(|&x| conv(x, color)).collect();
+        c.pixel_map(map, &f)
+    })
+}
+
+/// # Safety
+/// `values` is NULL or holds `mapsize` entries.
+#[no_mangle]
+pub unsafe extern "C" fn glPixelMapfv(map: GLenum, mapsize: GLsizei, values: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { pixel_map(map, mapsize, values, |x, _| x) }
+}
+
+/// # Safety
+/// `values` is NULL or holds `mapsize` entries.
+#[no_mangle]
+pub unsafe extern "C" fn glPixelMapuiv(map: GLenum, mapsize: GLsizei, values: *const GLuint) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        pixel_map(map, mapsize, values, |x, color| {
+            if color {
+                convert::uint(x)
+            } else {
+                x as f32
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `values` is NULL or holds `mapsize` entries.
+#[no_mangle]
+pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *const GLushort) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        pixel_map(map, mapsize, values, |x, color| {
+            if color {
+                convert::ushort(x)
+            } else {
+                x as f32
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `values` is NULL or has room for the map's entries.
+unsafe fn get_pixel_map<T>(map: GLenum, values: *mut T, conv: impl Fn(f32, bool) -> T) {
+    run_outside(|c| {
+        let v = c.get_pixel_map(map)?;
+        let color = sgl::pixel_map_is_color(sgl::pixel_map_index(map)?);
+        // SAFETY: caller contract.
+        if let Some(o) = unsafe { slice_mut(values, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = conv(s, color);
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `values` is NULL or has room for the map's entries.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe { get_pixel_map(map, values, |x, _| x) }
+}
+
+/// # Safety
+/// `values` is NULL or has room for the map's entries.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_pixel_map(map, values, |x, color| {
+            if color {
+                (x.clamp(0.0, 1.0) as f64 * 4_294_967_295.0).round() as u32
+            } else {
+                x.max(0.0) as u32
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `values` is NULL or has room for the map's entries.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        get_pixel_map(map, values, |x, color| {
+            if color {
+                (x.clamp(0.0, 1.0) * 65535.0).round() as u16
+            } else {
+                x.clamp(0.0, 65535.0) as u16
+            }
+        })
+    }
+}

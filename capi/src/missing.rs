@@ -258,21 +258,6 @@ pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetPixelMapfv(_map: GLenum, _values: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPixelMapuiv(_map: GLenum, _values: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPixelMapusv(_map: GLenum, _values: *mut GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
     crate::boundary::missing();
 }
@@ -485,31 +470,6 @@ pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *co
 
 #[no_mangle]
 pub extern "C" fn glPassThrough(_token: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelMapfv(_map: GLenum, _mapsize: GLsizei, _values: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelMapuiv(_map: GLenum, _mapsize: GLsizei, _values: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelMapusv(_map: GLenum, _mapsize: GLsizei, _values: *const GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelTransferf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPixelTransferi(_pname: GLenum, _param: GLint) {
     crate::boundary::missing();
 }
 

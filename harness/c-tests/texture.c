@@ -237,6 +237,38 @@ static void compressed(void)
     EXPECT_ERR(GL_INVALID_ENUM, "glCompressedTexImage2D of an uncompressed format");
 }
 
+static void transfer(void)
+{
+    static const GLubyte px[4] = {200, 100, 50, 255};
+    GLubyte back[4];
+    GLfloat f = 0;
+    GLint v = 0;
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+    glGetFloatv(GL_RED_SCALE, &f);
+    CHECK(f == 0.5f, "GL_RED_SCALE reads back");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glPixelTransferf(GL_RED_SCALE, 1.0f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    CHECK(back[0] == 100 && back[1] == 164 && back[2] == 50 && back[3] == 255,
+          "scale and bias applied on upload");
+    if (!(back[0] == 100 && back[1] == 164))
+        printf("  got %d %d %d %d\n", back[0], back[1], back[2], back[3]);
+    glPixelTransferi(GL_TEXTURE_2D, 1);
+    EXPECT_ERR(GL_INVALID_ENUM, "glPixelTransferi(bad pname)");
+    glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &v);
+    CHECK(v == 1, "default map size 1");
+    {
+        static const GLfloat three[3] = {0, 0.5f, 1};
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, three);
+        EXPECT_ERR(GL_INVALID_VALUE, "an index map needs a power-of-two size");
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 3, three);
+        glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &v);
+        CHECK(v == 3, "R_TO_R size 3");
+    }
+}
+
 static void sharing(OSMesaContext first, unsigned char *buf)
 {
     GLuint t = 0;
@@ -265,6 +297,7 @@ int main(int argc, char **argv)
     images();
     env_and_gen();
     compressed();
+    transfer();
     sharing(c, buf);
     OSMesaDestroyContext(c);
     free(buf);

@@ -72,6 +72,22 @@ impl Context {
         if let Some(v) = pixel_store_get(&st.pack, &st.unpack, pname) {
             return Ok(v);
         }
+        if let Some(v) = st.transfer.get(pname) {
+            let kind = match pname {
+                GL_MAP_COLOR | GL_MAP_STENCIL => Bool,
+                GL_INDEX_SHIFT | GL_INDEX_OFFSET => Int,
+                _ => Float,
+            };
+            return Ok((kind, vec![v]));
+        }
+        if (GL_PIXEL_MAP_I_TO_I_SIZE..=GL_PIXEL_MAP_A_TO_A_SIZE).contains(&pname) {
+            // The size pnames follow the map enums in the same order.
+            let i = (pname - GL_PIXEL_MAP_I_TO_I_SIZE) as usize;
+            return Ok((Int, vec![st.transfer.maps[i].len() as f64]));
+        }
+        if pname == GL_MAX_PIXEL_MAP_TABLE {
+            return Ok((Int, vec![crate::pixel::transfer::MAX_MAP as f64]));
+        }
         // GL 1.5 §6.2: state queried with IsEnabled can also be queried with
         // Get*; the capabilities softgl cannot enable are always false.
         match Cap::try_from(pname) {

@@ -152,13 +152,31 @@ impl Context {
         let vis = ClientImage::new_2d(format, ty, (gx1 - gx0) as usize, (gy1 - gy0) as usize);
         let (vx, vy, vw, vh) = (gx0, gy0, gx1 - gx0, gy1 - gy0);
         match format {
+            // Pixel transfer (§4.3.2 applies §3.6.5) only when it is not
+            // the identity: the 8-bit paths are Mesa's exact conversions.
+            PixelFormat::DepthComponent if !self.st.transfer.depth_identity() => {
+                let tr = &self.st.transfer;
+                let z = self.gather(vx, vy, vw, vh, |t, i| {
+                    tr.depth(t.depth[i] as f32 / 16_777_215.0).clamp(0.0, 1.0)
+                });
+                pack::pack_depth(&ps, &vis, &z, out)
+            }
             PixelFormat::DepthComponent => {
                 let z = self.gather(vx, vy, vw, vh, |t, i| t.depth[i]);
                 pack::pack_depth24(&ps, &vis, &z, out)
             }
             PixelFormat::StencilIndex => {
-                let s = self.gather(vx, vy, vw, vh, |t, i| t.stencil[i] as u32);
+                let tr = &self.st.transfer;
+                let s = self.gather(vx, vy, vw, vh, |t, i| tr.stencil(t.stencil[i] as u32));
                 pack::pack_index(&ps, &vis, &s, out)
+            }
+            _ if !self.st.transfer.color_identity() => {
+                let tr = &self.st.transfer;
+                let c = self.gather(vx, vy, vw, vh, |t, i| {
+                    let f = unpack_rgba(t.color[i]).map(|x| x as f32 * (1.0 / 255.0));
+                    tr.color(f).map(|x| x.clamp(0.0, 1.0))
+                });
+                pack::pack_rgba(&ps, &vis, &c, Luminance::Sum, out)
             }
             _ => {
                 let c = self.gather(vx, vy, vw, vh, |t, i| unpack_rgba(t.color[i]));
@@ -330,5 +348,27 @@ fn visible_store(ps: &PixelStore, w: i32, dx: i32, dy: i32) -> PixelStore {
         skip_pixels: ps.skip_pixels.saturating_add(dx),
         skip_rows: ps.skip_rows.saturating_add(dy),
         ..*ps
+    }
+}
+
+impl Context {
+    /// glPixelTransfer{if} (GL 1.5 §3.6.5).
+    pub fn pixel_transfer(&mut self, pname: u32, value: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.transfer.set(pname, value)
+    }
+
+    /// glPixelMap{fv,uiv,usv} with values already as floats (colour maps'
+    /// integer forms normalized by the caller).
+    pub fn pixel_map(&mut self, map: u32, values: &[f32]) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.transfer.set_map(map, values)
+    }
+
+    /// glGetPixelMap*: the entries of `map`.
+    pub fn get_pixel_map(&self, map: u32) -> GlResult<Vec<f32>> {
+        self.outside_begin_end()?;
+        let i = crate::pixel::transfer::map_index(map)?;
+        Ok(self.st.transfer.maps[i].clone())
     }
 }

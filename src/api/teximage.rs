@@ -161,9 +161,23 @@ impl Context {
                 let mut v = Vec::new();
                 v.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
                 unpack::unpack_depth(&self.st.unpack, &img, src, &mut v)?;
-                Texels::Depth(v.into_iter().map(|z| z.clamp(0.0, 1.0)).collect())
+                let tr = &self.st.transfer;
+                Texels::Depth(v.into_iter().map(|z| tr.depth(z).clamp(0.0, 1.0)).collect())
             }
             (_, None) => Texels::Rgba8(alloc(n, to_base(base, [0, 0, 0, 255]))?),
+            (_, Some(src)) if !self.st.transfer.color_identity() => {
+                // Pixel transfer (§3.6.5) on the float groups, then clamp
+                // and convert (§3.6.4 "Final Conversion").
+                let mut f = Vec::new();
+                f.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
+                unpack::unpack_rgba(&self.st.unpack, &img, src, &mut f)?;
+                let tr = &self.st.transfer;
+                Texels::Rgba8(
+                    f.into_iter()
+                        .map(|c| to_base(base, tr.color(c).map(crate::math::unorm8)))
+                        .collect(),
+                )
+            }
             (_, Some(src)) => {
                 let mut v = Vec::new();
                 v.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
@@ -402,6 +416,7 @@ impl Context {
             return Err(Error::InvalidOperation);
         }
         let mut texels = self.read_rect(x, y, size[0], size[1], base == BaseFormat::Depth)?;
+        self.transfer_texels(&mut texels);
         if let Texels::Rgba8(v) = &mut texels {
             for c in v.iter_mut() {
                 *c = to_base(base, *c);
@@ -467,6 +482,7 @@ impl Context {
             return Ok(());
         }
         let mut src = self.read_rect(x, y, w, h, depth)?;
+        self.transfer_texels(&mut src);
         if let Texels::Rgba8(v) = &mut src {
             for c in v.iter_mut() {
                 *c = to_base(base, *c);
@@ -646,6 +662,26 @@ impl Context {
         }
         check_level(level)?;
         Err(Error::InvalidOperation)
+    }
+
+    /// Pixel transfer (§3.6.5) on texels copied from the framebuffer
+    /// (glCopyTexImage transfers like glCopyPixels, §3.8.2).
+    fn transfer_texels(&self, t: &mut Texels) {
+        let tr = &self.st.transfer;
+        match t {
+            Texels::Rgba8(v) if !tr.color_identity() => {
+                for c in v.iter_mut() {
+                    let f = c.map(|x| x as f32 * (1.0 / 255.0));
+                    *c = tr.color(f).map(crate::math::unorm8);
+                }
+            }
+            Texels::Depth(v) if !tr.depth_identity() => {
+                for z in v.iter_mut() {
+                    *z = tr.depth(*z).clamp(0.0, 1.0);
+                }
+            }
+            _ => {}
+        }
     }
 
     /// Draws still queued may use the images about to change; they keep

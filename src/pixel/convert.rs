@@ -86,6 +86,7 @@ pub trait Elem: Copy {
     /// pixel transfer operations, §3.6.4 "Final Conversion").
     fn to_depth(self) -> f32;
     /// A colour or stencil index (§3.6.5 "Arithmetic on Indices").
+    #[allow(dead_code)] // for `unpack::unpack_index`
     fn to_index(self) -> u32;
     /// An 8-bit colour component into this type (Mesa's integer path).
     fn from_unorm8(c: u8) -> Self;

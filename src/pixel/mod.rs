@@ -20,6 +20,7 @@
 
 pub mod layout;
 pub mod pack;
+pub mod transfer;
 pub mod unpack;
 
 mod convert;
