@@ -120,6 +120,7 @@ impl ContextBuilder {
             tex_capture: 0,
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
+            clip_verts_untextured: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
             tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
@@ -174,6 +175,7 @@ pub struct Context {
     pub(crate) tex_capture: u8,
     pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
+    clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
     lit_front: Vec<LitColor>,
     lit_back: Vec<LitColor>,
     /// Texture objects, shared with the contexts of a share list.
@@ -358,7 +360,6 @@ impl Context {
     pub(crate) fn draw_vertices(&mut self, mode: Primitive, verts: &[Vertex]) {
         let t = &self.st.transform;
         let mvp = crate::prim::mvp(t.projection.top(), t.modelview.top());
-        let mut cv = std::mem::take(&mut self.clip_verts);
         let (mut front, mut back) = (
             std::mem::take(&mut self.lit_front),
             std::mem::take(&mut self.lit_back),
@@ -378,10 +379,33 @@ impl Context {
             };
             lighter.shade(verts, runs, &mut front, &mut back);
         }
-        crate::tnl::transform(&mvp, verts, lit.then_some(&front[..]), &mut cv);
+        let lit_colors = lit.then_some(&front[..]);
+        let back_colors = two_side.then_some(&back[..]);
         if self.tex_capture != 0 {
+            let mut cv = std::mem::take(&mut self.clip_verts);
+            crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
+            self.assemble(mode, &cv, back_colors);
+            self.clip_verts = cv;
+        } else {
+            // Untextured: a third of the attribute bytes to move.
+            let mut cv = std::mem::take(&mut self.clip_verts_untextured);
+            crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
+            self.assemble(mode, &cv, back_colors);
+            self.clip_verts_untextured = cv;
         }
+        self.lit_front = front;
+        self.lit_back = back;
+        self.maybe_flush();
+    }
+
+    /// Assembles, clips, sets up and bins transformed vertices.
+    fn assemble<const N: usize>(
+        &mut self,
+        mode: Primitive,
+        cv: &[ClipVert<N>],
+        back: Option<&[LitColor]>,
+    ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
         let ps = PrimState {
@@ -400,15 +424,11 @@ impl Context {
         };
         if !ps.clip.is_empty() {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
-            if two_side {
-                asm = asm.with_back_colors(&back);
+            if let Some(b) = back {
+                asm = asm.with_back_colors(b);
             }
-            asm.run(mode, &cv);
+            asm.run(mode, cv);
         }
-        self.clip_verts = cv;
-        self.lit_front = front;
-        self.lit_back = back;
-        self.maybe_flush();
     }
 
     /// Texture coordinates of the textured units into the vertices'

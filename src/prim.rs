@@ -13,7 +13,7 @@ use crate::enums::{Face, FrontFace, Primitive};
 use crate::light::LitColor;
 use crate::math::Mat4;
 use crate::raster::fragment::FragState;
-use crate::raster::setup::{self, Attrs, Rect, WinVert, NV};
+use crate::raster::setup::{self, Rect, WinVert};
 use crate::raster::Scene;
 use crate::tnl::ClipVert;
 
@@ -65,7 +65,7 @@ fn outcode(c: &[f32; 4]) -> u8 {
 
 /// Perspective divide and viewport transform in llvmpipe's float order
 /// (FINDINGS §0.1): reciprocal first, fused multiply-adds for the viewport.
-fn to_window(ps: &PrimState, c: &ClipVert) -> WinVert {
+fn to_window<const N: usize>(ps: &PrimState, c: &ClipVert<N>) -> WinVert {
     let [vx, vy, vw, vh] = ps.viewport;
     let oow = 1.0f32 / c.clip[3];
     let nx = c.clip[0] * oow;
@@ -110,7 +110,7 @@ impl<'a> Assembler<'a> {
         self
     }
 
-    pub fn run(&mut self, mode: Primitive, v: &[ClipVert]) {
+    pub fn run<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
         self.codes.clear();
         self.codes.extend(v.iter().map(|c| outcode(&c.clip)));
         self.win.clear();
@@ -201,7 +201,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    fn flat_color(&self, v: &[ClipVert], pv: usize) -> Option<[f32; NV]> {
+    fn flat_color<const N: usize>(&self, v: &[ClipVert<N>], pv: usize) -> Option<[f32; N]> {
         if self.ps.flat {
             Some(v[pv].v)
         } else {
@@ -209,7 +209,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    fn point(&mut self, v: &[ClipVert], i: usize) {
+    fn point<const N: usize>(&mut self, v: &[ClipVert<N>], i: usize) {
         // A point is clipped by its vertex alone (GL 1.5 §2.12).
         if self.codes[i] != 0 {
             return;
@@ -226,7 +226,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    fn line(&mut self, v: &[ClipVert], a: usize, b: usize) {
+    fn line<const N: usize>(&mut self, v: &[ClipVert<N>], a: usize, b: usize) {
         let (ca, cb) = (self.codes[a], self.codes[b]);
         if ca & cb != 0 {
             return;
@@ -276,17 +276,24 @@ impl<'a> Assembler<'a> {
             (ea, eb)
         };
         let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
-        let attrs = [&pa, &pb];
-        if let Some(l) =
-            setup::setup_line(&wa, &wb, attrs, flat.as_ref(), sum, clip, fb_h, self.state)
-        {
+        let attrs: [&[f32]; 2] = [&pa, &pb];
+        if let Some(l) = setup::setup_line(
+            &wa,
+            &wb,
+            attrs,
+            flat.as_ref().map(|f| &f[..]),
+            sum,
+            clip,
+            fb_h,
+            self.state,
+        ) {
             self.scene.add_line(l);
         }
     }
 
     /// Window coordinates of a vertex made by the clipper: Mesa computes
     /// these in C without fused multiply-adds, unlike the vertex stage.
-    fn clip_window(&self, c: &ClipVert) -> WinVert {
+    fn clip_window<const N: usize>(&self, c: &ClipVert<N>) -> WinVert {
         let [vx, vy, vw, vh] = self.ps.viewport;
         let oow = 1.0f32 / c.clip[3];
         let (hw, hh) = (vw * 0.5, vh * 0.5);
@@ -308,7 +315,12 @@ impl<'a> Assembler<'a> {
     /// uses), else from the sign of det[x y w] of the clip coordinates,
     /// which is the orientation of the triangle's visible part in the
     /// window (GL 1.5 §2.14.1 uses the polygon's facing of §3.5.1).
-    fn back_facing(&self, v: &[ClipVert], idx: [usize; 3], unclipped: bool) -> bool {
+    fn back_facing<const N: usize>(
+        &self,
+        v: &[ClipVert<N>],
+        idx: [usize; 3],
+        unclipped: bool,
+    ) -> bool {
         let ccw = if unclipped {
             setup::snapped_area(&idx.map(|i| self.win[i])) > 0
         } else {
@@ -320,7 +332,7 @@ impl<'a> Assembler<'a> {
         ccw != (self.ps.front_face == FrontFace::Ccw)
     }
 
-    fn tri(&mut self, v: &[ClipVert], idx: [usize; 3], pv: usize) {
+    fn tri<const N: usize>(&mut self, v: &[ClipVert<N>], idx: [usize; 3], pv: usize) {
         let c = idx.map(|i| self.codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return;
@@ -329,7 +341,7 @@ impl<'a> Assembler<'a> {
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
                 // Re-run this triangle with the back colours in place.
-                let bv = idx.map(|i| ClipVert {
+                let bv: [ClipVert<N>; 3] = idx.map(|i| ClipVert {
                     clip: v[i].clip,
                     v: crate::tnl::lit_attrs(&back[i]),
                 });
@@ -337,7 +349,11 @@ impl<'a> Assembler<'a> {
                 let flat = self.ps.flat.then(|| bv[pvk].v);
                 if mask == 0 {
                     let w = idx.map(|i| self.win[i]);
-                    self.emit_tri(&w, [&bv[0].v, &bv[1].v, &bv[2].v], flat.as_ref());
+                    self.emit_tri(
+                        &w,
+                        [&bv[0].v, &bv[1].v, &bv[2].v],
+                        flat.as_ref().map(|f| &f[..]),
+                    );
                 } else {
                     let win = idx.map(|i| self.win[i]);
                     self.clip_tri(&bv, &win, mask, flat.as_ref());
@@ -348,7 +364,7 @@ impl<'a> Assembler<'a> {
         let flat = self.flat_color(v, pv);
         if mask == 0 {
             let w = idx.map(|i| self.win[i]);
-            self.emit_tri(&w, idx.map(|i| &v[i].v), flat.as_ref());
+            self.emit_tri(&w, idx.map(|i| &v[i].v[..]), flat.as_ref().map(|f| &f[..]));
             return;
         }
         let cv = idx.map(|i| v[i]);
@@ -358,18 +374,18 @@ impl<'a> Assembler<'a> {
 
     /// Clips triangle `v` (window coordinates `win` where a vertex is
     /// inside) against the planes in `mask`, then emits the pieces.
-    fn clip_tri(
+    fn clip_tri<const N: usize>(
         &mut self,
-        v: &[ClipVert; 3],
+        v: &[ClipVert<N>; 3],
         win: &[WinVert; 3],
         mut mask: u8,
-        flat: Option<&[f32; NV]>,
+        flat: Option<&[f32; N]>,
     ) {
         // Sutherland–Hodgman against each plane a vertex is out of, in
         // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
         // new vertices interpolate from the vertex nearer the plane, and
         // original vertices keep their window coordinates.
-        let mut poly: Vec<(ClipVert, Option<WinVert>)> =
+        let mut poly: Vec<(ClipVert<N>, Option<WinVert>)> =
             (0..3).map(|i| (v[i], Some(win[i]))).collect();
         let mut out = Vec::with_capacity(8);
         while mask != 0 && poly.len() >= 3 {
@@ -423,12 +439,12 @@ impl<'a> Assembler<'a> {
         // Mesa emits the clipped polygon as (i−1, i, 0) so the provoking
         // vertex stays last.
         for i in 2..w.len() {
-            let a = [&poly[i - 1].0.v, &poly[i].0.v, &poly[0].0.v];
-            self.emit_tri(&[w[i - 1], w[i], w[0]], a, flat);
+            let a: [&[f32]; 3] = [&poly[i - 1].0.v, &poly[i].0.v, &poly[0].0.v];
+            self.emit_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]));
         }
     }
 
-    fn emit_tri(&mut self, w: &[WinVert; 3], a: [&Attrs; 3], flat: Option<&[f32; NV]>) {
+    fn emit_tri(&mut self, w: &[WinVert; 3], a: [&[f32]; 3], flat: Option<&[f32]>) {
         if let Some(cull) = self.ps.cull {
             let area = setup::snapped_area(w);
             // area > 0 ⇔ counter-clockwise in GL window coordinates.
@@ -451,7 +467,7 @@ impl<'a> Assembler<'a> {
 }
 
 /// `out + t·(in − out)` for every component (Mesa's LINTERP).
-fn interp(t: f32, out: &ClipVert, inn: &ClipVert) -> ClipVert {
+fn interp<const N: usize>(t: f32, out: &ClipVert<N>, inn: &ClipVert<N>) -> ClipVert<N> {
     ClipVert {
         clip: std::array::from_fn(|i| out.clip[i] + t * (inn.clip[i] - out.clip[i])),
         v: std::array::from_fn(|i| out.v[i] + t * (inn.v[i] - out.v[i])),

@@ -17,15 +17,17 @@ pub struct Vertex {
 
 /// A vertex after transformation: clip coordinates and attributes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ClipVert {
+/// `N` attribute slots: [`NV`] with textured units, [`slot::TEX`] without,
+/// so untextured draws move a third of the bytes.
+pub struct ClipVert<const N: usize = NV> {
     pub clip: [f32; 4],
-    pub v: [f32; NV],
+    pub v: [f32; N],
 }
 
 /// The attribute vector of a lit vertex: primary RGBA, secondary RGB.
 #[inline]
-pub fn lit_attrs(c: &LitColor) -> [f32; NV] {
-    let mut v = [0.0; NV];
+pub fn lit_attrs<const N: usize>(c: &LitColor) -> [f32; N] {
+    let mut v = [0.0; N];
     v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[..4]);
     v[slot::SECONDARY..slot::SECONDARY + 3].copy_from_slice(&c[4..]);
     v
@@ -33,7 +35,12 @@ pub fn lit_attrs(c: &LitColor) -> [f32; NV] {
 
 /// Transforms a batch of vertices with `mvp` (= P·MV, built once per batch
 /// as llvmpipe does). `lit` holds the lit front colours when lighting is on.
-pub fn transform(mvp: &Mat4, verts: &[Vertex], lit: Option<&[LitColor]>, out: &mut Vec<ClipVert>) {
+pub fn transform<const N: usize>(
+    mvp: &Mat4,
+    verts: &[Vertex],
+    lit: Option<&[LitColor]>,
+    out: &mut Vec<ClipVert<N>>,
+) {
     out.clear();
     match lit {
         Some(lit) => out.extend(verts.iter().zip(lit).map(|(v, c)| ClipVert {
@@ -41,7 +48,7 @@ pub fn transform(mvp: &Mat4, verts: &[Vertex], lit: Option<&[LitColor]>, out: &m
             v: lit_attrs(c),
         })),
         None => out.extend(verts.iter().map(|v| {
-            let mut a = [0.0; NV];
+            let mut a = [0.0; N];
             for k in 0..4 {
                 a[slot::COLOR + k] = v.color[k].clamp(0.0, 1.0);
             }

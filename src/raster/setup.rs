@@ -60,7 +60,7 @@ impl Varyings {
 /// The fragment colour of constant attributes: primary plus (with the
 /// colour sum) secondary RGB, added in float and converted once, as
 /// llvmpipe's fragment shader does.
-pub fn flat_rgba(v: &[f32; NV], sum: bool) -> [u8; 4] {
+pub fn flat_rgba(v: &[f32], sum: bool) -> [u8; 4] {
     let s = |k: usize| if sum { v[slot::SECONDARY + k] } else { 0.0 };
     let p = |k: usize| v[slot::COLOR + k];
     [
@@ -234,8 +234,8 @@ fn ceil_div(a: i64, b: i64) -> i64 {
 /// degenerate or fully clipped triangles (and then adds no planes).
 pub fn setup_tri(
     v: &[WinVert; 3],
-    a: [&Attrs; 3],
-    flat: Option<&[f32; NV]>,
+    a: [&[f32]; 3],
+    flat: Option<&[f32]>,
     var: &Varyings,
     clip: Rect,
     state: u32,
@@ -350,8 +350,8 @@ pub struct Line {
 pub fn setup_line(
     a: &WinVert,
     b: &WinVert,
-    attrs: [&Attrs; 2],
-    flat: Option<&[f32; NV]>,
+    attrs: [&[f32]; 2],
+    flat: Option<&[f32]>,
     sum: bool,
     clip: Rect,
     fb_h: i32,
@@ -416,7 +416,7 @@ pub fn setup_line(
     if first > last {
         return None;
     }
-    let pv = |w: &WinVert, v: &Attrs| std::array::from_fn(|k| v[k] * w.oow);
+    let pv = |w: &WinVert, v: &[f32]| std::array::from_fn(|k| v.get(k).map_or(0.0, |&a| a * w.oow));
     Some(Line {
         p0,
         p1,
@@ -427,7 +427,7 @@ pub fn setup_line(
         oow: [a.oow, b.oow],
         v: [pv(a, attrs[0]), pv(b, attrs[1])],
         flat: flat.map(|c| flat_rgba(c, sum)),
-        flat_attrs: flat.map(|c| std::array::from_fn(|k| c[k])),
+        flat_attrs: flat.map(|c| std::array::from_fn(|k| c.get(k).copied().unwrap_or(0.0))),
         clip,
         state,
     })
@@ -449,7 +449,7 @@ pub struct Point {
 /// Sets up a size-1 point at a raster-space vertex.
 pub fn setup_point(
     v: &WinVert,
-    attrs: &[f32; NV],
+    attrs: &[f32],
     sum: bool,
     clip: Rect,
     fb_h: i32,
@@ -469,7 +469,7 @@ pub fn setup_point(
         y,
         z: v.z,
         color: flat_rgba(attrs, sum),
-        attrs: *attrs,
+        attrs: std::array::from_fn(|k| attrs.get(k).copied().unwrap_or(0.0)),
         state,
     })
 }
@@ -592,7 +592,7 @@ mod tests {
             let p1 = wv(31.7 + 25.0 * a1.cos(), 32.2 + 25.0 * a1.sin());
             if let Some(t) = setup_tri(
                 &[c, p0, p1],
-                [&ONES; 3],
+                [&ONES[..]; 3],
                 None,
                 &Varyings::default(),
                 BIG,
@@ -615,7 +615,7 @@ mod tests {
             setup_line(
                 &wv(x0, 16.0 - 0.5),
                 &wv(x1, 16.0 - 0.5),
-                [&ONES; 2],
+                [&ONES[..]; 2],
                 None,
                 false,
                 BIG,
