@@ -256,3 +256,22 @@ fn namespaces_share_objects() {
     b.delete_textures(&names).unwrap();
     assert!(!a.is_texture(names[0]).unwrap());
 }
+
+#[test]
+fn textures_from_images_keep_their_orientation() {
+    let mut gl = textured_gl();
+    // Top half red, bottom half blue, as an image (top row first).
+    let img = image::RgbaImage::from_fn(2, 2, |_, y| {
+        if y == 0 {
+            image::Rgba([255, 0, 0, 255])
+        } else {
+            image::Rgba([0, 0, 255, 255])
+        }
+    });
+    gl.tex_image_from(ImageTarget::Tex(TexTarget::T2D, 0), 0, GL_RGBA, &img)
+        .unwrap();
+    quad(&mut gl, -1.0, 1.0);
+    let out = gl.read_image();
+    assert_eq!(out.get_pixel(8, 1).0, [255, 0, 0, 255], "top");
+    assert_eq!(out.get_pixel(8, 6).0, [0, 0, 255, 255], "bottom");
+}

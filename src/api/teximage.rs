@@ -830,3 +830,51 @@ impl Context {
         layout::Layout::new(&self.st.unpack, &ci).map_or(0, |l| l.size)
     }
 }
+
+impl Context {
+    /// A 2D texture level (or cube face) from an image, as glTexImage2D
+    /// with GL_RGBA/GL_UNSIGNED_BYTE data: the image's top row becomes the
+    /// texture's last row (images store rows top first, GL bottom first).
+    /// The unpack pixel-store parameters do not apply.
+    pub fn tex_image_from(
+        &mut self,
+        target: ImageTarget,
+        level: i32,
+        internal_format: u32,
+        img: &image::RgbaImage,
+    ) -> GlResult {
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        let mut rows = Vec::with_capacity(w * h * 4);
+        for y in (0..h).rev() {
+            rows.extend_from_slice(&img.as_raw()[y * w * 4..(y + 1) * w * 4]);
+        }
+        let saved = std::mem::take(&mut self.st.unpack);
+        let r = self.tex_image(
+            target,
+            level,
+            internal_format as i32,
+            [w as i32, h as i32, 1],
+            0,
+            &PixelData {
+                format: PixelFormat::Rgba,
+                ty: PixelType::UnsignedByte,
+                data: Some(&rows),
+            },
+        );
+        self.st.unpack = saved;
+        r
+    }
+
+    /// Loads a PNG (or any format the `image` crate reads) into a 2D
+    /// texture level: [`Context::tex_image_from`] of the decoded image.
+    pub fn tex_image_from_file(
+        &mut self,
+        target: ImageTarget,
+        level: i32,
+        internal_format: u32,
+        path: impl AsRef<std::path::Path>,
+    ) -> image::ImageResult<GlResult> {
+        let img = image::open(path)?.to_rgba8();
+        Ok(self.tex_image_from(target, level, internal_format, &img))
+    }
+}
