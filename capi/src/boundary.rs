@@ -89,3 +89,41 @@ pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
         Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
     }
 }
+
+/// Reads `n` values from a C array; None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to at least `n` readable values.
+pub(crate) unsafe fn read_vec<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL, and the caller promises n readable values.
+        Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
+    }
+}
+
+/// Runs query `q` (illegal between glBegin and glEnd, which is checked
+/// first) and writes its values to `out`, each converted by `conv`.
+///
+/// # Safety
+/// `out` is NULL or has room for every value the query returns.
+pub(crate) unsafe fn query_into<T, S>(
+    out: *mut T,
+    q: impl FnOnce(&mut Context) -> Result<Vec<S>, Error>,
+    conv: impl Fn(S) -> T,
+) {
+    run(|c| {
+        if c.in_begin_end() {
+            return Err(Error::InvalidOperation);
+        }
+        let v = q(c)?;
+        // SAFETY: forwarded caller contract.
+        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
+            for (d, s) in o.iter_mut().zip(v) {
+                *d = conv(s);
+            }
+        }
+        Ok(())
+    })
+}

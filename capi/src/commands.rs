@@ -531,17 +531,9 @@ pub unsafe extern "C" fn glPixelMapusv(map: GLenum, mapsize: GLsizei, values: *c
 /// # Safety
 /// `values` is NULL or has room for the map's entries.
 unsafe fn get_pixel_map<T>(map: GLenum, values: *mut T, conv: impl Fn(f32, bool) -> T) {
-    run_outside(|c| {
-        let v = c.get_pixel_map(map)?;
-        let color = sgl::pixel_map_is_color(sgl::pixel_map_index(map)?);
-        // SAFETY: caller contract.
-        if let Some(o) = unsafe { slice_mut(values, v.len()) } {
-            for (d, s) in o.iter_mut().zip(v) {
-                *d = conv(s, color);
-            }
-        }
-        Ok(())
-    })
+    let color = sgl::pixel_map_index(map).is_ok_and(sgl::pixel_map_is_color);
+    // SAFETY: forwarded caller contract.
+    unsafe { crate::boundary::query_into(values, |c| c.get_pixel_map(map), |x| conv(x, color)) }
 }
 
 /// # Safety

@@ -4,42 +4,16 @@
 //! parameters convert directly.
 #![allow(non_snake_case)]
 
-use crate::boundary::{run, slice_mut};
+use crate::boundary::{query_into, read_vec as read, run};
 use crate::types::*;
 use sgl::convert;
 use sgl::*;
-
-/// Reads `n` values from a C array; None for NULL.
-///
-/// # Safety
-/// `p` is NULL or points to at least `n` values.
-unsafe fn read<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: non-NULL, and the caller promises n readable values.
-        Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
-    }
-}
 
 /// Integer parameters: colours through table 2.9, the rest directly.
 fn ints(v: &[GLint], color: bool) -> Vec<f32> {
     v.iter()
         .map(|&x| if color { convert::int(x) } else { x as f32 })
         .collect()
-}
-
-/// Writes query results converted by `f`.
-///
-/// # Safety
-/// `out` is NULL or has room for `v.len()` values.
-unsafe fn write<T>(out: *mut T, v: Vec<f32>, f: impl Fn(f32) -> T) {
-    // SAFETY: forwarded caller contract.
-    if let Some(o) = unsafe { slice_mut(out, v.len()) } {
-        for (d, s) in o.iter_mut().zip(v) {
-            *d = f(s);
-        }
-    }
 }
 
 fn outside(c: &Context) -> Result<(), Error> {
@@ -107,28 +81,19 @@ pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const 
 /// `params` is NULL or has room for the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
-    run(|c| {
-        outside(c)?;
-        let v = c.get_light(Light::try_from(light)?, LightParam::try_from(pname)?)?;
-        // SAFETY: caller contract.
-        unsafe { write(params, v, |x| x) };
-        Ok(())
-    })
+    let q = |c: &mut Context| c.get_light(Light::try_from(light)?, LightParam::try_from(pname)?);
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(params, q, |x| x) }
 }
 
 /// # Safety
 /// `params` is NULL or has room for the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
-    run(|c| {
-        outside(c)?;
-        let p = LightParam::try_from(pname)?;
-        let v = c.get_light(Light::try_from(light)?, p)?;
-        let color = p.is_color();
-        // SAFETY: caller contract.
-        unsafe { write(params, v, |x| convert::to_int(x as f64, color)) };
-        Ok(())
-    })
+    let color = LightParam::try_from(pname).is_ok_and(|p| p.is_color());
+    let q = |c: &mut Context| c.get_light(Light::try_from(light)?, LightParam::try_from(pname)?);
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(params, q, |x| convert::to_int(x as f64, color)) }
 }
 
 // ---- glLightModel ----
@@ -246,28 +211,21 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
 /// `params` is NULL or has room for the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
-    run(|c| {
-        outside(c)?;
-        let v = c.get_material(Face::try_from(face)?, MaterialParam::try_from(pname)?)?;
-        // SAFETY: caller contract.
-        unsafe { write(params, v, |x| x) };
-        Ok(())
-    })
+    let q =
+        |c: &mut Context| c.get_material(Face::try_from(face)?, MaterialParam::try_from(pname)?);
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(params, q, |x| x) }
 }
 
 /// # Safety
 /// `params` is NULL or has room for the values of `pname`.
 #[no_mangle]
 pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
-    run(|c| {
-        outside(c)?;
-        let p = MaterialParam::try_from(pname)?;
-        let v = c.get_material(Face::try_from(face)?, p)?;
-        let color = p.is_color();
-        // SAFETY: caller contract.
-        unsafe { write(params, v, |x| convert::to_int(x as f64, color)) };
-        Ok(())
-    })
+    let color = MaterialParam::try_from(pname).is_ok_and(|p| p.is_color());
+    let q =
+        |c: &mut Context| c.get_material(Face::try_from(face)?, MaterialParam::try_from(pname)?);
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(params, q, |x| convert::to_int(x as f64, color)) }
 }
 
 #[no_mangle]

@@ -4,7 +4,7 @@
 #![allow(non_snake_case)]
 #![allow(clippy::too_many_arguments)]
 
-use crate::boundary::{run, slice_mut};
+use crate::boundary::{query_into, run, slice_mut};
 use crate::types::*;
 use sgl::*;
 
@@ -408,17 +408,14 @@ unsafe fn level_param<T>(
     out: *mut T,
     conv: impl Fn(f64) -> T,
 ) {
-    run(|c| {
-        outside(c)?;
-        let (_, v) = c.get_tex_level_parameter(any_target(target)?, level, pname)?;
-        // SAFETY: caller contract.
-        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
-            for (d, s) in o.iter_mut().zip(v) {
-                *d = conv(s);
-            }
-        }
-        Ok(())
-    })
+    let q = |c: &mut Context| {
+        Ok(
+            c.get_tex_level_parameter(any_target(target)?, level, pname)?
+                .1,
+        )
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(out, q, conv) }
 }
 
 /// # Safety

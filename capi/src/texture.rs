@@ -2,23 +2,10 @@
 //! §3.8.12, §2.7): thin wrappers over the core.
 #![allow(non_snake_case)]
 
-use crate::boundary::{run, run_ret, slice_mut};
+use crate::boundary::{query_into, read_vec as read, run, run_ret, slice_mut};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
-
-/// Reads `n` values from a C array; None for NULL.
-///
-/// # Safety
-/// `p` is NULL or points to at least `n` values.
-unsafe fn read<T: Copy>(p: *const T, n: usize) -> Option<Vec<T>> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: non-NULL, and the caller promises n readable values.
-        Some(unsafe { std::slice::from_raw_parts(p, n) }.to_vec())
-    }
-}
 
 fn outside(c: &Context) -> Result<(), Error> {
     if c.in_begin_end() {
@@ -174,7 +161,7 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
     }
 }
 
-/// Writes the values of a glGetTexParameter query converted by `conv`.
+/// A glGetTexParameter query, each value converted by `conv`.
 ///
 /// # Safety
 /// `out` is NULL or has room for every value.
@@ -184,17 +171,12 @@ unsafe fn get_param<T>(
     out: *mut T,
     conv: impl Fn(GetKind, f64) -> T,
 ) {
-    run(|c| {
-        outside(c)?;
+    let q = |c: &mut Context| {
         let (k, v) = c.get_tex_parameter(TexTarget::try_from(target)?, pname)?;
-        // SAFETY: caller contract.
-        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
-            for (d, s) in o.iter_mut().zip(v) {
-                *d = conv(k, s);
-            }
-        }
-        Ok(())
-    })
+        Ok(v.into_iter().map(|x| (k, x)).collect())
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(out, q, |(k, x)| conv(k, x)) }
 }
 
 /// # Safety
@@ -285,20 +267,17 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
     }
 }
 
+/// A glGetTexEnv query, each value converted by `conv`.
+///
 /// # Safety
 /// `out` is NULL or has room for every value.
 unsafe fn get_env<T>(target: GLenum, pname: GLenum, out: *mut T, conv: impl Fn(GetKind, f64) -> T) {
-    run(|c| {
-        outside(c)?;
+    let q = |c: &mut Context| {
         let (k, v) = c.get_tex_env(target, pname)?;
-        // SAFETY: caller contract.
-        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
-            for (d, s) in o.iter_mut().zip(v) {
-                *d = conv(k, s);
-            }
-        }
-        Ok(())
-    })
+        Ok(v.into_iter().map(|x| (k, x)).collect())
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(out, q, |(k, x)| conv(k, x)) }
 }
 
 /// # Safety
@@ -392,20 +371,13 @@ pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const
     }
 }
 
+/// A glGetTexGen query, each value converted by `conv`.
+///
 /// # Safety
 /// `out` is NULL or has room for every value.
 unsafe fn get_gen<T>(coord: GLenum, pname: GLenum, out: *mut T, conv: impl Fn(f64) -> T) {
-    run(|c| {
-        outside(c)?;
-        let v = c.get_tex_gen(coord, pname)?;
-        // SAFETY: caller contract.
-        if let Some(o) = unsafe { slice_mut(out, v.len()) } {
-            for (d, s) in o.iter_mut().zip(v) {
-                *d = conv(s);
-            }
-        }
-        Ok(())
-    })
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(out, |c| c.get_tex_gen(coord, pname), conv) }
 }
 
 /// # Safety
