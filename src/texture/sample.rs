@@ -274,12 +274,13 @@ impl Fetch<'_> {
         let s = match wrap {
             Wrap::Clamp | Wrap::ClampToEdge => s.clamp(0.0, 1.0),
             Wrap::MirroredRepeat => mirror(s),
+            Wrap::ClampToBorder => clamp_to_border(s, n),
             _ => s,
         };
         let i = floor_i(s * n as f32);
         match wrap {
             Wrap::Repeat => Some(i.rem_euclid(n)),
-            Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+            Wrap::ClampToBorder => self.in_border(i, n),
             _ => Some(i.clamp(0, n - 1)),
         }
     }
@@ -294,6 +295,7 @@ impl Fetch<'_> {
             Wrap::Clamp => s.clamp(0.0, 1.0),
             Wrap::ClampToEdge => s.clamp(0.0, 1.0),
             Wrap::MirroredRepeat => mirror(s),
+            Wrap::ClampToBorder => clamp_to_border(s, n),
             _ => s,
         };
         let mut u = s * n as f32 - 0.5;
@@ -306,11 +308,22 @@ impl Fetch<'_> {
         let pick = |i: i32| -> Idx {
             match wrap {
                 Wrap::Repeat => Some(i.rem_euclid(n)),
-                Wrap::Clamp | Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+                Wrap::Clamp | Wrap::ClampToBorder => self.in_border(i, n),
                 _ => Some(i.clamp(0, n - 1)),
             }
         };
         (pick(i0), pick(i1), w)
+    }
+
+    /// Index `i` along an axis of `n` texels for the clamping wraps: inside
+    /// the image, or on its border when the image has one (its border
+    /// texels then stand where the border colour would, §3.8.7–3.8.8);
+    /// None for the border colour. (Mesa's gallium drivers drop texture
+    /// borders; softgl keeps the spec's.)
+    #[inline(always)]
+    fn in_border(&self, i: i32, n: i32) -> Idx {
+        let b = self.img.border;
+        (-b..n + b).contains(&i).then_some(i)
     }
 
     /// The texel at (i, j, k), or the border colour.
@@ -426,6 +439,15 @@ impl Fetch<'_> {
         let b = slice(k1);
         std::array::from_fn(|n| lerp8(a[n], b[n], wr))
     }
+}
+
+/// GL_CLAMP_TO_BORDER's clamp of s to [−1/2N, 1 + 1/2N] (§3.8.7): at
+/// most half a texel beyond the edge, so a sample reaches the border
+/// texel (or colour) but no further.
+#[inline(always)]
+fn clamp_to_border(s: f32, n: i32) -> f32 {
+    let h = 0.5 / n as f32;
+    s.clamp(-h, 1.0 + h)
 }
 
 /// GL_MIRRORED_REPEAT's coordinate folding (§3.8.7): frac(s) on even
@@ -554,6 +576,35 @@ mod tests {
         assert_eq!(Sampler::cube_face([-1.0, 0.5, 0.0]).0, 1);
         assert_eq!(Sampler::cube_face([0.0, 2.0, 1.0]), (2, [0.5, 0.75]));
         assert_eq!(Sampler::cube_face([0.0, 0.0, -3.0]).0, 5);
+    }
+
+    #[test]
+    fn border_texels_stand_in_for_the_border_colour() {
+        // 2×2 red inside a green border (4×4 stored).
+        let mut o = tex2d(4, 4, |i, j| {
+            if (1..3).contains(&i) && (1..3).contains(&j) {
+                [255, 0, 0, 255]
+            } else {
+                [0, 255, 0, 255]
+            }
+        });
+        let img = Arc::make_mut(o.faces[0][0].as_mut().unwrap());
+        img.border = 1;
+        o.params.wrap = [Wrap::ClampToBorder; 3];
+        o.params.border_color = [0.0, 0.0, 1.0, 1.0];
+        let s = sampler(&o);
+        assert_eq!(s.sample([0.5, 0.5, 0.0], -1.0), [255, 0, 0, 255]);
+        assert_eq!(
+            s.sample([1.2, 0.5, 0.0], -1.0),
+            [0, 255, 0, 255],
+            "border texel"
+        );
+        // Further out the clamp keeps s on the border (§3.8.7).
+        assert_eq!(
+            s.sample([1.9, 0.5, 0.0], -1.0),
+            [0, 255, 0, 255],
+            "clamped to it"
+        );
     }
 
     #[test]
