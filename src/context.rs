@@ -118,6 +118,8 @@ impl ContextBuilder {
             verts: Vec::new(),
             mat_runs: Vec::new(),
             tex_capture: 0,
+            fog_capture: false,
+            fog_verts: Vec::new(),
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
             clip_verts_untextured: Vec::new(),
@@ -173,6 +175,9 @@ pub struct Context {
     /// Units whose texture coordinates glVertex records (textured units),
     /// and the coordinates recorded, per unit.
     pub(crate) tex_capture: u8,
+    /// Fog coordinates recorded per vertex (fog from GL_FOG_COORD).
+    pub(crate) fog_capture: bool,
+    pub(crate) fog_verts: Vec<f32>,
     pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
     clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
@@ -351,7 +356,18 @@ impl Context {
             varyings: crate::raster::setup::Varyings {
                 color_sum: self.st.light.enabled && self.st.light.separate_specular,
                 tex_units: self.tex_capture,
+                fog: self.st.fog.enabled,
             },
+            fog: self.st.fog.enabled.then(|| {
+                let f = &self.st.fog;
+                crate::raster::fragment::Fog {
+                    mode: f.mode,
+                    density: f.density,
+                    start: f.start,
+                    end: f.end,
+                    color: f.color,
+                }
+            }),
             tex: self.tex_stages(self.tex_capture),
         }
     }
@@ -385,12 +401,14 @@ impl Context {
             let mut cv = std::mem::take(&mut self.clip_verts);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
+            self.fog_into(verts, &mut cv);
             self.assemble(mode, &cv, back_colors);
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
             let mut cv = std::mem::take(&mut self.clip_verts_untextured);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
+            self.fog_into(verts, &mut cv);
             self.assemble(mode, &cv, back_colors);
             self.clip_verts_untextured = cv;
         }
@@ -465,6 +483,28 @@ impl Context {
             for (c, &t) in cv.iter_mut().zip(coords) {
                 let t = if identity { t } else { tm.transform(t) };
                 c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+            }
+        }
+    }
+
+    /// The fog distance of each vertex into its fog slot (§3.10): the
+    /// recorded fog coordinate, or |z_eye| (the approximation Mesa uses,
+    /// FINDINGS §7), interpolated per fragment.
+    fn fog_into<const N: usize>(&self, verts: &[Vertex], cv: &mut [ClipVert<N>]) {
+        use crate::raster::setup::slot;
+        if !self.st.fog.enabled {
+            return;
+        }
+        if self.st.fog.coord_src {
+            for (c, &f) in cv.iter_mut().zip(&self.fog_verts) {
+                c.v[slot::FOG] = f;
+            }
+        } else {
+            let m = self.st.transform.modelview.top();
+            for (c, v) in cv.iter_mut().zip(verts) {
+                let o = v.obj;
+                let z = ((m.0[2] * o[0] + m.0[6] * o[1]) + m.0[10] * o[2]) + m.0[14] * o[3];
+                c.v[slot::FOG] = z.abs();
             }
         }
     }

@@ -152,6 +152,7 @@ pub enum Cap {
     Texture(crate::texture::object::TexTarget),
     /// GL_TEXTURE_GEN_S/T/R/Q (0..4) of the active texture unit.
     TexGen(u8),
+    Fog,
 }
 
 impl TryFrom<u32> for Cap {
@@ -171,6 +172,7 @@ impl TryFrom<u32> for Cap {
             GL_TEXTURE_1D | GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP => {
                 Cap::Texture(crate::texture::object::TexTarget::try_from(v)?)
             }
+            GL_FOG => Cap::Fog,
             GL_TEXTURE_GEN_S => Cap::TexGen(0),
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
@@ -197,6 +199,7 @@ impl Cap {
             Cap::RescaleNormal => GL_RESCALE_NORMAL,
             Cap::Texture(t) => t.gl(),
             Cap::TexGen(i) => GL_TEXTURE_GEN_S + i as u32,
+            Cap::Fog => GL_FOG,
         }
     }
 
@@ -210,7 +213,6 @@ impl Cap {
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_LOGIC_OP
                 | GL_COLOR_SUM
-                | GL_FOG
                 | GL_INDEX_LOGIC_OP
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE

@@ -25,6 +25,8 @@ pub struct Current {
     pub texcoord: [[f32; 4]; MAX_TEXTURE_UNITS],
     pub index: f32,
     pub edge_flag: bool,
+    /// The current fog coordinate (GL 1.4, §2.7).
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
@@ -35,6 +37,7 @@ impl Default for Current {
             texcoord: [[0.0, 0.0, 0.0, 1.0]; MAX_TEXTURE_UNITS],
             index: 1.0,
             edge_flag: true,
+            fog_coord: 0.0,
         }
     }
 }
@@ -283,6 +286,36 @@ pub struct State {
     pub light: crate::light::Lighting,
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
+    pub fog: Fog,
+}
+
+/// The fog group (table 6.13).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    pub enabled: bool,
+    pub mode: crate::raster::fragment::FogMode,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    pub index: f32,
+    pub color: [f32; 4],
+    /// GL_FOG_COORD_SRC is GL_FOG_COORD (else GL_FRAGMENT_DEPTH).
+    pub coord_src: bool,
+}
+
+impl Default for Fog {
+    fn default() -> Self {
+        Fog {
+            enabled: false,
+            mode: crate::raster::fragment::FogMode::Exp,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            index: 0.0,
+            color: [0.0; 4],
+            coord_src: false,
+        }
+    }
 }
 
 impl State {
@@ -316,6 +349,7 @@ impl State {
             light: crate::light::Lighting::default(),
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
+            fog: Fog::default(),
         }
     }
 }

@@ -209,13 +209,13 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_TEXTURE_2D, Cap::Texture(TexTarget::T2D)),
         (GL_TEXTURE_CUBE_MAP, Cap::Texture(TexTarget::CubeMap)),
         (GL_TEXTURE_GEN_Q, Cap::TexGen(3)),
+        (GL_FOG, Cap::Fog),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
     for v in [
-        GL_FOG,
         GL_STENCIL_TEST,
         GL_ALPHA_TEST,
         GL_CLIP_PLANE0,
@@ -415,7 +415,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_FOG, GL_STENCIL_TEST, GL_ALPHA_TEST] {
+    for cap in [GL_STENCIL_TEST, GL_ALPHA_TEST, GL_LINE_STIPPLE] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),
@@ -1692,4 +1692,32 @@ fn texture_errors_leave_state_unchanged() {
         .unwrap();
     gl.end().unwrap();
     assert_same_state(&before, &snapshot(&gl), "texture calls inside begin/end");
+}
+
+// ---------------------------------------------------------------- fog
+
+#[test]
+fn fog_errors_leave_state_unchanged() {
+    let mut gl = ctx(4, 4);
+    let before = snapshot(&gl);
+    assert_eq!(gl.fog(GL_FOG_DENSITY, &[-1.0]), Err(Error::InvalidValue));
+    assert_eq!(
+        gl.fog(GL_FOG_MODE, &[GL_LINEAR_MIPMAP_LINEAR as f32]),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.fog(GL_FOG_COORD_SRC, &[GL_EXP as f32]),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(gl.fog(GL_TEXTURE_2D, &[1.0]), Err(Error::InvalidEnum));
+    assert_eq!(gl.fog(GL_FOG_COLOR, &[1.0, 1.0]), Err(Error::InvalidValue));
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.fog(GL_FOG_START, &[2.0]), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_same_state(&before, &snapshot(&gl), "erroring glFog");
+    gl.fog(GL_FOG_COLOR, &[2.0, -1.0, 0.5, 1.0]).unwrap();
+    assert_eq!(
+        gl.get_floats(GL_FOG_COLOR).unwrap(),
+        vec![1.0, 0.0, 0.5, 1.0]
+    );
 }

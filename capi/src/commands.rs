@@ -575,3 +575,91 @@ pub unsafe extern "C" fn glGetPixelMapusv(map: GLenum, values: *mut GLushort) {
         })
     }
 }
+
+// ---- fog, §3.10 ----
+
+fn fog(pname: GLenum, v: &[f32]) {
+    run_outside(|c| {
+        if pname == GL_FOG_COLOR && v.len() < 4 {
+            // The scalar forms take no colour.
+            return Err(Error::InvalidEnum);
+        }
+        c.fog(pname, v)
+    })
+}
+
+fn fog_count(pname: GLenum) -> usize {
+    if pname == GL_FOG_COLOR {
+        4
+    } else {
+        1
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    fog(pname, &[param])
+}
+
+#[no_mangle]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    fog(pname, &[param as f32])
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { crate::boundary::read_vec(params, fog_count(pname)) } {
+        fog(pname, &v)
+    }
+}
+
+/// # Safety
+/// `params` is NULL or holds the values of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    // SAFETY: caller contract.
+    if let Some(v) = unsafe { crate::boundary::read_vec(params, fog_count(pname)) } {
+        // Table 2.9 (signed) for the colour; the rest directly.
+        let f: Vec<f32> = if pname == GL_FOG_COLOR {
+            v.iter().map(|&x| convert::int(x)).collect()
+        } else {
+            v.iter().map(|&x| x as f32).collect()
+        };
+        fog(pname, &f)
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordf(coord: GLfloat) {
+    with_ctx((), |c| c.fog_coord(coord))
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordd(coord: GLdouble) {
+    with_ctx((), |c| c.fog_coord(coord as f32))
+}
+
+/// # Safety
+/// `coord` is NULL or points to one value.
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
+    if !coord.is_null() {
+        // SAFETY: non-NULL, one value (caller contract).
+        let v = unsafe { *coord };
+        with_ctx((), |c| c.fog_coord(v))
+    }
+}
+
+/// # Safety
+/// `coord` is NULL or points to one value.
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
+    if !coord.is_null() {
+        // SAFETY: non-NULL, one value (caller contract).
+        let v = unsafe { *coord };
+        with_ctx((), |c| c.fog_coord(v as f32))
+    }
+}

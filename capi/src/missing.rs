@@ -212,26 +212,6 @@ pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut 
 }
 
 #[no_mangle]
-pub extern "C" fn glFogf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogfv(_pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogi(_pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogiv(_pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
     crate::boundary::missing();
     0
@@ -744,26 +724,6 @@ pub extern "C" fn glBlendFuncSeparate(
 
 #[no_mangle]
 pub extern "C" fn glFogCoordPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordd(_coord: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoorddv(_coord: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordf(_coord: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFogCoordfv(_coord: *const GLfloat) {
     crate::boundary::missing();
 }
 

@@ -130,7 +130,7 @@ static void section_nocontext(void)
           "OSMesaGetProcAddress answers only gl and OSMesa names");
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin,
           "OSMesaGetProcAddress(glBegin)");
-    CHECK(OSMesaGetProcAddress("glFogf") == (OSMESAproc)glFogf,
+    CHECK(OSMesaGetProcAddress("glLineStipple") == (OSMESAproc)glLineStipple,
           "OSMesaGetProcAddress of an unimplemented entry point");
     CHECK(glGetError() == GL_NO_ERROR, "still no error without a context");
     CHECK(OSMesaGetCurrentContext() == NULL, "still no context");
@@ -305,8 +305,8 @@ static void section_osmesa(void)
 static void expect_missing(void)
 {
     GLuint names[4] = {0};
-    glFogf(GL_FOG_DENSITY, 1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glFogf");
+    glLineStipple(1, 0xF0F0);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -487,9 +487,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_FOG);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_FOG) (unimplemented)");
-    CHECK(glIsEnabled(GL_FOG) == GL_FALSE, "glIsEnabled(GL_FOG) is FALSE");
+    glEnable(GL_STENCIL_TEST);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_STENCIL_TEST) (unimplemented)");
+    CHECK(glIsEnabled(GL_STENCIL_TEST) == GL_FALSE, "glIsEnabled(GL_STENCIL_TEST) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -863,9 +863,9 @@ static void section_fuzz(void)
                 want = GL_NO_ERROR;
             else if (in_set(e1, not_caps, 12))
                 want = GL_INVALID_ENUM;
-            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D)
+            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D || e1 == GL_FOG)
                 want = GL_NO_ERROR;
-            else if (e1 == GL_FOG)
+            else if (e1 == GL_STENCIL_TEST || e1 == GL_ALPHA_TEST)
                 want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "gl%sable(0x%x)", op ? "Dis" : "En", e1);
             break;
@@ -1132,7 +1132,7 @@ static void section_fuzz(void)
             break;
         case 24:
             switch (rnd() % 4) {
-            case 0: glFogf(e1, rnd_float()); break;
+            case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
             case 1: glPixelZoom(rnd_float(), rnd_float()); break;
             case 2: glAlphaFunc(e1, rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
@@ -1205,8 +1205,9 @@ static void section_fuzz(void)
     /* The context is still healthy: reset what the sequence changed and draw. */
     {
         unsigned char px[12] = {0};
-        static const GLenum caps[] = {GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_BLEND};
-        for (i = 0; i < 4; i++)
+        static const GLenum caps[] = {GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_BLEND,
+                                      GL_LIGHTING,   GL_TEXTURE_2D, GL_FOG};
+        for (i = 0; i < 7; i++)
             glDisable(caps[i]);
         glColorMask(1, 1, 1, 1);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);

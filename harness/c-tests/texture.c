@@ -1,6 +1,8 @@
 /* texture.c - the errors and queries of the texture calls (GL 1.5 §3.8,
  * §2.11.4, refpages glTexImage*, glTexSubImage*, glTexParameter,
- * glBindTexture, glTexEnv, glTexGen, glGetTexImage, ...), through the C ABI.
+ * glBindTexture, glTexEnv, glTexGen, glGetTexImage, ...), pixel transfer
+ * and fog (§3.6.5, §3.10, refpages glPixelTransfer, glFog), through the C
+ * ABI.
  *
  * Written for softgl. Built twice by harness/tests/c_errors.rs: against
  * softgl, and (where installed) against Mesa's libOSMesa, so every expected
@@ -269,6 +271,43 @@ static void transfer(void)
     }
 }
 
+static void fog(void)
+{
+    GLint v = 0;
+    GLfloat f[4];
+    static const GLfloat col[4] = {0.5f, 2.0f, -1.0f, 0.25f};
+    glGetIntegerv(GL_FOG_MODE, &v);
+    CHECK(v == GL_EXP, "initial fog mode EXP");
+    glGetFloatv(GL_FOG_DENSITY, f);
+    CHECK(f[0] == 1.0f, "initial density 1");
+    glFogf(GL_FOG_DENSITY, -0.5f);
+    EXPECT_ERR(GL_INVALID_VALUE, "negative fog density");
+    glFogi(GL_FOG_MODE, GL_LINEAR_MIPMAP_LINEAR);
+    EXPECT_ERR(GL_INVALID_ENUM, "bad fog mode");
+    glFogi(GL_TEXTURE_2D, 1);
+    EXPECT_ERR(GL_INVALID_ENUM, "bad fog pname");
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+    glGetIntegerv(GL_FOG_COORD_SRC, &v);
+    CHECK(v == GL_FOG_COORD, "fog coordinate source");
+    glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+    glFogfv(GL_FOG_COLOR, col);
+    glGetFloatv(GL_FOG_COLOR, f);
+    CHECK(f[0] == 0.5f && f[1] == 1.0f && f[2] == 0.0f && f[3] == 0.25f, "fog colour clamped");
+    glBegin(GL_POINTS);
+    glFogf(GL_FOG_START, 1.0f);
+    glEnd();
+    EXPECT_ERR(GL_INVALID_OPERATION, "glFog inside begin/end");
+    glBegin(GL_POINTS);
+    glFogCoordf(3.5f);
+    glEnd();
+    EXPECT_ERR(GL_NO_ERROR, "glFogCoord inside begin/end");
+    glGetFloatv(GL_CURRENT_FOG_COORD, f);
+    CHECK(f[0] == 3.5f, "current fog coordinate");
+    glEnable(GL_FOG);
+    CHECK(glIsEnabled(GL_FOG), "fog enabled");
+    glDisable(GL_FOG);
+}
+
 static void sharing(OSMesaContext first, unsigned char *buf)
 {
     GLuint t = 0;
@@ -298,6 +337,7 @@ int main(int argc, char **argv)
     env_and_gen();
     compressed();
     transfer();
+    fog();
     sharing(c, buf);
     OSMesaDestroyContext(c);
     free(buf);

@@ -16,6 +16,8 @@ impl Context {
         self.verts.clear();
         self.mat_runs.clear();
         self.tex_capture = self.textured_units();
+        self.fog_capture = self.st.fog.enabled && self.st.fog.coord_src;
+        self.fog_verts.clear();
         for t in &mut self.tex_verts {
             t.clear();
         }
@@ -46,6 +48,9 @@ impl Context {
                 color: self.st.current.color,
                 normal: self.st.current.normal,
             });
+            if self.fog_capture {
+                self.fog_verts.push(self.st.current.fog_coord);
+            }
             let mut m = self.tex_capture;
             while m != 0 {
                 let u = m.trailing_zeros() as usize;

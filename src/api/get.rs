@@ -142,6 +142,28 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
             GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
+            GL_FOG_MODE => (
+                Enum,
+                vec![e(match st.fog.mode {
+                    crate::raster::fragment::FogMode::Linear => GL_LINEAR,
+                    crate::raster::fragment::FogMode::Exp => GL_EXP,
+                    crate::raster::fragment::FogMode::Exp2 => GL_EXP2,
+                })],
+            ),
+            GL_FOG_DENSITY => (Float, vec![st.fog.density as f64]),
+            GL_FOG_START => (Float, vec![st.fog.start as f64]),
+            GL_FOG_END => (Float, vec![st.fog.end as f64]),
+            GL_FOG_INDEX => (Float, vec![st.fog.index as f64]),
+            GL_FOG_COLOR => (Normalized, f4(st.fog.color)),
+            GL_FOG_COORD_SRC => (
+                Enum,
+                vec![e(if st.fog.coord_src {
+                    GL_FOG_COORD
+                } else {
+                    GL_FRAGMENT_DEPTH
+                })],
+            ),
+            GL_CURRENT_FOG_COORD => (Float, vec![st.current.fog_coord as f64]),
             GL_MAX_TEXTURE_UNITS => (Int, vec![crate::texture::MAX_UNITS as f64]),
             GL_ACTIVE_TEXTURE => (Enum, vec![e(GL_TEXTURE0 + st.texture.active as u32)]),
             GL_CLIENT_ACTIVE_TEXTURE => {

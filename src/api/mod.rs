@@ -2,6 +2,7 @@
 //! validates everything first and changes state only when it succeeds.
 
 mod begin_end;
+mod fog;
 mod get;
 mod lighting;
 mod matrix;

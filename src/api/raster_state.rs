@@ -44,6 +44,7 @@ impl Context {
                 let u = self.st.texture.active;
                 self.st.texture.units[u].gen.coords[i as usize & 3].enabled = on;
             }
+            Cap::Fog => self.st.fog.enabled = on,
         }
         Ok(())
     }
@@ -81,6 +82,7 @@ impl Context {
                 let u = &self.st.texture.units[self.st.texture.active];
                 u.gen.coords[i as usize & 3].enabled
             }
+            Cap::Fog => self.st.fog.enabled,
         }
     }
 

@@ -21,6 +21,51 @@ pub struct FragState {
     pub varyings: Varyings,
     /// The textured units (None: untextured).
     pub tex: Option<crate::texture::StagesRef>,
+    /// Fog (§3.10), when enabled.
+    pub fog: Option<Fog>,
+}
+
+/// Fog equations (§3.10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FogMode {
+    Linear,
+    Exp,
+    Exp2,
+}
+
+/// The fog state fragments need.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    pub mode: FogMode,
+    pub density: f32,
+    pub start: f32,
+    pub end: f32,
+    pub color: [f32; 4],
+}
+
+impl Fog {
+    /// C = f·Cr + (1 − f)·Cf on RGB, alpha unchanged, with f of equation
+    /// 3.26–3.28 clamped to [0,1]; evaluated per fragment from the
+    /// interpolated distance, in float (FINDINGS §7).
+    #[inline(always)]
+    pub fn apply(&self, c: [f32; 4], z: f32) -> [f32; 4] {
+        let f = match self.mode {
+            FogMode::Linear => (self.end - z) / (self.end - self.start),
+            FogMode::Exp => (-self.density * z).exp(),
+            FogMode::Exp2 => {
+                let dz = self.density * z;
+                (-(dz * dz)).exp()
+            }
+        };
+        let f = if f.is_nan() { 1.0 } else { f.clamp(0.0, 1.0) };
+        let g = 1.0 - f;
+        [
+            f * c[0] + g * self.color[0],
+            f * c[1] + g * self.color[1],
+            f * c[2] + g * self.color[2],
+            c[3],
+        ]
+    }
 }
 
 /// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`

@@ -246,9 +246,19 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let st = &scene.states[p.state as usize];
                 let idx = tile.index(p.x, p.y);
                 let Tile { color, depth, .. } = tile;
-                let rgba = match textured::TexShader::new(st, false) {
-                    Some(sh) => sh.shade_attrs(&p.attrs, &p.attrs),
-                    None => p.color,
+                let rgba = match (textured::TexShader::new(st, false), &st.fog) {
+                    (Some(sh), _) => sh.shade_attrs(&p.attrs, &p.attrs),
+                    (None, Some(fog)) => {
+                        let a = &p.attrs;
+                        let mut c = [a[0], a[1], a[2], a[3]];
+                        if st.varyings.color_sum {
+                            for k in 0..3 {
+                                c[k] += a[slot::SECONDARY + k];
+                            }
+                        }
+                        fog.apply(c, a[slot::FOG]).map(unorm8)
+                    }
+                    (None, None) => p.color,
                 };
                 st.apply(color, depth, idx, unorm24(p.z), rgba);
             }
@@ -373,7 +383,33 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                 }
             }
             if mask != 0 {
-                if let Some(sh) = &tex {
+                if let (None, Some(fog)) = (&tex, &st.fog) {
+                    // Fogged, untextured: colour (and secondary) in float,
+                    // fog per fragment, then convert.
+                    let fp = p[st.varyings.fog_plane().unwrap_or(0)];
+                    let sum = st.varyings.color_sum;
+                    for l in 0..n {
+                        if mask & (1 << l) == 0 {
+                            continue;
+                        }
+                        let w = 1.0f32 / t.oow.eval(fx[l], fy);
+                        let a = |k: usize| {
+                            if t.flat {
+                                p[k].a0
+                            } else {
+                                p[k].eval(fx[l], fy) * w
+                            }
+                        };
+                        let mut c = [a(0), a(1), a(2), a(3)];
+                        if sum {
+                            for (k, ck) in c.iter_mut().take(3).enumerate() {
+                                *ck += a(slot::SECONDARY + k);
+                            }
+                        }
+                        let c = fog.apply(c, fp.eval(fx[l], fy) * w);
+                        st.write_color(color, i0 + l, c.map(unorm8));
+                    }
+                } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
                     sh.shade_block(p, &t.oow, x, y, mask, &mut rgba);
                     for l in 0..n {
@@ -446,7 +482,8 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
         let mut a: [f32; setup::NV] =
             std::array::from_fn(|k| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w);
         if let Some(f) = l.flat_attrs {
-            a[..8].copy_from_slice(&f);
+            // The colours (slots 0..7) are flat; the fog distance is not.
+            a[..7].copy_from_slice(&f[..7]);
         }
         a
     };
@@ -477,6 +514,15 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
         let rgba = if let Some(sh) = &tex {
             // One pixel on along the major axis gives the LOD derivative.
             sh.shade_attrs(&attrs_at(t), &attrs_at(t + 1.0 / major))
+        } else if let Some(fog) = &st.fog {
+            let a = attrs_at(t);
+            let mut c = [a[0], a[1], a[2], a[3]];
+            if st.varyings.color_sum {
+                for k in 0..3 {
+                    c[k] += a[slot::SECONDARY + k];
+                }
+            }
+            fog.apply(c, a[slot::FOG]).map(unorm8)
         } else {
             match l.flat {
                 Some(c) => c,

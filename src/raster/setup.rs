@@ -12,12 +12,14 @@ pub const TEX_UNITS: usize = 4;
 pub const NV: usize = slot::TEX + 4 * TEX_UNITS;
 
 /// Where the attributes of a vertex live in `WinVert::v` (and the
-/// transform stage's `ClipVert::v`); slot 7 is spare.
+/// transform stage's `ClipVert::v`).
 pub mod slot {
     /// Primary colour RGBA.
     pub const COLOR: usize = 0;
     /// Secondary colour RGB (GL 1.5 §3.9 colour sum).
     pub const SECONDARY: usize = 4;
+    /// The fog distance: |z_eye| or the fog coordinate (§3.10).
+    pub const FOG: usize = 7;
     /// Texture coordinates (s, t, r, q) of unit u at `TEX + 4u`.
     pub const TEX: usize = 8;
 }
@@ -30,6 +32,9 @@ pub struct Varyings {
     pub color_sum: bool,
     /// Bit u: unit u samples a texture.
     pub tex_units: u8,
+    /// The fog distance (slot [`slot::FOG`]) is interpolated; its plane
+    /// is the last.
+    pub fog: bool,
 }
 
 impl Varyings {
@@ -46,7 +51,13 @@ impl Varyings {
     /// Number of planes.
     #[inline]
     pub fn count(&self) -> usize {
-        self.color_planes() + 4 * self.tex_units.count_ones() as usize
+        self.color_planes() + 4 * self.tex_units.count_ones() as usize + self.fog as usize
+    }
+
+    /// The plane of the fog distance, if fog is on.
+    #[inline]
+    pub fn fog_plane(&self) -> Option<usize> {
+        self.fog.then(|| self.count() - 1)
     }
 
     /// The attribute slot of each plane, in plane order.
@@ -54,6 +65,7 @@ impl Varyings {
         let units = (0..TEX_UNITS).filter(|u| self.tex_units & (1 << u) != 0);
         (0..self.color_planes())
             .chain(units.flat_map(|u| (0..4).map(move |k| slot::TEX + 4 * u + k)))
+            .chain(self.fog.then_some(slot::FOG))
     }
 }
 

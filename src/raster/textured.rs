@@ -19,6 +19,8 @@ pub struct TexShader<'a> {
     first: [usize; MAX_UNITS],
     color_sum: bool,
     flat: bool,
+    /// Fog and the fog distance's plane.
+    fog: Option<(super::fragment::Fog, usize)>,
 }
 
 impl<'a> TexShader<'a> {
@@ -41,6 +43,7 @@ impl<'a> TexShader<'a> {
             first,
             color_sum: st.varyings.color_sum,
             flat,
+            fog: st.fog.zip(st.varyings.fog_plane()),
         })
     }
 
@@ -123,7 +126,8 @@ impl<'a> TexShader<'a> {
             for (i, c) in coords.iter_mut().enumerate().take(self.stages.len()) {
                 *c = (self.coord(p, oow, i, fx, fy), lod[j][i]);
             }
-            *o = self.fragment(cf, sec, &coords);
+            let z = self.fog.map_or(0.0, |(_, fp)| p[fp].eval(fx, fy) * w);
+            *o = self.fragment(cf, sec, &coords, z);
         }
     }
 
@@ -152,14 +156,20 @@ impl<'a> TexShader<'a> {
                 .map_or(0.0, |s| s.lambda(v, proj(next, st.unit), v));
             *c = (v, lambda);
         }
-        self.fragment(cf, sec, &coords)
+        self.fragment(cf, sec, &coords, attrs[slot::FOG])
     }
 
     /// Texturing of one fragment: every stage's texel (coordinates and the
     /// LOD quad from `coords(stage)`), the environments in unit order, the
     /// colour sum.
     #[inline(always)]
-    fn fragment(&self, cf: [f32; 4], sec: [f32; 3], coords: &[(Coord, f32); MAX_UNITS]) -> [u8; 4] {
+    fn fragment(
+        &self,
+        cf: [f32; 4],
+        sec: [f32; 3],
+        coords: &[(Coord, f32); MAX_UNITS],
+        fog_z: f32,
+    ) -> [u8; 4] {
         let mut texels: [Option<([f32; 4], crate::texture::format::BaseFormat)>; MAX_UNITS] =
             [None; MAX_UNITS];
         for (i, (s, sampler)) in self.stages.iter().zip(&self.samplers).enumerate() {
@@ -173,9 +183,12 @@ impl<'a> TexShader<'a> {
             let (ct, base) = texels[s.unit].expect("sampled above");
             cp = s.env.apply(base, cf, cp, ct, &texels);
         }
-        // The colour sum follows texturing (§3.9).
+        // The colour sum follows texturing (§3.9), fog follows both (§3.10).
         for (c, s) in cp.iter_mut().zip(sec) {
             *c += s;
+        }
+        if let Some((fog, _)) = &self.fog {
+            cp = fog.apply(cp, fog_z);
         }
         cp.map(unorm8)
     }

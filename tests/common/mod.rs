@@ -115,6 +115,20 @@ pub const PNAMES: &[u32] = &[
     GL_MAX_3D_TEXTURE_SIZE,
     GL_MAX_CUBE_MAP_TEXTURE_SIZE,
     GL_MAX_TEXTURE_LOD_BIAS,
+    GL_FOG,
+    GL_FOG_MODE,
+    GL_FOG_DENSITY,
+    GL_FOG_START,
+    GL_FOG_END,
+    GL_FOG_INDEX,
+    GL_FOG_COLOR,
+    GL_FOG_COORD_SRC,
+    GL_CURRENT_FOG_COORD,
+    GL_RED_SCALE,
+    GL_DEPTH_BIAS,
+    GL_MAP_COLOR,
+    GL_INDEX_SHIFT,
+    GL_PIXEL_MAP_R_TO_R_SIZE,
 ];
 
 /// All queryable state, plus the open-primitive flag. Must be taken
