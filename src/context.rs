@@ -358,6 +358,10 @@ impl Context {
                 tex_units: self.tex_capture,
                 fog: self.st.fog.enabled,
             },
+            alpha_test: self.st.enables.alpha_test.then_some((
+                self.st.color.alpha_func,
+                crate::math::unorm8(self.st.color.alpha_ref),
+            )),
             fog: self.st.fog.enabled.then(|| {
                 let f = &self.st.fog;
                 crate::raster::fragment::Fog {

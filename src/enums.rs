@@ -153,6 +153,7 @@ pub enum Cap {
     /// GL_TEXTURE_GEN_S/T/R/Q (0..4) of the active texture unit.
     TexGen(u8),
     Fog,
+    AlphaTest,
 }
 
 impl TryFrom<u32> for Cap {
@@ -173,6 +174,7 @@ impl TryFrom<u32> for Cap {
                 Cap::Texture(crate::texture::object::TexTarget::try_from(v)?)
             }
             GL_FOG => Cap::Fog,
+            GL_ALPHA_TEST => Cap::AlphaTest,
             GL_TEXTURE_GEN_S => Cap::TexGen(0),
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
@@ -200,6 +202,7 @@ impl Cap {
             Cap::Texture(t) => t.gl(),
             Cap::TexGen(i) => GL_TEXTURE_GEN_S + i as u32,
             Cap::Fog => GL_FOG,
+            Cap::AlphaTest => GL_ALPHA_TEST,
         }
     }
 
@@ -208,8 +211,7 @@ impl Cap {
     pub fn is_known_unimplemented(v: u32) -> bool {
         matches!(
             v,
-            GL_ALPHA_TEST
-                | GL_AUTO_NORMAL
+            GL_AUTO_NORMAL
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_LOGIC_OP
                 | GL_COLOR_SUM

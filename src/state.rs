@@ -104,6 +104,7 @@ pub struct Viewport {
 /// Enables that softgl implements (table 6.x "enable" group).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Enables {
+    pub alpha_test: bool,
     pub depth_test: bool,
     pub cull_face: bool,
     pub scissor_test: bool,
@@ -114,6 +115,7 @@ pub struct Enables {
 impl Default for Enables {
     fn default() -> Self {
         Enables {
+            alpha_test: false,
             depth_test: false,
             cull_face: false,
             scissor_test: false,
@@ -167,6 +169,9 @@ pub struct ColorBuffer {
     pub mask: [bool; 4],
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
+    /// glAlphaFunc (the reference clamped to [0,1]).
+    pub alpha_func: CompareFunc,
+    pub alpha_ref: f32,
 }
 
 impl Default for ColorBuffer {
@@ -177,6 +182,8 @@ impl Default for ColorBuffer {
             mask: [true; 4],
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
+            alpha_func: CompareFunc::Always,
+            alpha_ref: 0.0,
         }
     }
 }

@@ -210,6 +210,7 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_TEXTURE_CUBE_MAP, Cap::Texture(TexTarget::CubeMap)),
         (GL_TEXTURE_GEN_Q, Cap::TexGen(3)),
         (GL_FOG, Cap::Fog),
+        (GL_ALPHA_TEST, Cap::AlphaTest),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
@@ -217,7 +218,6 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
     for v in [
         GL_STENCIL_TEST,
-        GL_ALPHA_TEST,
         GL_CLIP_PLANE0,
         GL_CLIP_PLANE5,
         GL_POLYGON_OFFSET_FILL,
@@ -415,7 +415,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_STENCIL_TEST, GL_ALPHA_TEST, GL_LINE_STIPPLE] {
+    for cap in [GL_STENCIL_TEST, GL_LINE_STIPPLE, GL_POLYGON_OFFSET_FILL] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

@@ -275,3 +275,39 @@ fn textures_from_images_keep_their_orientation() {
     assert_eq!(out.get_pixel(8, 1).0, [255, 0, 0, 255], "top");
     assert_eq!(out.get_pixel(8, 6).0, [0, 0, 255, 255], "bottom");
 }
+
+#[test]
+fn alpha_test_compares_at_8_bits_like_llvmpipe() {
+    let mut gl = textured_gl();
+    gl.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &[GL_REPLACE as f32])
+        .unwrap();
+    // Alpha 128 (0.502) against GL_GREATER 0.5: 0.5 rounds to 128, so it fails.
+    upload(
+        &mut gl,
+        GL_RGBA,
+        1,
+        1,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        &[255, 255, 255, 128],
+    );
+    gl.enable(Cap::AlphaTest).unwrap();
+    gl.alpha_func(CompareFunc::Greater, 0.5).unwrap();
+    quad(&mut gl, -1.0, 0.0);
+    gl.alpha_func(CompareFunc::Gequal, 0.5).unwrap();
+    quad(&mut gl, 0.0, 1.0);
+    let img = gl.read_image();
+    assert_eq!(
+        img.get_pixel(3, 4).0,
+        [0, 0, 0, 0],
+        "GREATER 0.5 rejects 128"
+    );
+    assert_eq!(
+        img.get_pixel(12, 4).0,
+        [255, 255, 255, 128],
+        "GEQUAL 0.5 keeps it"
+    );
+    // The reference is clamped to [0,1].
+    gl.alpha_func(CompareFunc::Less, 7.0).unwrap();
+    assert_eq!(gl.get_floats(GL_ALPHA_TEST_REF).unwrap(), vec![1.0]);
+}

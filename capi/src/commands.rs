@@ -663,3 +663,8 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
         with_ctx((), |c| c.fog_coord(v as f32))
     }
 }
+
+#[no_mangle]
+pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
+    run_outside(|c| c.alpha_func(CompareFunc::try_from(func)?, reference))
+}

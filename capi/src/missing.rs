@@ -17,11 +17,6 @@ pub extern "C" fn glAccum(_op: GLenum, _value: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glAlphaFunc(_func: GLenum, _ref: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glArrayElement(_i: GLint) {
     crate::boundary::missing();
 }

@@ -863,9 +863,10 @@ static void section_fuzz(void)
                 want = GL_NO_ERROR;
             else if (in_set(e1, not_caps, 12))
                 want = GL_INVALID_ENUM;
-            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D || e1 == GL_FOG)
+            else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D || e1 == GL_FOG ||
+                     e1 == GL_ALPHA_TEST)
                 want = GL_NO_ERROR;
-            else if (e1 == GL_STENCIL_TEST || e1 == GL_ALPHA_TEST)
+            else if (e1 == GL_STENCIL_TEST)
                 want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "gl%sable(0x%x)", op ? "Dis" : "En", e1);
             break;
@@ -1134,7 +1135,7 @@ static void section_fuzz(void)
             switch (rnd() % 4) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
             case 1: glPixelZoom(rnd_float(), rnd_float()); break;
-            case 2: glAlphaFunc(e1, rnd_float()); break;
+            case 2: glStencilFunc(e1, 0, 0xFF); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }
             want = GL_INVALID_OPERATION;
@@ -1206,8 +1207,8 @@ static void section_fuzz(void)
     {
         unsigned char px[12] = {0};
         static const GLenum caps[] = {GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_BLEND,
-                                      GL_LIGHTING,   GL_TEXTURE_2D, GL_FOG};
-        for (i = 0; i < 7; i++)
+                                      GL_LIGHTING,   GL_TEXTURE_2D, GL_FOG,          GL_ALPHA_TEST};
+        for (i = 0; i < 8; i++)
             glDisable(caps[i]);
         glColorMask(1, 1, 1, 1);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);

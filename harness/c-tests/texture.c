@@ -306,6 +306,17 @@ static void fog(void)
     glEnable(GL_FOG);
     CHECK(glIsEnabled(GL_FOG), "fog enabled");
     glDisable(GL_FOG);
+    /* The alpha test's state. */
+    glAlphaFunc(0x1234, 0.5f);
+    EXPECT_ERR(GL_INVALID_ENUM, "glAlphaFunc(bad func)");
+    glAlphaFunc(GL_GEQUAL, 1.5f);
+    glGetFloatv(GL_ALPHA_TEST_REF, f);
+    glGetIntegerv(GL_ALPHA_TEST_FUNC, &v);
+    CHECK(f[0] == 1.0f && v == GL_GEQUAL, "alpha func and clamped reference");
+    glAlphaFunc(GL_ALWAYS, 0.0f);
+    glEnable(GL_ALPHA_TEST);
+    CHECK(glIsEnabled(GL_ALPHA_TEST), "alpha test enabled");
+    glDisable(GL_ALPHA_TEST);
 }
 
 static void sharing(OSMesaContext first, unsigned char *buf)

@@ -196,6 +196,8 @@ impl Context {
             GL_COLOR_WRITEMASK => (Bool, st.color.mask.iter().map(|&m| b(m)).collect()),
             GL_INDEX_CLEAR_VALUE => (Float, vec![st.color.clear_index as f64]),
             GL_BLEND_SRC => (Enum, vec![e(st.color.blend_src.gl())]),
+            GL_ALPHA_TEST_FUNC => (Enum, vec![e(st.color.alpha_func.gl())]),
+            GL_ALPHA_TEST_REF => (Normalized, vec![st.color.alpha_ref as f64]),
             GL_BLEND_DST => (Enum, vec![e(st.color.blend_dst.gl())]),
             GL_STENCIL_CLEAR_VALUE => (Int, vec![st.stencil.clear as f64]),
             GL_SCISSOR_BOX => {

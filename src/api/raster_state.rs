@@ -45,6 +45,7 @@ impl Context {
                 self.st.texture.units[u].gen.coords[i as usize & 3].enabled = on;
             }
             Cap::Fog => self.st.fog.enabled = on,
+            Cap::AlphaTest => self.st.enables.alpha_test = on,
         }
         Ok(())
     }
@@ -83,6 +84,7 @@ impl Context {
                 u.gen.coords[i as usize & 3].enabled
             }
             Cap::Fog => self.st.fog.enabled,
+            Cap::AlphaTest => e.alpha_test,
         }
     }
 
@@ -284,5 +286,15 @@ impl Context {
     /// glFinish.
     pub fn finish(&mut self) -> GlResult {
         self.flush()
+    }
+}
+
+impl Context {
+    /// glAlphaFunc (GL 1.5 §4.1.4): the reference is clamped to [0,1].
+    pub fn alpha_func(&mut self, func: CompareFunc, reference: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.color.alpha_func = func;
+        self.st.color.alpha_ref = reference.clamp(0.0, 1.0);
+        Ok(())
     }
 }

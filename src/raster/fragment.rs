@@ -23,6 +23,9 @@ pub struct FragState {
     pub tex: Option<crate::texture::StagesRef>,
     /// Fog (§3.10), when enabled.
     pub fog: Option<Fog>,
+    /// The alpha test (§4.1.4): function and reference, when enabled;
+    /// the reference already converted to 8 bits.
+    pub alpha_test: Option<(CompareFunc, u8)>,
 }
 
 /// Fog equations (§3.10).
@@ -156,10 +159,33 @@ impl FragState {
         color[i] = (src & self.color_mask) | (dst & !self.color_mask);
     }
 
-    /// All per-fragment operations of one fragment.
+    /// The alpha test on the fragment's alpha, at 8 bits with the
+    /// reference rounded as a colour is — as llvmpipe does it (measured:
+    /// alpha 128 fails GL_GREATER 0.5, since 0.5 rounds to 128).
+    #[inline(always)]
+    pub fn alpha_pass(&self, rgba: [u8; 4]) -> bool {
+        match self.alpha_test {
+            None => true,
+            Some((f, r)) => f.test(rgba[3], r),
+        }
+    }
+
+    /// The per-fragment operations after the colour of a fragment whose
+    /// depth test already ran, unless the alpha test is on: then the
+    /// alpha test, and the depth test after it (§4.1).
+    #[inline(always)]
+    pub fn finish(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
+        if self.alpha_test.is_some() && !(self.alpha_pass(rgba) && self.depth_pass(depth, i, z)) {
+            return;
+        }
+        self.write_color(color, i, rgba);
+    }
+
+    /// All per-fragment operations of one fragment (§4.1 order: alpha
+    /// test, depth test, blending, masking).
     #[inline(always)]
     pub fn apply(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
-        if self.depth_pass(depth, i, z) {
+        if self.alpha_pass(rgba) && self.depth_pass(depth, i, z) {
             self.write_color(color, i, rgba);
         }
     }

@@ -377,9 +377,13 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             for l in 0..BLOCK {
                 z[l] = unorm24_v(t.z.eval(fx[l], fy));
             }
-            for l in 0..n {
-                if mask & (1 << l) != 0 && !st.depth_pass(depth, i0 + l, z[l]) {
-                    mask &= !(1 << l);
+            // With the alpha test on, depth waits for the colour (§4.1
+            // order: alpha test before the depth test and its write).
+            if st.alpha_test.is_none() {
+                for l in 0..n {
+                    if mask & (1 << l) != 0 && !st.depth_pass(depth, i0 + l, z[l]) {
+                        mask &= !(1 << l);
+                    }
                 }
             }
             if mask != 0 {
@@ -407,20 +411,20 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             }
                         }
                         let c = fog.apply(c, fp.eval(fx[l], fy) * w);
-                        st.write_color(color, i0 + l, c.map(unorm8));
+                        st.finish(color, depth, i0 + l, z[l], c.map(unorm8));
                     }
                 } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
                     sh.shade_block(p, &t.oow, x, y, mask, &mut rgba);
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.write_color(color, i0 + l, rgba[l]);
+                            st.finish(color, depth, i0 + l, z[l], rgba[l]);
                         }
                     }
                 } else if let Some(c) = flat {
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.write_color(color, i0 + l, c);
+                            st.finish(color, depth, i0 + l, z[l], c);
                         }
                     }
                 } else {
@@ -448,7 +452,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             if mask & (1 << l) != 0 {
                                 let rgba =
                                     [c[0][l] as u8, c[1][l] as u8, c[2][l] as u8, c[3][l] as u8];
-                                st.write_color(color, i0 + l, rgba);
+                                st.finish(color, depth, i0 + l, z[l], rgba);
                             }
                         }
                     }
