@@ -349,7 +349,14 @@ impl Context {
             depth_write: self.st.depth.mask,
             color_mask: mask,
             blend: if self.st.enables.blend {
-                Some((c.blend_src, c.blend_dst))
+                Some(crate::raster::fragment::Blend {
+                    src_rgb: c.blend_src,
+                    dst_rgb: c.blend_dst,
+                    src_a: c.blend_src_alpha,
+                    dst_a: c.blend_dst_alpha,
+                    eq: c.blend_eq,
+                    color: c.blend_color.map(crate::math::unorm8),
+                })
             } else {
                 None
             },

@@ -169,6 +169,12 @@ pub struct ColorBuffer {
     pub mask: [bool; 4],
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
+    /// glBlendFuncSeparate's alpha factors (glBlendFunc sets both pairs).
+    pub blend_src_alpha: BlendFactor,
+    pub blend_dst_alpha: BlendFactor,
+    pub blend_eq: crate::raster::fragment::BlendEq,
+    /// glBlendColor, clamped to [0,1].
+    pub blend_color: [f32; 4],
     /// glAlphaFunc (the reference clamped to [0,1]).
     pub alpha_func: CompareFunc,
     pub alpha_ref: f32,
@@ -182,6 +188,10 @@ impl Default for ColorBuffer {
             mask: [true; 4],
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
+            blend_src_alpha: BlendFactor::One,
+            blend_dst_alpha: BlendFactor::Zero,
+            blend_eq: crate::raster::fragment::BlendEq::Add,
+            blend_color: [0.0; 4],
             alpha_func: CompareFunc::Always,
             alpha_ref: 0.0,
         }

@@ -935,3 +935,65 @@ fn culling_applies_to_quads_and_polygons() {
     gl.rect(14.0, 2.0, 2.0, 14.0).unwrap();
     assert_eq!(px(&gl.read_image(), 8, 8), WHITE, "CW rect drawn as front");
 }
+
+#[test]
+fn blend_equations_and_constant_colour_match_llvmpipe_arithmetic() {
+    // One pixel: destination (200, 100, 50, 255), then a source blended.
+    let mut gl = common::ctx(1, 1);
+    let draw = |gl: &mut Context, c: [f32; 4]| {
+        gl.begin(Primitive::Points).unwrap();
+        gl.color(c[0], c[1], c[2], c[3]);
+        gl.vertex(0.0, 0.0, 0.0, 1.0);
+        gl.end().unwrap();
+    };
+    let dst = [200.0 / 255.0, 100.0 / 255.0, 50.0 / 255.0, 1.0];
+    let src = [60.0 / 255.0, 180.0 / 255.0, 90.0 / 255.0, 128.0 / 255.0];
+    let run = |gl: &mut Context, setup: &dyn Fn(&mut Context)| {
+        gl.disable(Cap::Blend).unwrap();
+        draw(gl, dst);
+        gl.enable(Cap::Blend).unwrap();
+        setup(gl);
+        draw(gl, src);
+        gl.read_image().get_pixel(0, 0).0
+    };
+    // MIN and MAX ignore the factors.
+    let min = run(&mut gl, &|g| g.blend_equation(GL_MIN).unwrap());
+    assert_eq!(min, [60, 100, 50, 128]);
+    let max = run(&mut gl, &|g| g.blend_equation(GL_MAX).unwrap());
+    assert_eq!(max, [200, 180, 90, 255]);
+    // SUBTRACT with ONE, ONE saturates at 0.
+    let sub = run(&mut gl, &|g| {
+        g.blend_equation(GL_FUNC_SUBTRACT).unwrap();
+        g.blend_func(BlendFactor::One, BlendFactor::One).unwrap();
+    });
+    assert_eq!(sub, [0, 80, 40, 0]);
+    // CONSTANT_COLOR: mul8(s, c) + mul8(d, 255 − c) with c = unorm8(0.5) = 128.
+    let cc = run(&mut gl, &|g| {
+        g.blend_equation(GL_FUNC_ADD).unwrap();
+        g.blend_color(0.5, 0.5, 0.5, 0.5).unwrap();
+        g.blend_func(
+            BlendFactor::ConstantColor,
+            BlendFactor::OneMinusConstantColor,
+        )
+        .unwrap();
+    });
+    let mul8 = |x: u32, y: u32| {
+        let t = x * y;
+        (t + (t >> 8) + 128) >> 8
+    };
+    let want: Vec<u8> = [(60, 200), (180, 100), (90, 50), (128, 255)]
+        .iter()
+        .map(|&(s, d)| (mul8(s, 128) + mul8(d, 127)).min(255) as u8)
+        .collect();
+    assert_eq!(cc.to_vec(), want);
+    assert_eq!(gl.blend_equation(0x1234), Err(Error::InvalidEnum));
+    assert_eq!(
+        gl.blend_func_separate(
+            BlendFactor::One,
+            BlendFactor::SrcAlphaSaturate,
+            BlendFactor::One,
+            BlendFactor::One
+        ),
+        Err(Error::InvalidEnum)
+    );
+}

@@ -928,27 +928,24 @@ fn blend_func_errors() {
         gl.blend_func(One, SrcAlphaSaturate),
         Err(Error::InvalidEnum)
     );
-    // The constant factors need glBlendColor, which softgl lacks: refused
-    // (the project's rule for unimplemented features), never a wrong blend.
-    for f in [
-        ConstantColor,
-        OneMinusConstantColor,
-        ConstantAlpha,
-        OneMinusConstantAlpha,
-    ] {
-        assert_eq!(
-            gl.blend_func(f, Zero),
-            Err(Error::InvalidOperation),
-            "{f:?}"
-        );
-        assert_eq!(gl.blend_func(One, f), Err(Error::InvalidOperation), "{f:?}");
-    }
+    assert_eq!(
+        gl.blend_func_separate(One, Zero, One, SrcAlphaSaturate),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(gl.blend_equation(GL_BLEND), Err(Error::InvalidEnum));
     gl.begin(Primitive::Points).unwrap();
+    assert_eq!(
+        gl.blend_color(1.0, 1.0, 1.0, 1.0),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(gl.blend_equation(GL_MIN), Err(Error::InvalidOperation));
     assert_eq!(gl.blend_func(One, One), Err(Error::InvalidOperation));
     gl.end().unwrap();
     assert_same_state(&before, &snapshot(&gl), "bad glBlendFunc");
     // GL 1.4+: SRC_COLOR as a source and DST_COLOR as a destination are legal.
     gl.blend_func(SrcColor, DstColor).unwrap();
+    // GL 1.4: the constant factors (with glBlendColor).
+    gl.blend_func(ConstantColor, OneMinusConstantAlpha).unwrap();
     gl.blend_func(SrcAlphaSaturate, OneMinusSrcColor).unwrap();
     assert_eq!(
         gl.get_integers(GL_BLEND_SRC).unwrap(),

@@ -668,3 +668,30 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
 pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
     run_outside(|c| c.alpha_func(CompareFunc::try_from(func)?, reference))
 }
+
+#[no_mangle]
+pub extern "C" fn glBlendFuncSeparate(
+    sfactor_rgb: GLenum,
+    dfactor_rgb: GLenum,
+    sfactor_alpha: GLenum,
+    dfactor_alpha: GLenum,
+) {
+    run_outside(|c| {
+        c.blend_func_separate(
+            BlendFactor::try_from(sfactor_rgb)?,
+            BlendFactor::try_from(dfactor_rgb)?,
+            BlendFactor::try_from(sfactor_alpha)?,
+            BlendFactor::try_from(dfactor_alpha)?,
+        )
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    run_outside(|c| c.blend_equation(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
+    run_outside(|c| c.blend_color(r, g, b, a))
+}

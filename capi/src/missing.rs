@@ -698,26 +698,6 @@ pub extern "C" fn glSampleCoverage(_value: GLfloat, _invert: GLboolean) {
 // GL_VERSION_1_4
 
 #[no_mangle]
-pub extern "C" fn glBlendColor(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendEquation(_mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBlendFuncSeparate(
-    _sfactorRGB: GLenum,
-    _dfactorRGB: GLenum,
-    _sfactorAlpha: GLenum,
-    _dfactorAlpha: GLenum,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glFogCoordPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }

@@ -323,8 +323,8 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
-    glBlendColor(1, 1, 1, 1);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBlendColor");
+    glLogicOp(GL_XOR);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLogicOp");
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);
@@ -963,16 +963,10 @@ static void section_fuzz(void)
             snprintf(what, sizeof what, "glDepthFunc(0x%x)", e1);
             break;
         case 10: {
-            int cs = e1 == GL_CONSTANT_COLOR || e1 == GL_ONE_MINUS_CONSTANT_COLOR ||
-                     e1 == GL_CONSTANT_ALPHA || e1 == GL_ONE_MINUS_CONSTANT_ALPHA;
-            int cd = e2 == GL_CONSTANT_COLOR || e2 == GL_ONE_MINUS_CONSTANT_COLOR ||
-                     e2 == GL_CONSTANT_ALPHA || e2 == GL_ONE_MINUS_CONSTANT_ALPHA;
             glBlendFunc(e1, e2);
             if (!in_set(e1, blend_factors, 15) || !in_set(e2, blend_factors, 15) ||
                 e2 == GL_SRC_ALPHA_SATURATE)
                 want = GL_INVALID_ENUM;
-            else if (cs || cd)
-                want = GL_INVALID_OPERATION; /* needs glBlendColor (unimplemented) */
             else
                 want = GL_NO_ERROR;
             snprintf(what, sizeof what, "glBlendFunc(0x%x, 0x%x)", e1, e2);

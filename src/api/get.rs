@@ -196,6 +196,24 @@ impl Context {
             GL_COLOR_WRITEMASK => (Bool, st.color.mask.iter().map(|&m| b(m)).collect()),
             GL_INDEX_CLEAR_VALUE => (Float, vec![st.color.clear_index as f64]),
             GL_BLEND_SRC => (Enum, vec![e(st.color.blend_src.gl())]),
+            GL_BLEND_SRC_RGB => (Enum, vec![e(st.color.blend_src.gl())]),
+            GL_BLEND_DST_RGB => (Enum, vec![e(st.color.blend_dst.gl())]),
+            GL_BLEND_SRC_ALPHA => (Enum, vec![e(st.color.blend_src_alpha.gl())]),
+            GL_BLEND_DST_ALPHA => (Enum, vec![e(st.color.blend_dst_alpha.gl())]),
+            GL_BLEND_COLOR => (Normalized, f4(st.color.blend_color)),
+            GL_BLEND_EQUATION => {
+                use crate::raster::fragment::BlendEq;
+                (
+                    Enum,
+                    vec![e(match st.color.blend_eq {
+                        BlendEq::Add => GL_FUNC_ADD,
+                        BlendEq::Subtract => GL_FUNC_SUBTRACT,
+                        BlendEq::ReverseSubtract => GL_FUNC_REVERSE_SUBTRACT,
+                        BlendEq::Min => GL_MIN,
+                        BlendEq::Max => GL_MAX,
+                    })],
+                )
+            }
             GL_ALPHA_TEST_FUNC => (Enum, vec![e(st.color.alpha_func.gl())]),
             GL_ALPHA_TEST_REF => (Normalized, vec![st.color.alpha_ref as f64]),
             GL_BLEND_DST => (Enum, vec![e(st.color.blend_dst.gl())]),

@@ -168,24 +168,50 @@ impl Context {
     /// not implemented yet (GL_INVALID_OPERATION rather than a silent
     /// wrong blend).
     pub fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) -> GlResult {
+        self.blend_func_separate(src, dst, src, dst)
+    }
+
+    /// glBlendFuncSeparate (GL 1.4): GL_SRC_ALPHA_SATURATE is a source
+    /// factor only (GL_INVALID_ENUM as a destination, GL 1.5 table 4.2).
+    pub fn blend_func_separate(
+        &mut self,
+        src_rgb: BlendFactor,
+        dst_rgb: BlendFactor,
+        src_alpha: BlendFactor,
+        dst_alpha: BlendFactor,
+    ) -> GlResult {
         self.outside_begin_end()?;
-        let constant = |f: BlendFactor| {
-            matches!(
-                f,
-                BlendFactor::ConstantColor
-                    | BlendFactor::OneMinusConstantColor
-                    | BlendFactor::ConstantAlpha
-                    | BlendFactor::OneMinusConstantAlpha
-            )
-        };
-        if dst == BlendFactor::SrcAlphaSaturate {
+        if dst_rgb == BlendFactor::SrcAlphaSaturate || dst_alpha == BlendFactor::SrcAlphaSaturate {
             return Err(Error::InvalidEnum);
         }
-        if constant(src) || constant(dst) {
-            return Err(Error::InvalidOperation);
-        }
-        self.st.color.blend_src = src;
-        self.st.color.blend_dst = dst;
+        let c = &mut self.st.color;
+        c.blend_src = src_rgb;
+        c.blend_dst = dst_rgb;
+        c.blend_src_alpha = src_alpha;
+        c.blend_dst_alpha = dst_alpha;
+        Ok(())
+    }
+
+    /// glBlendEquation (GL 1.4): GL_FUNC_ADD, GL_FUNC_SUBTRACT,
+    /// GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX; else GL_INVALID_ENUM.
+    pub fn blend_equation(&mut self, mode: u32) -> GlResult {
+        use crate::raster::fragment::BlendEq;
+        self.outside_begin_end()?;
+        self.st.color.blend_eq = match mode {
+            GL_FUNC_ADD => BlendEq::Add,
+            GL_FUNC_SUBTRACT => BlendEq::Subtract,
+            GL_FUNC_REVERSE_SUBTRACT => BlendEq::ReverseSubtract,
+            GL_MIN => BlendEq::Min,
+            GL_MAX => BlendEq::Max,
+            _ => return Err(Error::InvalidEnum),
+        };
+        Ok(())
+    }
+
+    /// glBlendColor (GL 1.4): clamped to [0,1].
+    pub fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.color.blend_color = [r, g, b, a].map(|x| x.clamp(0.0, 1.0));
         Ok(())
     }
 

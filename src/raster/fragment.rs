@@ -15,7 +15,7 @@ pub struct FragState {
     pub depth_write: bool,
     /// Colour write mask as a byte mask over the packed RGBA word.
     pub color_mask: u32,
-    pub blend: Option<(BlendFactor, BlendFactor)>,
+    pub blend: Option<Blend>,
     /// The attributes primitives interpolate; `color_sum`: the secondary
     /// colour is added to the primary (§3.9).
     pub varyings: Varyings,
@@ -79,8 +79,30 @@ pub fn mul8(x: u32, y: u32) -> u32 {
     (t + (t >> 8) + 128) >> 8
 }
 
+/// Blend equations (GL 1.4 §4.1.8, glBlendEquation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendEq {
+    Add,
+    Subtract,
+    ReverseSubtract,
+    Min,
+    Max,
+}
+
+/// The blending state fragments need: factors for RGB and alpha
+/// (glBlendFuncSeparate), equation, constant colour in 8 bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Blend {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_a: BlendFactor,
+    pub dst_a: BlendFactor,
+    pub eq: BlendEq,
+    pub color: [u8; 4],
+}
+
 #[inline]
-fn factor(f: BlendFactor, s: [u8; 4], d: [u8; 4], ch: usize) -> u32 {
+fn factor(f: BlendFactor, s: [u8; 4], d: [u8; 4], c: [u8; 4], ch: usize) -> u32 {
     let (sc, dc, sa, da) = (s[ch] as u32, d[ch] as u32, s[3] as u32, d[3] as u32);
     match f {
         BlendFactor::Zero => 0,
@@ -100,11 +122,10 @@ fn factor(f: BlendFactor, s: [u8; 4], d: [u8; 4], ch: usize) -> u32 {
                 sa.min(255 - da)
             }
         }
-        // Rejected by glBlendFunc until glBlendColor exists.
-        BlendFactor::ConstantColor
-        | BlendFactor::OneMinusConstantColor
-        | BlendFactor::ConstantAlpha
-        | BlendFactor::OneMinusConstantAlpha => 0,
+        BlendFactor::ConstantColor => c[ch] as u32,
+        BlendFactor::OneMinusConstantColor => 255 - c[ch] as u32,
+        BlendFactor::ConstantAlpha => c[3] as u32,
+        BlendFactor::OneMinusConstantAlpha => 255 - c[3] as u32,
     }
 }
 
@@ -117,14 +138,29 @@ fn term(x: u32, f: u32) -> u32 {
     }
 }
 
-/// GL_FUNC_ADD blending of `s` over `d` (GL 1.5 §4.1.8), saturating.
+/// Blending of `s` over `d` (GL 1.5 §4.1.8) in llvmpipe's 8-bit
+/// arithmetic: each term `mul8`'d, then the equation, saturating; MIN and
+/// MAX ignore the factors.
 #[inline]
-pub fn blend(src: BlendFactor, dst: BlendFactor, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
+pub fn blend(b: &Blend, s: [u8; 4], d: [u8; 4]) -> [u8; 4] {
     let mut o = [0u8; 4];
     for ch in 0..4 {
-        let v =
-            term(s[ch] as u32, factor(src, s, d, ch)) + term(d[ch] as u32, factor(dst, s, d, ch));
-        o[ch] = v.min(255) as u8;
+        let (sf, df) = if ch == 3 {
+            (b.src_a, b.dst_a)
+        } else {
+            (b.src_rgb, b.dst_rgb)
+        };
+        let (sv, dv) = (s[ch] as u32, d[ch] as u32);
+        let ts = || term(sv, factor(sf, s, d, b.color, ch));
+        let td = || term(dv, factor(df, s, d, b.color, ch));
+        let v = match b.eq {
+            BlendEq::Add => (ts() + td()).min(255),
+            BlendEq::Subtract => ts().saturating_sub(td()),
+            BlendEq::ReverseSubtract => td().saturating_sub(ts()),
+            BlendEq::Min => sv.min(dv),
+            BlendEq::Max => sv.max(dv),
+        };
+        o[ch] = v as u8;
     }
     o
 }
@@ -154,7 +190,7 @@ impl FragState {
         let dst = color[i];
         let src = match self.blend {
             None => u32::from_le_bytes(rgba),
-            Some((sf, df)) => u32::from_le_bytes(blend(sf, df, rgba, dst.to_le_bytes())),
+            Some(b) => u32::from_le_bytes(blend(&b, rgba, dst.to_le_bytes())),
         };
         color[i] = (src & self.color_mask) | (dst & !self.color_mask);
     }
@@ -195,16 +231,23 @@ impl FragState {
 mod tests {
     use super::*;
 
+    fn add(s: BlendFactor, d: BlendFactor) -> Blend {
+        Blend {
+            src_rgb: s,
+            dst_rgb: d,
+            src_a: s,
+            dst_a: d,
+            eq: BlendEq::Add,
+            color: [0; 4],
+        }
+    }
+
     #[test]
     fn mul8_examples_from_findings() {
         // s = 0..5, d = 191, a = 2 → 189 with SRC_ALPHA, ONE_MINUS_SRC_ALPHA.
         for s in 0..=5u8 {
-            let o = blend(
-                BlendFactor::SrcAlpha,
-                BlendFactor::OneMinusSrcAlpha,
-                [s, 0, 0, 2],
-                [191, 0, 0, 0],
-            );
+            let b = add(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+            let o = blend(&b, [s, 0, 0, 2], [191, 0, 0, 0]);
             assert_eq!(o[0], 189);
         }
         assert_eq!(mul8(255, 255), 255);
@@ -215,12 +258,8 @@ mod tests {
 
     #[test]
     fn additive_saturates() {
-        let o = blend(
-            BlendFactor::One,
-            BlendFactor::One,
-            [200, 10, 0, 255],
-            [100, 10, 0, 0],
-        );
+        let b = add(BlendFactor::One, BlendFactor::One);
+        let o = blend(&b, [200, 10, 0, 255], [100, 10, 0, 0]);
         assert_eq!(o, [255, 20, 0, 255]);
     }
 }
