@@ -365,6 +365,7 @@ impl Context {
                 tex_units: self.tex_capture,
                 fog: self.st.fog.enabled,
             },
+            logic_op: c.logic_op_enabled.then_some(c.logic_op),
             alpha_test: self.st.enables.alpha_test.then_some((
                 self.st.color.alpha_func,
                 crate::math::unorm8(self.st.color.alpha_ref),
@@ -449,6 +450,7 @@ impl Context {
             },
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
+            offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
             frag: self.frag_state(),
         };
         if !ps.clip.is_empty() {

@@ -154,6 +154,10 @@ pub enum Cap {
     TexGen(u8),
     Fog,
     AlphaTest,
+    ColorLogicOp,
+    IndexLogicOp,
+    /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
+    PolygonOffset(u8),
 }
 
 impl TryFrom<u32> for Cap {
@@ -175,6 +179,11 @@ impl TryFrom<u32> for Cap {
             }
             GL_FOG => Cap::Fog,
             GL_ALPHA_TEST => Cap::AlphaTest,
+            GL_COLOR_LOGIC_OP => Cap::ColorLogicOp,
+            GL_INDEX_LOGIC_OP => Cap::IndexLogicOp,
+            GL_POLYGON_OFFSET_FILL => Cap::PolygonOffset(0),
+            GL_POLYGON_OFFSET_LINE => Cap::PolygonOffset(1),
+            GL_POLYGON_OFFSET_POINT => Cap::PolygonOffset(2),
             GL_TEXTURE_GEN_S => Cap::TexGen(0),
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
@@ -203,6 +212,13 @@ impl Cap {
             Cap::TexGen(i) => GL_TEXTURE_GEN_S + i as u32,
             Cap::Fog => GL_FOG,
             Cap::AlphaTest => GL_ALPHA_TEST,
+            Cap::ColorLogicOp => GL_COLOR_LOGIC_OP,
+            Cap::IndexLogicOp => GL_INDEX_LOGIC_OP,
+            Cap::PolygonOffset(i) => [
+                GL_POLYGON_OFFSET_FILL,
+                GL_POLYGON_OFFSET_LINE,
+                GL_POLYGON_OFFSET_POINT,
+            ][i as usize % 3],
         }
     }
 
@@ -213,18 +229,13 @@ impl Cap {
             v,
             GL_AUTO_NORMAL
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
-                | GL_COLOR_LOGIC_OP
                 | GL_COLOR_SUM
-                | GL_INDEX_LOGIC_OP
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
                 | GL_MULTISAMPLE
                 | GL_POINT_SMOOTH
-                | GL_POLYGON_OFFSET_FILL
-                | GL_POLYGON_OFFSET_LINE
-                | GL_POLYGON_OFFSET_POINT
                 | GL_POLYGON_SMOOTH
                 | GL_POLYGON_STIPPLE
                 | GL_SAMPLE_ALPHA_TO_COVERAGE

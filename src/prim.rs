@@ -28,6 +28,8 @@ pub struct PrimState {
     pub cull: Option<Face>,
     pub front_face: FrontFace,
     pub flat: bool,
+    /// Polygon offset (factor, units) for filled polygons, when enabled.
+    pub offset: Option<(f32, f32)>,
     pub frag: FragState,
 }
 
@@ -460,7 +462,17 @@ impl<'a> Assembler<'a> {
         }
         let var = self.ps.frag.varyings;
         let (clip, state) = (self.ps.clip, self.state);
-        if let Some(t) = setup::setup_tri(w, a, flat, &var, clip, state, &mut self.scene.planes) {
+        let offset = self.ps.offset;
+        if let Some(t) = setup::setup_tri(
+            w,
+            a,
+            flat,
+            &var,
+            offset,
+            clip,
+            state,
+            &mut self.scene.planes,
+        ) {
             self.scene.add_tri(t);
         }
     }

@@ -126,11 +126,15 @@ impl Default for Enables {
 }
 
 /// Polygon group (table 6.12) and shading.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Polygon {
     pub cull_face: Face,
     pub front_face: FrontFace,
     pub shade_model: ShadeModel,
+    /// glPolygonOffset factor and units, and the FILL/LINE/POINT enables.
+    pub offset_factor: f32,
+    pub offset_units: f32,
+    pub offset: [bool; 3],
 }
 
 impl Default for Polygon {
@@ -139,6 +143,9 @@ impl Default for Polygon {
             cull_face: Face::Back,
             front_face: FrontFace::Ccw,
             shade_model: ShadeModel::Smooth,
+            offset_factor: 0.0,
+            offset_units: 0.0,
+            offset: [false; 3],
         }
     }
 }
@@ -164,6 +171,10 @@ impl Default for Depth {
 /// Color-buffer group (table 6.21, colour part).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ColorBuffer {
+    /// GL_COLOR_LOGIC_OP and GL_INDEX_LOGIC_OP enables, glLogicOp.
+    pub logic_op_enabled: bool,
+    pub index_logic_op_enabled: bool,
+    pub logic_op: crate::raster::fragment::LogicOp,
     pub clear: [f32; 4],
     pub clear_index: f32,
     pub mask: [bool; 4],
@@ -183,6 +194,9 @@ pub struct ColorBuffer {
 impl Default for ColorBuffer {
     fn default() -> Self {
         ColorBuffer {
+            logic_op_enabled: false,
+            index_logic_op_enabled: false,
+            logic_op: crate::raster::fragment::LogicOp::Copy,
             clear: [0.0; 4],
             clear_index: 0.0,
             mask: [true; 4],

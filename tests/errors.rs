@@ -211,6 +211,9 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_TEXTURE_GEN_Q, Cap::TexGen(3)),
         (GL_FOG, Cap::Fog),
         (GL_ALPHA_TEST, Cap::AlphaTest),
+        (GL_COLOR_LOGIC_OP, Cap::ColorLogicOp),
+        (GL_POLYGON_OFFSET_FILL, Cap::PolygonOffset(0)),
+        (GL_POLYGON_OFFSET_POINT, Cap::PolygonOffset(2)),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
@@ -220,7 +223,7 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         GL_STENCIL_TEST,
         GL_CLIP_PLANE0,
         GL_CLIP_PLANE5,
-        GL_POLYGON_OFFSET_FILL,
+        GL_LINE_STIPPLE,
     ] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
@@ -415,7 +418,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_STENCIL_TEST, GL_LINE_STIPPLE, GL_POLYGON_OFFSET_FILL] {
+    for cap in [GL_STENCIL_TEST, GL_LINE_STIPPLE, GL_POINT_SMOOTH] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

@@ -695,3 +695,13 @@ pub extern "C" fn glBlendEquation(mode: GLenum) {
 pub extern "C" fn glBlendColor(r: GLclampf, g: GLclampf, b: GLclampf, a: GLclampf) {
     run_outside(|c| c.blend_color(r, g, b, a))
 }
+
+#[no_mangle]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    run_outside(|c| c.logic_op(opcode))
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    run_outside(|c| c.polygon_offset(factor, units))
+}

@@ -339,11 +339,6 @@ pub extern "C" fn glLoadName(_name: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glLogicOp(_opcode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glMap1d(
     _target: GLenum,
     _u1: GLdouble,
@@ -460,11 +455,6 @@ pub extern "C" fn glPointSize(_size: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonOffset(_factor: GLfloat, _units: GLfloat) {
     crate::boundary::missing();
 }
 

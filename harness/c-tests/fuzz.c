@@ -323,8 +323,8 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
-    glLogicOp(GL_XOR);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLogicOp");
+    glPolygonStipple(NULL);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);

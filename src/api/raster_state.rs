@@ -46,6 +46,9 @@ impl Context {
             }
             Cap::Fog => self.st.fog.enabled = on,
             Cap::AlphaTest => self.st.enables.alpha_test = on,
+            Cap::ColorLogicOp => self.st.color.logic_op_enabled = on,
+            Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
+            Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
         }
         Ok(())
     }
@@ -85,6 +88,9 @@ impl Context {
             }
             Cap::Fog => self.st.fog.enabled,
             Cap::AlphaTest => e.alpha_test,
+            Cap::ColorLogicOp => self.st.color.logic_op_enabled,
+            Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
+            Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
         }
     }
 
@@ -321,6 +327,25 @@ impl Context {
         self.outside_begin_end()?;
         self.st.color.alpha_func = func;
         self.st.color.alpha_ref = reference.clamp(0.0, 1.0);
+        Ok(())
+    }
+}
+
+impl Context {
+    /// glLogicOp (GL 1.5 §4.1.10): GL_INVALID_ENUM for a value outside
+    /// GL_CLEAR..GL_SET.
+    pub fn logic_op(&mut self, opcode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.color.logic_op =
+            crate::raster::fragment::LogicOp::from_gl(opcode).ok_or(Error::InvalidEnum)?;
+        Ok(())
+    }
+
+    /// glPolygonOffset (GL 1.5 §3.5.5).
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.polygon.offset_factor = factor;
+        self.st.polygon.offset_units = units;
         Ok(())
     }
 }

@@ -23,6 +23,8 @@ pub struct FragState {
     pub tex: Option<crate::texture::StagesRef>,
     /// Fog (§3.10), when enabled.
     pub fog: Option<Fog>,
+    /// GL_COLOR_LOGIC_OP: replaces blending when enabled (§4.1.10).
+    pub logic_op: Option<LogicOp>,
     /// The alpha test (§4.1.4): function and reference, when enabled;
     /// the reference already converted to 8 bits.
     pub alpha_test: Option<(CompareFunc, u8)>,
@@ -77,6 +79,82 @@ impl Fog {
 pub fn mul8(x: u32, y: u32) -> u32 {
     let t = x * y;
     (t + (t >> 8) + 128) >> 8
+}
+
+/// The sixteen logic operations (GL 1.5 §4.1.10, table 4.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogicOp {
+    Clear,
+    And,
+    AndReverse,
+    Copy,
+    AndInverted,
+    Noop,
+    Xor,
+    Or,
+    Nor,
+    Equiv,
+    Invert,
+    OrReverse,
+    CopyInverted,
+    OrInverted,
+    Nand,
+    Set,
+}
+
+impl LogicOp {
+    /// GL_CLEAR (0x1500) … GL_SET (0x150F) in table 4.4's order.
+    pub fn from_gl(v: u32) -> Option<Self> {
+        use LogicOp::*;
+        const ALL: [LogicOp; 16] = [
+            Clear,
+            And,
+            AndReverse,
+            Copy,
+            AndInverted,
+            Noop,
+            Xor,
+            Or,
+            Nor,
+            Equiv,
+            Invert,
+            OrReverse,
+            CopyInverted,
+            OrInverted,
+            Nand,
+            Set,
+        ];
+        ALL.get(v.checked_sub(crate::gl::GL_CLEAR)? as usize)
+            .copied()
+    }
+
+    pub fn gl(self) -> u32 {
+        crate::gl::GL_CLEAR + self as u32
+    }
+
+    /// s op d, bitwise.
+    #[inline]
+    pub fn apply(self, s: u32, d: u32) -> u32 {
+        use LogicOp::*;
+        match self {
+            Clear => 0,
+            And => s & d,
+            AndReverse => s & !d,
+            Copy => s,
+            AndInverted => !s & d,
+            Noop => d,
+            Xor => s ^ d,
+            Or => s | d,
+            Nor => !(s | d),
+            Equiv => !(s ^ d),
+            Invert => !d,
+            OrReverse => s | !d,
+            CopyInverted => !s,
+            OrInverted => !s | d,
+            Nand => !(s & d),
+            Set => !0,
+        }
+    }
 }
 
 /// Blend equations (GL 1.4 §4.1.8, glBlendEquation).
@@ -188,9 +266,11 @@ impl FragState {
     #[inline(always)]
     pub fn write_color(&self, color: &mut [u32], i: usize, rgba: [u8; 4]) {
         let dst = color[i];
-        let src = match self.blend {
-            None => u32::from_le_bytes(rgba),
-            Some(b) => u32::from_le_bytes(blend(&b, rgba, dst.to_le_bytes())),
+        let s = u32::from_le_bytes(rgba);
+        let src = match (self.logic_op, self.blend) {
+            (Some(op), _) => op.apply(s, dst),
+            (None, None) => s,
+            (None, Some(b)) => u32::from_le_bytes(blend(&b, rgba, dst.to_le_bytes())),
         };
         color[i] = (src & self.color_mask) | (dst & !self.color_mask);
     }

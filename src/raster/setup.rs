@@ -244,11 +244,13 @@ fn ceil_div(a: i64, b: i64) -> i64 {
 /// Sets up a triangle, appending its attribute planes to `pool`. `flat`
 /// is the provoking vertex's attributes under GL_FLAT. Returns None for
 /// degenerate or fully clipped triangles (and then adds no planes).
+#[allow(clippy::too_many_arguments)]
 pub fn setup_tri(
     v: &[WinVert; 3],
     a: [&[f32]; 3],
     flat: Option<&[f32]>,
     var: &Varyings,
+    offset: Option<(f32, f32)>,
     clip: Rect,
     state: u32,
     pool: &mut Vec<Plane>,
@@ -309,7 +311,13 @@ pub fn setup_tri(
     let x = ord.map(|i| v[i].x);
     let y = ord.map(|i| v[i].y);
     let ps = PlaneSetup::new(x, y)?;
-    let z = ps.plane(ord.map(|i| v[i].z));
+    let mut z = ps.plane(ord.map(|i| v[i].z));
+    if let Some((factor, units)) = offset {
+        // §3.5.5 with llvmpipe's constants (FINDINGS §3.5): the maximum
+        // depth slope times factor, plus 2 LSB of Z24 per unit, added to
+        // the interpolated z before quantization.
+        z.a0 += factor * z.dadx.abs().max(z.dady.abs()) + units * (2.0 / 16_777_215.0);
+    }
     let oow = ps.plane(ord.map(|i| v[i].oow));
     let start = pool.len() as u32;
     let ncol = var.color_planes();
@@ -538,6 +546,7 @@ mod tests {
                     [&ONES; 3],
                     None,
                     &Varyings::default(),
+                    None,
                     BIG,
                     0,
                     &mut Vec::new(),
@@ -571,6 +580,7 @@ mod tests {
                     [&ONES; 3],
                     None,
                     &Varyings::default(),
+                    None,
                     BIG,
                     0,
                     &mut Vec::new()
@@ -583,6 +593,7 @@ mod tests {
                     [&ONES; 3],
                     None,
                     &Varyings::default(),
+                    None,
                     BIG,
                     0,
                     &mut Vec::new()
@@ -607,6 +618,7 @@ mod tests {
                 [&ONES[..]; 3],
                 None,
                 &Varyings::default(),
+                None,
                 BIG,
                 0,
                 &mut Vec::new(),
