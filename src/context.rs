@@ -366,6 +366,16 @@ impl Context {
                 fog: self.st.fog.enabled,
             },
             logic_op: c.logic_op_enabled.then_some(c.logic_op),
+            stencil: (self.st.stencil.enabled && self.fb.stencil_bits > 0).then(|| {
+                let s = &self.st.stencil;
+                crate::raster::fragment::StencilState {
+                    func: s.func,
+                    reference: s.reference.clamp(0, 255) as u8,
+                    value_mask: s.value_mask as u8,
+                    write_mask: s.write_mask as u8,
+                    ops: s.ops,
+                }
+            }),
             alpha_test: self.st.enables.alpha_test.then_some((
                 self.st.color.alpha_func,
                 crate::math::unorm8(self.st.color.alpha_ref),

@@ -158,6 +158,7 @@ pub enum Cap {
     IndexLogicOp,
     /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
     PolygonOffset(u8),
+    StencilTest,
 }
 
 impl TryFrom<u32> for Cap {
@@ -180,6 +181,7 @@ impl TryFrom<u32> for Cap {
             GL_FOG => Cap::Fog,
             GL_ALPHA_TEST => Cap::AlphaTest,
             GL_COLOR_LOGIC_OP => Cap::ColorLogicOp,
+            GL_STENCIL_TEST => Cap::StencilTest,
             GL_INDEX_LOGIC_OP => Cap::IndexLogicOp,
             GL_POLYGON_OFFSET_FILL => Cap::PolygonOffset(0),
             GL_POLYGON_OFFSET_LINE => Cap::PolygonOffset(1),
@@ -213,6 +215,7 @@ impl Cap {
             Cap::Fog => GL_FOG,
             Cap::AlphaTest => GL_ALPHA_TEST,
             Cap::ColorLogicOp => GL_COLOR_LOGIC_OP,
+            Cap::StencilTest => GL_STENCIL_TEST,
             Cap::IndexLogicOp => GL_INDEX_LOGIC_OP,
             Cap::PolygonOffset(i) => [
                 GL_POLYGON_OFFSET_FILL,
@@ -241,7 +244,6 @@ impl Cap {
                 | GL_SAMPLE_ALPHA_TO_COVERAGE
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE
-                | GL_STENCIL_TEST
         )
     }
 }

@@ -212,10 +212,33 @@ impl Default for ColorBuffer {
     }
 }
 
-/// Stencil state that exists so far (clear value).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// The stencil group (table 6.21, stencil part).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Stencil {
     pub clear: i32,
+    pub enabled: bool,
+    pub func: CompareFunc,
+    pub reference: i32,
+    pub value_mask: u32,
+    pub write_mask: u32,
+    /// Stencil fail, depth fail, depth pass.
+    pub ops: [crate::raster::fragment::StencilOp; 3],
+}
+
+impl Default for Stencil {
+    fn default() -> Self {
+        use crate::raster::fragment::StencilOp::Keep;
+        Stencil {
+            clear: 0,
+            enabled: false,
+            func: CompareFunc::Always,
+            reference: 0,
+            // All ones of the 8-bit buffer, as Mesa reports them.
+            value_mask: 0xff,
+            write_mask: 0xff,
+            ops: [Keep; 3],
+        }
+    }
 }
 
 /// Scissor box.

@@ -214,17 +214,13 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_COLOR_LOGIC_OP, Cap::ColorLogicOp),
         (GL_POLYGON_OFFSET_FILL, Cap::PolygonOffset(0)),
         (GL_POLYGON_OFFSET_POINT, Cap::PolygonOffset(2)),
+        (GL_STENCIL_TEST, Cap::StencilTest),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [
-        GL_STENCIL_TEST,
-        GL_CLIP_PLANE0,
-        GL_CLIP_PLANE5,
-        GL_LINE_STIPPLE,
-    ] {
+    for v in [GL_CLIP_PLANE0, GL_CLIP_PLANE5, GL_LINE_STIPPLE] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
@@ -418,7 +414,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_STENCIL_TEST, GL_LINE_STIPPLE, GL_POINT_SMOOTH] {
+    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_CLIP_PLANE2] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),
@@ -1720,4 +1716,32 @@ fn fog_errors_leave_state_unchanged() {
         gl.get_floats(GL_FOG_COLOR).unwrap(),
         vec![1.0, 0.0, 0.5, 1.0]
     );
+}
+
+// ---------------------------------------------------------------- stencil
+
+#[test]
+fn stencil_errors_leave_state_unchanged() {
+    let mut gl = ctx(4, 4);
+    let before = snapshot(&gl);
+    assert_eq!(
+        gl.stencil_op(GL_KEEP, GL_INCR, 0x1234),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.stencil_op(GL_ADD, GL_KEEP, GL_KEEP),
+        Err(Error::InvalidEnum)
+    );
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.stencil_mask(0), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.stencil_func(CompareFunc::Less, 1, 1),
+        Err(Error::InvalidOperation)
+    );
+    gl.end().unwrap();
+    assert_same_state(&before, &snapshot(&gl), "erroring stencil calls");
+    // The reference is clamped to the 8-bit buffer (as Mesa reports it).
+    gl.stencil_func(CompareFunc::Equal, 300, 0x1F3).unwrap();
+    assert_eq!(gl.get_integers(GL_STENCIL_REF).unwrap(), vec![255]);
+    assert_eq!(gl.get_integers(GL_STENCIL_VALUE_MASK).unwrap(), vec![0x1F3]);
 }

@@ -705,3 +705,20 @@ pub extern "C" fn glLogicOp(opcode: GLenum) {
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
     run_outside(|c| c.polygon_offset(factor, units))
 }
+
+// ---- stencil, §4.1.5 ----
+
+#[no_mangle]
+pub extern "C" fn glStencilFunc(func: GLenum, reference: GLint, mask: GLuint) {
+    run_outside(|c| c.stencil_func(CompareFunc::try_from(func)?, reference, mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilOp(sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+    run_outside(|c| c.stencil_op(sfail, dpfail, dppass))
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    run_outside(|c| c.stencil_mask(mask))
+}

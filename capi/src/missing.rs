@@ -630,21 +630,6 @@ pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glStencilFunc(_func: GLenum, _ref: GLint, _mask: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilMask(_mask: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glStencilOp(_fail: GLenum, _zfail: GLenum, _zpass: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glTexCoordPointer(
     _size: GLint,
     _type: GLenum,

@@ -315,8 +315,8 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
-    glStencilFunc(GL_ALWAYS, 0, 0xFF);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glStencilFunc");
+    glPolygonMode(GL_FRONT, GL_POINT);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
     glPointSize(2.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPointSize");
     glLineWidth(-1.0f);
@@ -487,9 +487,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_STENCIL_TEST);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_STENCIL_TEST) (unimplemented)");
-    CHECK(glIsEnabled(GL_STENCIL_TEST) == GL_FALSE, "glIsEnabled(GL_STENCIL_TEST) is FALSE");
+    glEnable(GL_LINE_STIPPLE);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_LINE_STIPPLE) (unimplemented)");
+    CHECK(glIsEnabled(GL_LINE_STIPPLE) == GL_FALSE, "glIsEnabled(GL_LINE_STIPPLE) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -864,10 +864,8 @@ static void section_fuzz(void)
             else if (in_set(e1, not_caps, 12))
                 want = GL_INVALID_ENUM;
             else if (e1 == GL_LIGHTING || e1 == GL_TEXTURE_2D || e1 == GL_FOG ||
-                     e1 == GL_ALPHA_TEST)
+                     e1 == GL_ALPHA_TEST || e1 == GL_STENCIL_TEST)
                 want = GL_NO_ERROR;
-            else if (e1 == GL_STENCIL_TEST)
-                want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "gl%sable(0x%x)", op ? "Dis" : "En", e1);
             break;
         case 2: {
@@ -1129,7 +1127,7 @@ static void section_fuzz(void)
             switch (rnd() % 4) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
             case 1: glPixelZoom(rnd_float(), rnd_float()); break;
-            case 2: glStencilFunc(e1, 0, 0xFF); break;
+            case 2: glPointSize(rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }
             want = GL_INVALID_OPERATION;
@@ -1200,9 +1198,10 @@ static void section_fuzz(void)
     /* The context is still healthy: reset what the sequence changed and draw. */
     {
         unsigned char px[12] = {0};
-        static const GLenum caps[] = {GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_BLEND,
-                                      GL_LIGHTING,   GL_TEXTURE_2D, GL_FOG,          GL_ALPHA_TEST};
-        for (i = 0; i < 8; i++)
+        static const GLenum caps[] = {GL_DEPTH_TEST, GL_CULL_FACE,  GL_SCISSOR_TEST,
+                                      GL_BLEND,      GL_LIGHTING,   GL_TEXTURE_2D,
+                                      GL_FOG,        GL_ALPHA_TEST, GL_STENCIL_TEST};
+        for (i = 0; i < 9; i++)
             glDisable(caps[i]);
         glColorMask(1, 1, 1, 1);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -221,6 +221,13 @@ impl Context {
             GL_ALPHA_TEST_REF => (Normalized, vec![st.color.alpha_ref as f64]),
             GL_BLEND_DST => (Enum, vec![e(st.color.blend_dst.gl())]),
             GL_STENCIL_CLEAR_VALUE => (Int, vec![st.stencil.clear as f64]),
+            GL_STENCIL_FUNC => (Enum, vec![e(st.stencil.func.gl())]),
+            GL_STENCIL_REF => (Int, vec![st.stencil.reference as f64]),
+            GL_STENCIL_VALUE_MASK => (Int, vec![st.stencil.value_mask as f64]),
+            GL_STENCIL_WRITEMASK => (Int, vec![st.stencil.write_mask as f64]),
+            GL_STENCIL_FAIL => (Enum, vec![e(st.stencil.ops[0].gl())]),
+            GL_STENCIL_PASS_DEPTH_FAIL => (Enum, vec![e(st.stencil.ops[1].gl())]),
+            GL_STENCIL_PASS_DEPTH_PASS => (Enum, vec![e(st.stencil.ops[2].gl())]),
             GL_SCISSOR_BOX => {
                 let s = &st.scissor;
                 (Int, vec![s.x as f64, s.y as f64, s.w as f64, s.h as f64])

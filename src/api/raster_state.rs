@@ -49,6 +49,7 @@ impl Context {
             Cap::ColorLogicOp => self.st.color.logic_op_enabled = on,
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
+            Cap::StencilTest => self.st.stencil.enabled = on,
         }
         Ok(())
     }
@@ -91,6 +92,7 @@ impl Context {
             Cap::ColorLogicOp => self.st.color.logic_op_enabled,
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
+            Cap::StencilTest => self.st.stencil.enabled,
         }
     }
 
@@ -289,7 +291,11 @@ impl Context {
                 None
             };
         let stencil = if mask & GL_STENCIL_BUFFER_BIT != 0 && self.fb.stencil_bits > 0 {
-            Some(((self.st.stencil.clear & 0xff) as u8, 0xff))
+            // glClear honours glStencilMask (§4.2.3).
+            Some((
+                (self.st.stencil.clear & 0xff) as u8,
+                self.st.stencil.write_mask as u8,
+            ))
         } else {
             None
         };
@@ -346,6 +352,39 @@ impl Context {
         self.outside_begin_end()?;
         self.st.polygon.offset_factor = factor;
         self.st.polygon.offset_units = units;
+        Ok(())
+    }
+}
+
+impl Context {
+    /// glStencilFunc (GL 1.5 §4.1.5): the reference is clamped to the
+    /// 8-bit buffer's range (at once, as Mesa does, so glGet reports it
+    /// clamped).
+    pub fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let s = &mut self.st.stencil;
+        s.func = func;
+        s.reference = reference.clamp(0, 255);
+        s.value_mask = mask;
+        Ok(())
+    }
+
+    /// glStencilOp: stencil fail, depth fail, depth pass; each KEEP, ZERO,
+    /// REPLACE, INCR, DECR, INVERT, INCR_WRAP or DECR_WRAP, else
+    /// GL_INVALID_ENUM.
+    pub fn stencil_op(&mut self, sfail: u32, dpfail: u32, dppass: u32) -> GlResult {
+        use crate::raster::fragment::StencilOp;
+        self.outside_begin_end()?;
+        let op = |v| StencilOp::from_gl(v).ok_or(Error::InvalidEnum);
+        let ops = [op(sfail)?, op(dpfail)?, op(dppass)?];
+        self.st.stencil.ops = ops;
+        Ok(())
+    }
+
+    /// glStencilMask.
+    pub fn stencil_mask(&mut self, mask: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.stencil.write_mask = mask;
         Ok(())
     }
 }

@@ -23,6 +23,8 @@ pub struct FragState {
     pub tex: Option<crate::texture::StagesRef>,
     /// Fog (§3.10), when enabled.
     pub fog: Option<Fog>,
+    /// The stencil test (§4.1.5), when enabled and a stencil buffer exists.
+    pub stencil: Option<StencilState>,
     /// GL_COLOR_LOGIC_OP: replaces blending when enabled (§4.1.10).
     pub logic_op: Option<LogicOp>,
     /// The alpha test (§4.1.4): function and reference, when enabled;
@@ -79,6 +81,78 @@ impl Fog {
 pub fn mul8(x: u32, y: u32) -> u32 {
     let t = x * y;
     (t + (t >> 8) + 128) >> 8
+}
+
+/// Stencil operations (glStencilOp).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StencilOp {
+    Keep,
+    Zero,
+    Replace,
+    Incr,
+    Decr,
+    Invert,
+    IncrWrap,
+    DecrWrap,
+}
+
+impl StencilOp {
+    pub fn from_gl(v: u32) -> Option<Self> {
+        use crate::gl::*;
+        Some(match v {
+            GL_KEEP => StencilOp::Keep,
+            GL_ZERO => StencilOp::Zero,
+            GL_REPLACE => StencilOp::Replace,
+            GL_INCR => StencilOp::Incr,
+            GL_DECR => StencilOp::Decr,
+            GL_INVERT => StencilOp::Invert,
+            GL_INCR_WRAP => StencilOp::IncrWrap,
+            GL_DECR_WRAP => StencilOp::DecrWrap,
+            _ => return None,
+        })
+    }
+
+    pub fn gl(self) -> u32 {
+        use crate::gl::*;
+        match self {
+            StencilOp::Keep => GL_KEEP,
+            StencilOp::Zero => GL_ZERO,
+            StencilOp::Replace => GL_REPLACE,
+            StencilOp::Incr => GL_INCR,
+            StencilOp::Decr => GL_DECR,
+            StencilOp::Invert => GL_INVERT,
+            StencilOp::IncrWrap => GL_INCR_WRAP,
+            StencilOp::DecrWrap => GL_DECR_WRAP,
+        }
+    }
+
+    /// The new stencil value (8 bits): INCR/DECR saturate, the _WRAP forms
+    /// wrap (§4.1.5).
+    #[inline]
+    pub fn apply(self, v: u8, reference: u8) -> u8 {
+        match self {
+            StencilOp::Keep => v,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => reference,
+            StencilOp::Incr => v.saturating_add(1),
+            StencilOp::Decr => v.saturating_sub(1),
+            StencilOp::Invert => !v,
+            StencilOp::IncrWrap => v.wrapping_add(1),
+            StencilOp::DecrWrap => v.wrapping_sub(1),
+        }
+    }
+}
+
+/// The stencil state fragments need (8-bit buffer).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilState {
+    pub func: CompareFunc,
+    /// The reference clamped to [0, 255].
+    pub reference: u8,
+    pub value_mask: u8,
+    pub write_mask: u8,
+    /// Stencil fail, depth fail, depth pass.
+    pub ops: [StencilOp; 3],
 }
 
 /// The sixteen logic operations (GL 1.5 §4.1.10, table 4.4).
@@ -248,8 +322,14 @@ impl FragState {
     /// with the depth write when it passes. `z` is the quantized depth.
     /// Runs before the colour is computed: a failing fragment has no other
     /// effect, so its colour is never needed.
+    ///
+    /// With the stencil test on, it comes first, and its operations run
+    /// with the depth result (§4.1.5–4.1.6).
     #[inline(always)]
-    pub fn depth_pass(&self, depth: &mut [u32], i: usize, z: u32) -> bool {
+    pub fn depth_pass(&self, depth: &mut [u32], stencil: &mut [u8], i: usize, z: u32) -> bool {
+        if let Some(s) = &self.stencil {
+            return self.stencil_depth(s, depth, stencil, i, z);
+        }
         if self.depth_test {
             let d = depth[i];
             if !self.depth_func.test(z, d) {
@@ -258,6 +338,36 @@ impl FragState {
             if self.depth_write {
                 depth[i] = z;
             }
+        }
+        true
+    }
+
+    #[inline(never)]
+    fn stencil_depth(
+        &self,
+        s: &StencilState,
+        depth: &mut [u32],
+        stencil: &mut [u8],
+        i: usize,
+        z: u32,
+    ) -> bool {
+        let v = stencil[i];
+        let write = |stencil: &mut [u8], op: StencilOp| {
+            let n = op.apply(v, s.reference);
+            stencil[i] = (n & s.write_mask) | (v & !s.write_mask);
+        };
+        if !s.func.test(s.reference & s.value_mask, v & s.value_mask) {
+            write(stencil, s.ops[0]);
+            return false;
+        }
+        let dpass = !self.depth_test || self.depth_func.test(z, depth[i]);
+        if !dpass {
+            write(stencil, s.ops[1]);
+            return false;
+        }
+        write(stencil, s.ops[2]);
+        if self.depth_test && self.depth_write {
+            depth[i] = z;
         }
         true
     }
@@ -290,8 +400,18 @@ impl FragState {
     /// depth test already ran, unless the alpha test is on: then the
     /// alpha test, and the depth test after it (§4.1).
     #[inline(always)]
-    pub fn finish(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
-        if self.alpha_test.is_some() && !(self.alpha_pass(rgba) && self.depth_pass(depth, i, z)) {
+    pub fn finish(
+        &self,
+        color: &mut [u32],
+        depth: &mut [u32],
+        stencil: &mut [u8],
+        i: usize,
+        z: u32,
+        rgba: [u8; 4],
+    ) {
+        if self.alpha_test.is_some()
+            && !(self.alpha_pass(rgba) && self.depth_pass(depth, stencil, i, z))
+        {
             return;
         }
         self.write_color(color, i, rgba);
@@ -300,8 +420,16 @@ impl FragState {
     /// All per-fragment operations of one fragment (§4.1 order: alpha
     /// test, depth test, blending, masking).
     #[inline(always)]
-    pub fn apply(&self, color: &mut [u32], depth: &mut [u32], i: usize, z: u32, rgba: [u8; 4]) {
-        if self.alpha_pass(rgba) && self.depth_pass(depth, i, z) {
+    pub fn apply(
+        &self,
+        color: &mut [u32],
+        depth: &mut [u32],
+        stencil: &mut [u8],
+        i: usize,
+        z: u32,
+        rgba: [u8; 4],
+    ) {
+        if self.alpha_pass(rgba) && self.depth_pass(depth, stencil, i, z) {
             self.write_color(color, i, rgba);
         }
     }

@@ -245,7 +245,12 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let p = &scene.points[i as usize];
                 let st = &scene.states[p.state as usize];
                 let idx = tile.index(p.x, p.y);
-                let Tile { color, depth, .. } = tile;
+                let Tile {
+                    color,
+                    depth,
+                    stencil,
+                    ..
+                } = tile;
                 let rgba = match (textured::TexShader::new(st, false), &st.fog) {
                     (Some(sh), _) => sh.shade_attrs(&p.attrs, &p.attrs),
                     (None, Some(fog)) => {
@@ -260,7 +265,7 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                     }
                     (None, None) => p.color,
                 };
-                st.apply(color, depth, idx, unorm24(p.z), rgba);
+                st.apply(color, depth, stencil, idx, unorm24(p.z), rgba);
             }
         }
     }
@@ -342,7 +347,12 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
     let [e0, e1, e2] = t.edges;
-    let Tile { color, depth, .. } = tile;
+    let Tile {
+        color,
+        depth,
+        stencil,
+        ..
+    } = tile;
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
     for y in r.y0..r.y1 {
@@ -381,7 +391,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             // order: alpha test before the depth test and its write).
             if st.alpha_test.is_none() {
                 for l in 0..n {
-                    if mask & (1 << l) != 0 && !st.depth_pass(depth, i0 + l, z[l]) {
+                    if mask & (1 << l) != 0 && !st.depth_pass(depth, stencil, i0 + l, z[l]) {
                         mask &= !(1 << l);
                     }
                 }
@@ -411,20 +421,20 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             }
                         }
                         let c = fog.apply(c, fp.eval(fx[l], fy) * w);
-                        st.finish(color, depth, i0 + l, z[l], c.map(unorm8));
+                        st.finish(color, depth, stencil, i0 + l, z[l], c.map(unorm8));
                     }
                 } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
                     sh.shade_block(p, &t.oow, x, y, mask, &mut rgba);
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.finish(color, depth, i0 + l, z[l], rgba[l]);
+                            st.finish(color, depth, stencil, i0 + l, z[l], rgba[l]);
                         }
                     }
                 } else if let Some(c) = flat {
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.finish(color, depth, i0 + l, z[l], c);
+                            st.finish(color, depth, stencil, i0 + l, z[l], c);
                         }
                     }
                 } else {
@@ -452,7 +462,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             if mask & (1 << l) != 0 {
                                 let rgba =
                                     [c[0][l] as u8, c[1][l] as u8, c[2][l] as u8, c[3][l] as u8];
-                                st.finish(color, depth, i0 + l, z[l], rgba);
+                                st.finish(color, depth, stencil, i0 + l, z[l], rgba);
                             }
                         }
                     }
@@ -491,7 +501,12 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
         }
         a
     };
-    let Tile { color, depth, .. } = tile;
+    let Tile {
+        color,
+        depth,
+        stencil,
+        ..
+    } = tile;
     for i in first..=last {
         let c = i as f32 + 0.5;
         let (t, x, gy) = if l.x_major {
@@ -550,6 +565,6 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
             }
         };
         let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;
-        st.apply(color, depth, idx, z, rgba);
+        st.apply(color, depth, stencil, idx, z, rgba);
     }
 }
