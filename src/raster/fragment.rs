@@ -330,6 +330,12 @@ impl FragState {
         if let Some(s) = &self.stencil {
             return self.stencil_depth(s, depth, stencil, i, z);
         }
+        self.depth_only_pass(depth, i, z)
+    }
+
+    /// The depth test alone (no stencil test), for the hot loop.
+    #[inline(always)]
+    pub fn depth_only_pass(&self, depth: &mut [u32], i: usize, z: u32) -> bool {
         if self.depth_test {
             let d = depth[i];
             if !self.depth_func.test(z, d) {

@@ -390,9 +390,19 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             // With the alpha test on, depth waits for the colour (§4.1
             // order: alpha test before the depth test and its write).
             if st.alpha_test.is_none() {
-                for l in 0..n {
-                    if mask & (1 << l) != 0 && !st.depth_pass(depth, stencil, i0 + l, z[l]) {
-                        mask &= !(1 << l);
+                if st.stencil.is_none() {
+                    if st.depth_test {
+                        for l in 0..n {
+                            if mask & (1 << l) != 0 && !st.depth_only_pass(depth, i0 + l, z[l]) {
+                                mask &= !(1 << l);
+                            }
+                        }
+                    }
+                } else {
+                    for l in 0..n {
+                        if mask & (1 << l) != 0 && !st.depth_pass(depth, stencil, i0 + l, z[l]) {
+                            mask &= !(1 << l);
+                        }
                     }
                 }
             }
