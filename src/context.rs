@@ -461,6 +461,7 @@ impl Context {
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
             offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
+            point_size: self.st.raster.point_size,
             frag: self.frag_state(),
         };
         if !ps.clip.is_empty() {

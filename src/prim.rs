@@ -28,6 +28,8 @@ pub struct PrimState {
     pub cull: Option<Face>,
     pub front_face: FrontFace,
     pub flat: bool,
+    /// glPointSize.
+    pub point_size: f32,
     /// Polygon offset (factor, units) for filled polygons, when enabled.
     pub offset: Option<(f32, f32)>,
     pub frag: FragState,
@@ -220,6 +222,7 @@ impl<'a> Assembler<'a> {
             &self.win[i],
             &v[i].v,
             self.sum(),
+            self.ps.point_size,
             self.ps.clip,
             self.ps.fb_h,
             self.state,

@@ -722,3 +722,8 @@ pub extern "C" fn glStencilOp(sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
 pub extern "C" fn glStencilMask(mask: GLuint) {
     run_outside(|c| c.stencil_mask(mask))
 }
+
+#[no_mangle]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    run_outside(|c| c.point_size(size))
+}

@@ -449,11 +449,6 @@ pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPointSize(_size: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
     crate::boundary::missing();
 }

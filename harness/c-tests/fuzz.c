@@ -317,8 +317,8 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
     glPolygonMode(GL_FRONT, GL_POINT);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
-    glPointSize(2.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPointSize");
+    glClipPlane(GL_CLIP_PLANE0, NULL);
+    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glClipPlane");
     glLineWidth(-1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
@@ -1127,7 +1127,7 @@ static void section_fuzz(void)
             switch (rnd() % 4) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
             case 1: glPixelZoom(rnd_float(), rnd_float()); break;
-            case 2: glPointSize(rnd_float()); break;
+            case 2: glLineWidth(rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }
             want = GL_INVALID_OPERATION;

@@ -388,3 +388,16 @@ impl Context {
         Ok(())
     }
 }
+
+impl Context {
+    /// glPointSize (GL 1.5 §3.3): GL_INVALID_VALUE unless size > 0.
+    /// Non-antialiased points are squares of the size rounded (half down).
+    pub fn point_size(&mut self, size: f32) -> GlResult {
+        self.outside_begin_end()?;
+        if size.is_nan() || size <= 0.0 {
+            return Err(Error::InvalidValue);
+        }
+        self.st.raster.point_size = size;
+        Ok(())
+    }
+}

@@ -144,12 +144,7 @@ impl Scene {
 
     pub fn add_point(&mut self, p: Point) {
         let idx = self.points.len() as u32;
-        let r = Rect {
-            x0: p.x,
-            y0: p.y,
-            x1: p.x + 1,
-            y1: p.y + 1,
-        };
+        let r = p.rect;
         self.points.push(p);
         self.bin_rect(&r, Cmd::Point(idx));
     }
@@ -244,7 +239,11 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
             Cmd::Point(i) => {
                 let p = &scene.points[i as usize];
                 let st = &scene.states[p.state as usize];
-                let idx = tile.index(p.x, p.y);
+                let r = p.rect.intersect(&tile_rect(tile));
+                if r.is_empty() {
+                    continue;
+                }
+                let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
                 let Tile {
                     color,
                     depth,
@@ -265,7 +264,13 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                     }
                     (None, None) => p.color,
                 };
-                st.apply(color, depth, stencil, idx, unorm24(p.z), rgba);
+                let z = unorm24(p.z);
+                for y in r.y0..r.y1 {
+                    for x in r.x0..r.x1 {
+                        let idx = ((y - ty0) * tw + (x - tx0)) as usize;
+                        st.apply(color, depth, stencil, idx, z, rgba);
+                    }
+                }
             }
         }
     }

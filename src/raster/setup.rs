@@ -456,9 +456,8 @@ pub fn setup_line(
 /// A set-up point of integer size 1 (GL 1.5 §3.3): the pixel containing it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Point {
-    /// Raster pixel.
-    pub x: i32,
-    pub y: i32,
+    /// The pixels it covers (raster coordinates), already clipped.
+    pub rect: Rect,
     pub z: f32,
     pub color: [u8; 4],
     /// The vertex's attributes (for texturing).
@@ -466,11 +465,32 @@ pub struct Point {
     pub state: u32,
 }
 
-/// Sets up a size-1 point at a raster-space vertex.
+/// The pixel range a non-antialiased point of side `s` covers along one
+/// axis at GL coordinate `c` (FINDINGS §4.1): odd sides centre on the
+/// pixel containing the point, even ones on the nearest pixel corner.
+fn point_span(c: f32, s: i32) -> (i32, i32) {
+    if s % 2 == 1 {
+        let p = c.floor() as i32;
+        (p - (s - 1) / 2, p + (s - 1) / 2)
+    } else {
+        let p = (c + 0.5).floor() as i32;
+        (p - s / 2, p + s / 2 - 1)
+    }
+}
+
+/// The integer side of a point of size `size` (GL 1.5 §3.3): rounded
+/// half down as llvmpipe does (1.5 → 1, 1.75 → 2, 2.5 → 2), 1..=255.
+pub fn point_side(size: f32) -> i32 {
+    ((size - 0.5).ceil() as i32).clamp(1, 255)
+}
+
+/// Sets up a non-antialiased point of size `size` at a raster-space vertex.
+#[allow(clippy::too_many_arguments)]
 pub fn setup_point(
     v: &WinVert,
     attrs: &[f32],
     sum: bool,
+    size: f32,
     clip: Rect,
     fb_h: i32,
     state: u32,
@@ -478,15 +498,22 @@ pub fn setup_point(
     if !(v.x.is_finite() && v.y.is_finite()) || v.x.abs() > 1.0e6 || v.y.abs() > 1.0e6 {
         return None;
     }
-    let gx = v.x.floor() as i32;
-    let gy = (fb_h as f32 - v.y).floor() as i32;
-    let (x, y) = (gx, fb_h - 1 - gy);
-    if x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1 {
+    let s = point_side(size);
+    let (gx0, gx1) = point_span(v.x, s);
+    let (gy0, gy1) = point_span(fb_h as f32 - v.y, s);
+    // GL rows gy ↔ raster rows fb_h − 1 − gy.
+    let rect = Rect {
+        x0: gx0,
+        x1: gx1 + 1,
+        y0: fb_h - 1 - gy1,
+        y1: fb_h - gy0,
+    }
+    .intersect(&clip);
+    if rect.is_empty() {
         return None;
     }
     Some(Point {
-        x,
-        y,
+        rect,
         z: v.z,
         color: flat_rgba(attrs, sum),
         attrs: std::array::from_fn(|k| attrs.get(k).copied().unwrap_or(0.0)),
