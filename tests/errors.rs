@@ -1745,3 +1745,17 @@ fn stencil_errors_leave_state_unchanged() {
     assert_eq!(gl.get_integers(GL_STENCIL_REF).unwrap(), vec![255]);
     assert_eq!(gl.get_integers(GL_STENCIL_VALUE_MASK).unwrap(), vec![0x1F3]);
 }
+
+#[test]
+fn point_size_errors() {
+    let mut gl = ctx(4, 4);
+    for bad in [0.0, -1.0, f32::NAN] {
+        assert_eq!(gl.point_size(bad), Err(Error::InvalidValue), "{bad}");
+    }
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.point_size(2.0), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_eq!(gl.get_floats(GL_POINT_SIZE).unwrap(), vec![1.0]);
+    gl.point_size(3.5).unwrap();
+    assert_eq!(gl.get_floats(GL_POINT_SIZE).unwrap(), vec![3.5]);
+}
