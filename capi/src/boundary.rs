@@ -57,6 +57,18 @@ pub(crate) fn run(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
     })
 }
 
+/// Runs a command that is illegal between glBegin and glEnd: that error
+/// comes first (as in Mesa), before any enum is decoded.
+#[inline]
+pub(crate) fn run_outside(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
+    run(|c| {
+        if c.in_begin_end() {
+            return Err(Error::InvalidOperation);
+        }
+        f(c)
+    })
+}
+
 /// Like [`run`] for commands that return a value; `default` on error.
 #[inline]
 pub(crate) fn run_ret<R: Copy>(default: R, f: impl FnOnce(&mut Context) -> Result<R, Error>) -> R {

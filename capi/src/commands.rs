@@ -5,22 +5,10 @@
 
 use std::ffi::c_char;
 
-use crate::boundary::{run, run_ret, slice_mut, with_ctx};
+use crate::boundary::{run, run_outside, run_ret, slice_mut, with_ctx};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
-
-/// Runs a command that is illegal between glBegin and glEnd: that error
-/// comes first (as in Mesa), before any enum is decoded.
-#[inline]
-fn run_outside(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
-    run(|c| {
-        if c.in_begin_end() {
-            return Err(Error::InvalidOperation);
-        }
-        f(c)
-    })
-}
 
 #[inline]
 fn b(v: GLboolean) -> bool {

@@ -4,7 +4,7 @@
 //! parameters convert directly.
 #![allow(non_snake_case)]
 
-use crate::boundary::{query_into, read_vec as read, run};
+use crate::boundary::{query_into, read_vec as read, run, run_outside};
 use crate::types::*;
 use sgl::convert;
 use sgl::*;
@@ -16,19 +16,10 @@ fn ints(v: &[GLint], color: bool) -> Vec<f32> {
         .collect()
 }
 
-fn outside(c: &Context) -> Result<(), Error> {
-    if c.in_begin_end() {
-        Err(Error::InvalidOperation)
-    } else {
-        Ok(())
-    }
-}
-
 // ---- glLight ----
 
 fn light_scalar(light: GLenum, pname: GLenum, v: f32) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
         if p.count() != 1 {
             return Err(Error::InvalidEnum);
@@ -51,8 +42,7 @@ pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
 /// `params` is NULL or holds the values `pname` takes.
 #[no_mangle]
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
         // SAFETY: caller contract.
         match unsafe { read(params, p.count()) } {
@@ -66,8 +56,7 @@ pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const 
 /// `params` is NULL or holds the values `pname` takes.
 #[no_mangle]
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let (l, p) = (Light::try_from(light)?, LightParam::try_from(pname)?);
         // SAFETY: caller contract.
         match unsafe { read(params, p.count()) } {
@@ -107,8 +96,7 @@ fn model_count(p: LightModelParam) -> usize {
 }
 
 fn light_model_scalar(pname: GLenum, v: f32) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let p = LightModelParam::try_from(pname)?;
         if model_count(p) != 1 {
             return Err(Error::InvalidEnum);
@@ -131,8 +119,7 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
 /// `params` is NULL or holds the values `pname` takes.
 #[no_mangle]
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let p = LightModelParam::try_from(pname)?;
         // SAFETY: caller contract.
         match unsafe { read(params, model_count(p)) } {
@@ -146,8 +133,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
 /// `params` is NULL or holds the values `pname` takes.
 #[no_mangle]
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let p = LightModelParam::try_from(pname)?;
         // SAFETY: caller contract.
         match unsafe { read(params, model_count(p)) } {
@@ -230,8 +216,5 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    run(|c| {
-        outside(c)?;
-        c.color_material(Face::try_from(face)?, ColorMaterialMode::try_from(mode)?)
-    })
+    run_outside(|c| c.color_material(Face::try_from(face)?, ColorMaterialMode::try_from(mode)?))
 }

@@ -4,17 +4,9 @@
 #![allow(non_snake_case)]
 #![allow(clippy::too_many_arguments)]
 
-use crate::boundary::{query_into, run, slice_mut};
+use crate::boundary::{query_into, run, run_outside, slice_mut};
 use crate::types::*;
 use sgl::*;
-
-fn outside(c: &Context) -> Result<(), Error> {
-    if c.in_begin_end() {
-        Err(Error::InvalidOperation)
-    } else {
-        Ok(())
-    }
-}
 
 /// glTexImage1D/2D/3D: decodes, finds the client data's size, calls the core.
 ///
@@ -31,8 +23,7 @@ unsafe fn tex_image(
     ty: GLenum,
     pixels: *const GLvoid,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
         let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
         let n = c.tex_data_size(f, ty, size, dims);
@@ -159,8 +150,7 @@ unsafe fn tex_sub_image(
     ty: GLenum,
     pixels: *const GLvoid,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
         let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
         let n = c.tex_data_size(f, ty, size, dims);
@@ -291,8 +281,7 @@ pub extern "C" fn glCopyTexImage1D(
     width: GLsizei,
     border: GLint,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, 1)?;
         c.copy_tex_image(t, level, internalformat as i32, x, y, width, 1, border)
     })
@@ -309,8 +298,7 @@ pub extern "C" fn glCopyTexImage2D(
     height: GLsizei,
     border: GLint,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, 2)?;
         c.copy_tex_image(t, level, internalformat as i32, x, y, width, height, border)
     })
@@ -325,8 +313,7 @@ pub extern "C" fn glCopyTexSubImage1D(
     y: GLint,
     width: GLsizei,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, 1)?;
         c.copy_tex_sub_image(t, level, [xoffset, 0, 0], x, y, width, 1)
     })
@@ -343,8 +330,7 @@ pub extern "C" fn glCopyTexSubImage2D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, 2)?;
         c.copy_tex_sub_image(t, level, [xoffset, yoffset, 0], x, y, width, height)
     })
@@ -362,8 +348,7 @@ pub extern "C" fn glCopyTexSubImage3D(
     width: GLsizei,
     height: GLsizei,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = ImageTarget::decode(target, 3)?;
         c.copy_tex_sub_image(t, level, [xoffset, yoffset, zoffset], x, y, width, height)
     })
@@ -386,8 +371,7 @@ pub unsafe extern "C" fn glGetTexImage(
     ty: GLenum,
     pixels: *mut GLvoid,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = any_target(target)?;
         let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
         let n = c.tex_image_size(t, level, f, ty);

@@ -2,18 +2,10 @@
 //! §3.8.12, §2.7): thin wrappers over the core.
 #![allow(non_snake_case)]
 
-use crate::boundary::{query_into, read_vec as read, run, run_ret, slice_mut};
+use crate::boundary::{query_into, read_vec as read, run, run_outside, run_ret, slice_mut};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
-
-fn outside(c: &Context) -> Result<(), Error> {
-    if c.in_begin_end() {
-        Err(Error::InvalidOperation)
-    } else {
-        Ok(())
-    }
-}
 
 /// # Safety
 /// `textures` is NULL or has room for `n` names.
@@ -33,8 +25,7 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
 /// `textures` is NULL or holds `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -48,10 +39,7 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
-    run(|c| {
-        outside(c)?;
-        c.bind_texture(TexTarget::try_from(target)?, texture)
-    })
+    run_outside(|c| c.bind_texture(TexTarget::try_from(target)?, texture))
 }
 
 #[no_mangle]
@@ -69,8 +57,7 @@ pub unsafe extern "C" fn glPrioritizeTextures(
     textures: *const GLuint,
     priorities: *const GLclampf,
 ) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -93,7 +80,9 @@ pub unsafe extern "C" fn glAreTexturesResident(
     residences: *mut GLboolean,
 ) -> GLboolean {
     run_ret(GL_FALSE as GLboolean, |c| {
-        outside(c)?;
+        if c.in_begin_end() {
+            return Err(Error::InvalidOperation);
+        }
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -107,8 +96,7 @@ pub unsafe extern "C" fn glAreTexturesResident(
 }
 
 fn tex_param(target: GLenum, pname: GLenum, v: &[f32]) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         let t = TexTarget::try_from(target)?;
         if pname == GL_TEXTURE_BORDER_COLOR && v.len() < 4 {
             return Err(Error::InvalidEnum);
@@ -201,10 +189,7 @@ pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, para
 
 #[no_mangle]
 pub extern "C" fn glActiveTexture(texture: GLenum) {
-    run(|c| {
-        outside(c)?;
-        c.active_texture(texture)
-    })
+    run_outside(|c| c.active_texture(texture))
 }
 
 #[no_mangle]
@@ -223,8 +208,7 @@ fn env_count(pname: GLenum) -> usize {
 }
 
 fn tex_env(target: GLenum, pname: GLenum, v: &[f32]) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         if v.len() < env_count(pname) {
             return Err(Error::InvalidEnum);
         }
@@ -309,8 +293,7 @@ fn gen_count(pname: GLenum) -> usize {
 }
 
 fn tex_gen(coord: GLenum, pname: GLenum, v: &[f64]) {
-    run(|c| {
-        outside(c)?;
+    run_outside(|c| {
         if v.len() < gen_count(pname) {
             return Err(Error::InvalidEnum);
         }
