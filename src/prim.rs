@@ -221,7 +221,6 @@ impl<'a> Assembler<'a> {
         if let Some(p) = setup::setup_point(
             &self.win[i],
             &v[i].v,
-            self.sum(),
             self.ps.point_size,
             self.ps.clip,
             self.ps.fb_h,

@@ -75,6 +75,25 @@ impl Fog {
     }
 }
 
+/// A fragment's final colour from its attributes (`a(k)`: slot k of
+/// `setup::slot`): primary RGBA plus, with the colour sum, secondary RGB
+/// (§3.9), then fog at distance z (§3.10), in float, converted once as
+/// llvmpipe's fragment shader does.
+#[inline(always)]
+pub fn fragment_color(a: impl Fn(usize) -> f32, sum: bool, fog: Option<(&Fog, f32)>) -> [u8; 4] {
+    use super::setup::slot;
+    let mut c = [0, 1, 2, 3].map(|k| a(slot::COLOR + k));
+    if sum {
+        for (k, ck) in c.iter_mut().take(3).enumerate() {
+            *ck += a(slot::SECONDARY + k);
+        }
+    }
+    if let Some((f, z)) = fog {
+        c = f.apply(c, z);
+    }
+    c.map(crate::math::unorm8)
+}
+
 /// `x·y/255` as llvmpipe's 8-bit blend computes it: `(t + (t >> 8) + 128) >> 8`
 /// with t = x·y (FINDINGS §5.1: 16 777 216 of 16 777 216 cases).
 #[inline]
@@ -331,6 +350,17 @@ impl FragState {
             return self.stencil_depth(s, depth, stencil, i, z);
         }
         self.depth_only_pass(depth, i, z)
+    }
+
+    /// An untextured fragment's colour from its attributes `a` and fog
+    /// distance (see [`fragment_color`]).
+    #[inline(always)]
+    pub fn shade_color(&self, a: impl Fn(usize) -> f32, fog_z: f32) -> [u8; 4] {
+        fragment_color(
+            a,
+            self.varyings.color_sum,
+            self.fog.as_ref().map(|f| (f, fog_z)),
+        )
     }
 
     /// The depth test alone (no stencil test), for the hot loop.

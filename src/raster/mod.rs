@@ -11,7 +11,7 @@ pub mod textured;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::framebuffer::{Framebuffer, Tile};
-use crate::math::{unorm24, unorm8};
+use crate::math::unorm24;
 use fragment::FragState;
 use setup::{slot, Line, Plane, Point, Rect, Tri};
 
@@ -250,19 +250,10 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                     stencil,
                     ..
                 } = tile;
-                let rgba = match (textured::TexShader::new(st, false), &st.fog) {
-                    (Some(sh), _) => sh.shade_attrs(&p.attrs, &p.attrs),
-                    (None, Some(fog)) => {
-                        let a = &p.attrs;
-                        let mut c = [a[0], a[1], a[2], a[3]];
-                        if st.varyings.color_sum {
-                            for k in 0..3 {
-                                c[k] += a[slot::SECONDARY + k];
-                            }
-                        }
-                        fog.apply(c, a[slot::FOG]).map(unorm8)
-                    }
-                    (None, None) => p.color,
+                let a = &p.attrs;
+                let rgba = match textured::TexShader::new(st, false) {
+                    Some(sh) => sh.shade_attrs(a, a),
+                    None => st.shade_color(|k| a[k], a[slot::FOG]),
                 };
                 let z = unorm24(p.z);
                 for y in r.y0..r.y1 {
@@ -412,11 +403,10 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                 }
             }
             if mask != 0 {
-                if let (None, Some(fog)) = (&tex, &st.fog) {
+                if let (None, Some(_)) = (&tex, &st.fog) {
                     // Fogged, untextured: colour (and secondary) in float,
                     // fog per fragment, then convert.
                     let fp = p[st.varyings.fog_plane().unwrap_or(0)];
-                    let sum = st.varyings.color_sum;
                     for l in 0..n {
                         if mask & (1 << l) == 0 {
                             continue;
@@ -429,14 +419,8 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                                 p[k].eval(fx[l], fy) * w
                             }
                         };
-                        let mut c = [a(0), a(1), a(2), a(3)];
-                        if sum {
-                            for (k, ck) in c.iter_mut().take(3).enumerate() {
-                                *ck += a(slot::SECONDARY + k);
-                            }
-                        }
-                        let c = fog.apply(c, fp.eval(fx[l], fy) * w);
-                        st.finish(color, depth, stencil, i0 + l, z[l], c.map(unorm8));
+                        let c = st.shade_color(a, fp.eval(fx[l], fy) * w);
+                        st.finish(color, depth, stencil, i0 + l, z[l], c);
                     }
                 } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
@@ -505,16 +489,19 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
     let (first, last) = (l.first.max(lo), l.last.min(hi));
     let tex = textured::TexShader::new(st, l.flat.is_some());
     let major = if l.x_major { dx } else { dy };
-    // Attributes at parameter t, perspective-corrected (flat colours kept).
-    let attrs_at = |t: f32| -> [f32; setup::NV] {
-        let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
-        let mut a: [f32; setup::NV] =
-            std::array::from_fn(|k| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w);
-        if let Some(f) = l.flat_attrs {
-            // The colours (slots 0..7) are flat; the fog distance is not.
-            a[..7].copy_from_slice(&f[..7]);
+    // Attribute k at parameter t, perspective-corrected; the colours
+    // (slots 0..7) of a flat line are its provoking vertex's, the fog
+    // distance is interpolated all the same.
+    let w_at = |t: f32| 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
+    let attr_at = |t: f32, w: f32, k: usize| -> f32 {
+        match l.flat_attrs {
+            Some(f) if k < slot::FOG => f[k],
+            _ => (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w,
         }
-        a
+    };
+    let attrs_at = |t: f32| -> [f32; setup::NV] {
+        let w = w_at(t);
+        std::array::from_fn(|k| attr_at(t, w, k))
     };
     let Tile {
         color,
@@ -548,36 +535,11 @@ fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
         let rgba = if let Some(sh) = &tex {
             // One pixel on along the major axis gives the LOD derivative.
             sh.shade_attrs(&attrs_at(t), &attrs_at(t + 1.0 / major))
-        } else if let Some(fog) = &st.fog {
-            let a = attrs_at(t);
-            let mut c = [a[0], a[1], a[2], a[3]];
-            if st.varyings.color_sum {
-                for k in 0..3 {
-                    c[k] += a[slot::SECONDARY + k];
-                }
-            }
-            fog.apply(c, a[slot::FOG]).map(unorm8)
+        } else if let (Some(c), None) = (l.flat, &st.fog) {
+            c
         } else {
-            match l.flat {
-                Some(c) => c,
-                None => {
-                    let w = 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
-                    let a = |k: usize| (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w;
-                    let s = |k: usize| {
-                        if st.varyings.color_sum {
-                            a(slot::SECONDARY + k)
-                        } else {
-                            0.0
-                        }
-                    };
-                    [
-                        unorm8(a(0) + s(0)),
-                        unorm8(a(1) + s(1)),
-                        unorm8(a(2) + s(2)),
-                        unorm8(a(3)),
-                    ]
-                }
-            }
+            let w = w_at(t);
+            st.shade_color(|k| attr_at(t, w, k), attr_at(t, w, slot::FOG))
         };
         let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;
         st.apply(color, depth, stencil, idx, z, rgba);

@@ -3,7 +3,7 @@
 //! bottom-left fill rule, and float attribute planes from the unsnapped
 //! positions, perspective-correct through 1/w.
 
-use crate::math::{rne, unorm8};
+use crate::math::rne;
 
 /// Texture units whose coordinates the rasterizer interpolates.
 pub const TEX_UNITS: usize = 4;
@@ -69,18 +69,10 @@ impl Varyings {
     }
 }
 
-/// The fragment colour of constant attributes: primary plus (with the
-/// colour sum) secondary RGB, added in float and converted once, as
-/// llvmpipe's fragment shader does.
+/// The fragment colour of constant attributes, without fog: primary
+/// plus (with the colour sum) secondary RGB.
 pub fn flat_rgba(v: &[f32], sum: bool) -> [u8; 4] {
-    let s = |k: usize| if sum { v[slot::SECONDARY + k] } else { 0.0 };
-    let p = |k: usize| v[slot::COLOR + k];
-    [
-        unorm8(p(0) + s(0)),
-        unorm8(p(1) + s(1)),
-        unorm8(p(2) + s(2)),
-        unorm8(p(3)),
-    ]
+    super::fragment::fragment_color(|k| v[k], sum, None)
 }
 
 /// A vertex in raster space: x right, y down, pixel centres at +0.5.
@@ -459,8 +451,7 @@ pub struct Point {
     /// The pixels it covers (raster coordinates), already clipped.
     pub rect: Rect,
     pub z: f32,
-    pub color: [u8; 4],
-    /// The vertex's attributes (for texturing).
+    /// The vertex's attributes.
     pub attrs: Attrs,
     pub state: u32,
 }
@@ -489,7 +480,6 @@ pub fn point_side(size: f32) -> i32 {
 pub fn setup_point(
     v: &WinVert,
     attrs: &[f32],
-    sum: bool,
     size: f32,
     clip: Rect,
     fb_h: i32,
@@ -515,7 +505,6 @@ pub fn setup_point(
     Some(Point {
         rect,
         z: v.z,
-        color: flat_rgba(attrs, sum),
         attrs: std::array::from_fn(|k| attrs.get(k).copied().unwrap_or(0.0)),
         state,
     })

@@ -5,9 +5,9 @@
 //! textured unit, the texture environments in unit order (§3.8.13), then
 //! the colour sum (§3.9).
 
+use super::fragment::fragment_color;
 use super::fragment::FragState;
 use super::setup::Plane;
-use crate::math::unorm8;
 use crate::texture::sample::{Coord, Sampler};
 use crate::texture::{Stage, MAX_UNITS};
 
@@ -184,12 +184,11 @@ impl<'a> TexShader<'a> {
             cp = s.env.apply(base, cf, cp, ct, &texels);
         }
         // The colour sum follows texturing (§3.9), fog follows both (§3.10).
-        for (c, s) in cp.iter_mut().zip(sec) {
-            *c += s;
-        }
-        if let Some((fog, _)) = &self.fog {
-            cp = fog.apply(cp, fog_z);
-        }
-        cp.map(unorm8)
+        let a = |k: usize| if k < 4 { cp[k] } else { sec[k - 4] };
+        fragment_color(
+            a,
+            self.color_sum,
+            self.fog.as_ref().map(|(f, _)| (f, fog_z)),
+        )
     }
 }
