@@ -125,16 +125,9 @@ fn client_image(p: &PixelData, size: [i32; 3], dims: usize) -> ClientImage {
     }
 }
 
-/// Texels converted to the base format's layout (`BaseFormat::texel`).
+/// RGBA8 groups converted to the base format's texel layout.
 fn to_base(base: BaseFormat, c: [u8; 4]) -> [u8; 4] {
-    match base {
-        BaseFormat::Alpha => [0, 0, 0, c[3]],
-        BaseFormat::Luminance => [c[0], c[0], c[0], 255],
-        BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
-        BaseFormat::Intensity => [c[0]; 4],
-        BaseFormat::Rgb => [c[0], c[1], c[2], 255],
-        BaseFormat::Rgba | BaseFormat::Depth => c,
-    }
+    base.texel_of(c, 0, 255)
 }
 
 /// Allocates `n` elements, GL_OUT_OF_MEMORY when impossible.
@@ -254,16 +247,13 @@ impl Context {
             texels,
         };
         let face = target.face();
-        self.flush_if_needed();
         self.with_image_object(target, |o| {
             o.faces[face][level] = if size.iter().take(dims).any(|&s| s == 0) {
                 None
             } else {
                 Some(Arc::new(img))
             };
-            if o.params.generate_mipmap && level == o.params.base_level as usize {
-                generate_mipmaps(o, face);
-            }
+            regenerate(o, level, face);
             Ok(())
         })
     }
@@ -312,26 +302,38 @@ impl Context {
         if size.iter().take(dims).any(|&s| s == 0) {
             return Ok(());
         }
-        let base = img.base;
-        let texels = self.unpack_texels(base, p, size, dims)?;
-        self.flush_if_needed();
+        let texels = self.unpack_texels(img.base, p, size, dims)?;
+        self.store_region(target, level, offset, size, &texels)
+    }
+
+    /// Writes `src` (`size` texels, row-major) into `level` of `target` at
+    /// border-relative `offset` (unused dimensions 0), then regenerates
+    /// the mipmaps if that level is the base of a GL_GENERATE_MIPMAP
+    /// texture (§3.8.8).
+    fn store_region(
+        &mut self,
+        target: ImageTarget,
+        level: usize,
+        offset: [i32; 3],
+        size: [i32; 3],
+        src: &Texels,
+    ) -> GlResult {
+        let face = target.face();
+        let dims = target.target().dims();
         self.with_image_object(target, |o| {
             let Some(slot) = o.faces[face][level].as_mut() else {
                 return Err(Error::InvalidOperation);
             };
             let img = Arc::make_mut(slot);
             let b = img.border;
-            let origin = [
-                offset[0] + b,
-                offset[1] + b * (dims > 1) as i32,
-                offset[2] + b * (dims > 2) as i32,
-            ];
+            let origin: [i32; 3] =
+                std::array::from_fn(|d| if d < dims { offset[d] + b } else { 0 });
             let mut n = 0;
             for k in 0..size[2] {
                 for j in 0..size[1] {
                     for i in 0..size[0] {
                         let idx = img.index(origin[0] + i, origin[1] + j, origin[2] + k);
-                        match (&mut img.texels, &texels) {
+                        match (&mut img.texels, src) {
                             (Texels::Rgba8(d), Texels::Rgba8(s)) => d[idx] = s[n],
                             (Texels::Depth(d), Texels::Depth(s)) => d[idx] = s[n],
                             _ => {}
@@ -340,9 +342,7 @@ impl Context {
                     }
                 }
             }
-            if o.params.generate_mipmap && level == o.params.base_level as usize {
-                generate_mipmaps(o, face);
-            }
+            regenerate(o, level, face);
             Ok(())
         })
     }
@@ -415,13 +415,7 @@ impl Context {
         if base == BaseFormat::Depth && self.fb.depth_bits == 0 {
             return Err(Error::InvalidOperation);
         }
-        let mut texels = self.read_rect(x, y, size[0], size[1], base == BaseFormat::Depth)?;
-        self.transfer_texels(&mut texels);
-        if let Texels::Rgba8(v) = &mut texels {
-            for c in v.iter_mut() {
-                *c = to_base(base, *c);
-            }
-        }
+        let texels = self.read_texels(x, y, size[0], size[1], base)?;
         let img = TexImage {
             size,
             border,
@@ -432,9 +426,7 @@ impl Context {
         let face = target.face();
         self.with_image_object(target, |o| {
             o.faces[face][level] = (size[0] > 0 && size[1] > 0).then(|| Arc::new(img));
-            if o.params.generate_mipmap && level == o.params.base_level as usize {
-                generate_mipmaps(o, face);
-            }
+            regenerate(o, level, face);
             Ok(())
         })
     }
@@ -476,42 +468,12 @@ impl Context {
         if dims == 3 && (offset[2] < -b || offset[2] >= img.size[2] - b) {
             return Err(Error::InvalidValue);
         }
-        let depth = img.base == BaseFormat::Depth;
         let base = img.base;
         if w == 0 || h == 0 {
             return Ok(());
         }
-        let mut src = self.read_rect(x, y, w, h, depth)?;
-        self.transfer_texels(&mut src);
-        if let Texels::Rgba8(v) = &mut src {
-            for c in v.iter_mut() {
-                *c = to_base(base, *c);
-            }
-        }
-        self.with_image_object(target, |o| {
-            let Some(slot) = o.faces[face][level].as_mut() else {
-                return Err(Error::InvalidOperation);
-            };
-            let img = Arc::make_mut(slot);
-            let b = img.border;
-            let k = if dims == 3 { offset[2] + b } else { 0 };
-            for j in 0..h {
-                for i in 0..w {
-                    let jj = if dims > 1 { offset[1] + b + j } else { 0 };
-                    let idx = img.index(offset[0] + b + i, jj, k);
-                    let n = (j * w + i) as usize;
-                    match (&mut img.texels, &src) {
-                        (Texels::Rgba8(d), Texels::Rgba8(s)) => d[idx] = s[n],
-                        (Texels::Depth(d), Texels::Depth(s)) => d[idx] = s[n],
-                        _ => {}
-                    }
-                }
-            }
-            if o.params.generate_mipmap && level == o.params.base_level as usize {
-                generate_mipmaps(o, face);
-            }
-            Ok(())
-        })
+        let src = self.read_texels(x, y, w, h, base)?;
+        self.store_region(target, level, offset, size, &src)
     }
 
     /// glGetTexImage: the image (border included) packed with the pack
@@ -664,8 +626,28 @@ impl Context {
         Err(Error::InvalidOperation)
     }
 
-    /// Pixel transfer (§3.6.5) on texels copied from the framebuffer
-    /// (glCopyTexImage transfers like glCopyPixels, §3.8.2).
+    /// Framebuffer texels for a copy into a `base` texture: read, pixel
+    /// transfer (glCopyTexImage transfers like glCopyPixels, §3.8.2), then
+    /// the base format's texel layout.
+    fn read_texels(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        base: BaseFormat,
+    ) -> GlResult<Texels> {
+        let mut t = self.read_rect(x, y, w, h, base == BaseFormat::Depth)?;
+        self.transfer_texels(&mut t);
+        if let Texels::Rgba8(v) = &mut t {
+            for c in v.iter_mut() {
+                *c = to_base(base, *c);
+            }
+        }
+        Ok(t)
+    }
+
+    /// Pixel transfer (§3.6.5) on texels copied from the framebuffer.
     fn transfer_texels(&self, t: &mut Texels) {
         let tr = &self.st.transfer;
         match t {
@@ -683,10 +665,6 @@ impl Context {
             _ => {}
         }
     }
-
-    /// Draws still queued may use the images about to change; they keep
-    /// their copies (copy on write), so nothing needs flushing.
-    fn flush_if_needed(&mut self) {}
 }
 
 /// A stored texel as glGetTexImage reports it: the base format's
@@ -699,6 +677,14 @@ fn from_base(base: BaseFormat, t: [u8; 4]) -> [u8; 4] {
         BaseFormat::Intensity => [t[0], 0, 0, 255],
         BaseFormat::Rgb => [t[0], t[1], t[2], 255],
         BaseFormat::Rgba | BaseFormat::Depth => t,
+    }
+}
+
+/// Rebuilds the mipmaps after `level` of `face` changed, if that is the
+/// base level of a GL_GENERATE_MIPMAP texture (§3.8.8).
+fn regenerate(o: &mut TexObject, level: usize, face: usize) {
+    if o.params.generate_mipmap && level == o.params.base_level as usize {
+        generate_mipmaps(o, face);
     }
 }
 

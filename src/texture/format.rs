@@ -49,12 +49,19 @@ impl BaseFormat {
     /// for colour and 1 for alpha, as sampling treats them, §3.8.13).
     #[inline]
     pub fn texel(self, c: [f32; 4]) -> [f32; 4] {
+        self.texel_of(c, 0.0, 1.0)
+    }
+
+    /// [`BaseFormat::texel`] for any component type, with its 0 and 1
+    /// (RGBA8 texels: 0 and 255).
+    #[inline]
+    pub fn texel_of<T: Copy>(self, c: [T; 4], zero: T, one: T) -> [T; 4] {
         match self {
-            BaseFormat::Alpha => [0.0, 0.0, 0.0, c[3]],
-            BaseFormat::Luminance => [c[0], c[0], c[0], 1.0],
+            BaseFormat::Alpha => [zero, zero, zero, c[3]],
+            BaseFormat::Luminance => [c[0], c[0], c[0], one],
             BaseFormat::LuminanceAlpha => [c[0], c[0], c[0], c[3]],
             BaseFormat::Intensity => [c[0]; 4],
-            BaseFormat::Rgb => [c[0], c[1], c[2], 1.0],
+            BaseFormat::Rgb => [c[0], c[1], c[2], one],
             BaseFormat::Rgba | BaseFormat::Depth => c,
         }
     }
