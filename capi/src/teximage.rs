@@ -8,6 +8,31 @@ use crate::boundary::{query_into, run, run_outside, slice_mut};
 use crate::types::*;
 use sgl::*;
 
+/// The client image of a texture command: `format` and `type` decoded,
+/// `pixels` as the bytes the unpack parameters say an image of `size`
+/// takes (None for NULL).
+///
+/// # Safety
+/// `pixels` is NULL or holds that many bytes.
+unsafe fn client_image<'a>(
+    c: &Context,
+    format: GLenum,
+    ty: GLenum,
+    size: [GLsizei; 3],
+    dims: usize,
+    pixels: *const GLvoid,
+) -> Result<PixelData<'a>, Error> {
+    let (format, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+    let data = if pixels.is_null() {
+        None
+    } else {
+        let n = c.tex_data_size(format, ty, size, dims);
+        // SAFETY: the C caller passes an image of n bytes.
+        Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
+    };
+    Ok(PixelData { format, ty, data })
+}
+
 /// glTexImage1D/2D/3D: decodes, finds the client data's size, calls the core.
 ///
 /// # Safety
@@ -25,26 +50,9 @@ unsafe fn tex_image(
 ) {
     run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
-        let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
-        let n = c.tex_data_size(f, ty, size, dims);
-        let data = if pixels.is_null() {
-            None
-        } else {
-            // SAFETY: the C caller passes an image of n bytes.
-            Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, n) })
-        };
-        c.tex_image(
-            t,
-            level,
-            internal,
-            size,
-            border,
-            &PixelData {
-                format: f,
-                ty,
-                data,
-            },
-        )
+        // SAFETY: forwarded caller contract.
+        let p = unsafe { client_image(c, format, ty, size, dims, pixels) }?;
+        c.tex_image(t, level, internal, size, border, &p)
     })
 }
 
@@ -152,35 +160,11 @@ unsafe fn tex_sub_image(
 ) {
     run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
-        let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
-        let n = c.tex_data_size(f, ty, size, dims);
-        if pixels.is_null() {
-            // Nothing to read: validate only (GL leaves NULL undefined).
-            return c.tex_sub_image(
-                t,
-                level,
-                offset,
-                [0, 0, 0],
-                &PixelData {
-                    format: f,
-                    ty,
-                    data: None,
-                },
-            );
-        }
-        // SAFETY: the C caller passes an image of n bytes.
-        let data = unsafe { std::slice::from_raw_parts(pixels as *const u8, n) };
-        c.tex_sub_image(
-            t,
-            level,
-            offset,
-            size,
-            &PixelData {
-                format: f,
-                ty,
-                data: Some(data),
-            },
-        )
+        // SAFETY: forwarded caller contract.
+        let p = unsafe { client_image(c, format, ty, size, dims, pixels) }?;
+        // NULL: nothing to read; validate only (GL leaves it undefined).
+        let size = if p.data.is_some() { size } else { [0; 3] };
+        c.tex_sub_image(t, level, offset, size, &p)
     })
 }
 

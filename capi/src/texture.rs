@@ -149,6 +149,24 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
     }
 }
 
+/// A query whose values carry their conversion kind, each written with
+/// `conv`.
+///
+/// # Safety
+/// `out` is NULL or has room for every value.
+unsafe fn query_kind_into<T>(
+    out: *mut T,
+    q: impl FnOnce(&mut Context) -> Result<(GetKind, Vec<f64>), Error>,
+    conv: impl Fn(GetKind, f64) -> T,
+) {
+    let q = |c: &mut Context| {
+        let (k, v) = q(c)?;
+        Ok(v.into_iter().map(|x| (k, x)).collect())
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { query_into(out, q, |(k, x)| conv(k, x)) }
+}
+
 /// A glGetTexParameter query, each value converted by `conv`.
 ///
 /// # Safety
@@ -159,12 +177,9 @@ unsafe fn get_param<T>(
     out: *mut T,
     conv: impl Fn(GetKind, f64) -> T,
 ) {
-    let q = |c: &mut Context| {
-        let (k, v) = c.get_tex_parameter(TexTarget::try_from(target)?, pname)?;
-        Ok(v.into_iter().map(|x| (k, x)).collect())
-    };
+    let q = |c: &mut Context| c.get_tex_parameter(TexTarget::try_from(target)?, pname);
     // SAFETY: forwarded caller contract.
-    unsafe { query_into(out, q, |(k, x)| conv(k, x)) }
+    unsafe { query_kind_into(out, q, conv) }
 }
 
 /// # Safety
@@ -256,12 +271,8 @@ pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *cons
 /// # Safety
 /// `out` is NULL or has room for every value.
 unsafe fn get_env<T>(target: GLenum, pname: GLenum, out: *mut T, conv: impl Fn(GetKind, f64) -> T) {
-    let q = |c: &mut Context| {
-        let (k, v) = c.get_tex_env(target, pname)?;
-        Ok(v.into_iter().map(|x| (k, x)).collect())
-    };
     // SAFETY: forwarded caller contract.
-    unsafe { query_into(out, q, |(k, x)| conv(k, x)) }
+    unsafe { query_kind_into(out, |c| c.get_tex_env(target, pname), conv) }
 }
 
 /// # Safety
