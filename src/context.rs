@@ -380,16 +380,7 @@ impl Context {
                 self.st.color.alpha_func,
                 crate::math::unorm8(self.st.color.alpha_ref),
             )),
-            fog: self.st.fog.enabled.then(|| {
-                let f = &self.st.fog;
-                crate::raster::fragment::Fog {
-                    mode: f.mode,
-                    density: f.density,
-                    start: f.start,
-                    end: f.end,
-                    color: f.color,
-                }
-            }),
+            fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
         }
     }

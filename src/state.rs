@@ -347,12 +347,9 @@ pub struct State {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fog {
     pub enabled: bool,
-    pub mode: crate::raster::fragment::FogMode,
-    pub density: f32,
-    pub start: f32,
-    pub end: f32,
+    /// Mode, density, start, end and colour, as fragments use them.
+    pub params: crate::raster::fragment::Fog,
     pub index: f32,
-    pub color: [f32; 4],
     /// GL_FOG_COORD_SRC is GL_FOG_COORD (else GL_FRAGMENT_DEPTH).
     pub coord_src: bool,
 }
@@ -361,12 +358,14 @@ impl Default for Fog {
     fn default() -> Self {
         Fog {
             enabled: false,
-            mode: crate::raster::fragment::FogMode::Exp,
-            density: 1.0,
-            start: 0.0,
-            end: 1.0,
+            params: crate::raster::fragment::Fog {
+                mode: crate::raster::fragment::FogMode::Exp,
+                density: 1.0,
+                start: 0.0,
+                end: 1.0,
+                color: [0.0; 4],
+            },
             index: 0.0,
-            color: [0.0; 4],
             coord_src: false,
         }
     }

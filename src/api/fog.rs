@@ -18,7 +18,7 @@ impl Context {
         let f = &mut self.st.fog;
         match pname {
             GL_FOG_MODE => {
-                f.mode = match e() {
+                f.params.mode = match e() {
                     GL_LINEAR => FogMode::Linear,
                     GL_EXP => FogMode::Exp,
                     GL_EXP2 => FogMode::Exp2,
@@ -29,13 +29,13 @@ impl Context {
                 if v[0] < 0.0 || v[0].is_nan() {
                     return Err(Error::InvalidValue);
                 }
-                f.density = v[0];
+                f.params.density = v[0];
             }
-            GL_FOG_START => f.start = v[0],
-            GL_FOG_END => f.end = v[0],
+            GL_FOG_START => f.params.start = v[0],
+            GL_FOG_END => f.params.end = v[0],
             GL_FOG_INDEX => f.index = v[0],
             // Each component clamped to [0,1] when specified (§3.10).
-            GL_FOG_COLOR => f.color = [v[0], v[1], v[2], v[3]].map(|c| c.clamp(0.0, 1.0)),
+            GL_FOG_COLOR => f.params.color = [v[0], v[1], v[2], v[3]].map(|c| c.clamp(0.0, 1.0)),
             GL_FOG_COORD_SRC => {
                 f.coord_src = match e() {
                     GL_FRAGMENT_DEPTH => false,

@@ -144,17 +144,17 @@ impl Context {
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
             GL_FOG_MODE => (
                 Enum,
-                vec![e(match st.fog.mode {
+                vec![e(match st.fog.params.mode {
                     crate::raster::fragment::FogMode::Linear => GL_LINEAR,
                     crate::raster::fragment::FogMode::Exp => GL_EXP,
                     crate::raster::fragment::FogMode::Exp2 => GL_EXP2,
                 })],
             ),
-            GL_FOG_DENSITY => (Float, vec![st.fog.density as f64]),
-            GL_FOG_START => (Float, vec![st.fog.start as f64]),
-            GL_FOG_END => (Float, vec![st.fog.end as f64]),
+            GL_FOG_DENSITY => (Float, vec![st.fog.params.density as f64]),
+            GL_FOG_START => (Float, vec![st.fog.params.start as f64]),
+            GL_FOG_END => (Float, vec![st.fog.params.end as f64]),
             GL_FOG_INDEX => (Float, vec![st.fog.index as f64]),
-            GL_FOG_COLOR => (Normalized, f4(st.fog.color)),
+            GL_FOG_COLOR => (Normalized, f4(st.fog.params.color)),
             GL_FOG_COORD_SRC => (
                 Enum,
                 vec![e(if st.fog.coord_src {
