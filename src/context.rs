@@ -2,6 +2,7 @@
 //! plumbing every command shares (errors, begin/end, derived state, flush).
 //! The commands themselves live in `api/`, one file per area of the spec.
 
+use crate::dlist::{ListState, Lists, SharedLists};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::Framebuffer;
@@ -19,18 +20,31 @@ use std::sync::Arc;
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
-/// A texture object namespace that several contexts can share (a share
-/// list), before or after they exist.
-#[derive(Clone, Debug)]
-pub struct TextureNamespace(SharedNamespace);
+/// The objects several contexts can share (OSMesa's share list, GL 1.5
+/// §3.8.12 and §5.4): texture objects and display lists, before or after
+/// the contexts exist.
+#[derive(Clone)]
+pub struct ShareGroup {
+    textures: SharedNamespace,
+    lists: SharedLists,
+}
 
-impl TextureNamespace {
+impl ShareGroup {
     pub fn new() -> Self {
-        TextureNamespace(Namespace::new_shared())
+        ShareGroup {
+            textures: Namespace::new_shared(),
+            lists: Lists::new_shared(),
+        }
     }
 }
 
-impl Default for TextureNamespace {
+impl std::fmt::Debug for ShareGroup {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ShareGroup")
+    }
+}
+
+impl Default for ShareGroup {
     fn default() -> Self {
         Self::new()
     }
@@ -46,20 +60,22 @@ pub struct ContextBuilder {
     accum_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
-    share: Option<SharedNamespace>,
+    share: Option<ShareGroup>,
 }
 
 impl ContextBuilder {
-    /// Shares texture objects with `other` (OSMesaCreateContextExt's
-    /// `sharelist`): names and objects are common to both (GL 1.5 §3.8.12).
+    /// Shares texture objects and display lists with `other`
+    /// (OSMesaCreateContextExt's `sharelist`): names and objects are common
+    /// to both (GL 1.5 §3.8.12, §5.4).
     pub fn share_with(mut self, other: &Context) -> Self {
-        self.share = Some(other.tex_ns.clone());
+        self.share = Some(other.share_group());
         self
     }
 
-    /// Uses `ns` for texture objects, shared with every context using it.
-    pub fn share_namespace(mut self, ns: &TextureNamespace) -> Self {
-        self.share = Some(ns.0.clone());
+    /// Uses `group`'s texture objects and display lists, shared with every
+    /// context using it.
+    pub fn share_group(mut self, group: &ShareGroup) -> Self {
+        self.share = Some(group.clone());
         self
     }
 
@@ -107,6 +123,7 @@ impl ContextBuilder {
             stencil_bits,
         )?;
         let threads = self.threads.unwrap_or_else(default_threads);
+        let share = self.share.unwrap_or_default();
         Ok(Context {
             st: State::new(self.width, self.height),
             error: None,
@@ -125,7 +142,8 @@ impl ContextBuilder {
             clip_verts_untextured: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
-            tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
+            tex_ns: share.textures,
+            dl: ListState::new(share.lists),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
         })
@@ -185,6 +203,8 @@ pub struct Context {
     lit_back: Vec<LitColor>,
     /// Texture objects, shared with the contexts of a share list.
     pub(crate) tex_ns: SharedNamespace,
+    /// Display lists: the shared namespace and the list being built.
+    pub(crate) dl: ListState,
     /// The default textures (name 0) of each target; never shared.
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).
@@ -216,9 +236,12 @@ impl Context {
         self.fb.height as u32
     }
 
-    /// The texture namespace this context uses (to share it).
-    pub fn texture_namespace(&self) -> TextureNamespace {
-        TextureNamespace(self.tex_ns.clone())
+    /// The objects this context shares (to share them with another).
+    pub fn share_group(&self) -> ShareGroup {
+        ShareGroup {
+            textures: self.tex_ns.clone(),
+            lists: self.dl.ns.clone(),
+        }
     }
 
     /// Rasterizer threads in use.

@@ -8,6 +8,7 @@ pub mod gl;
 
 mod api;
 mod context;
+mod dlist;
 mod enums;
 mod error;
 mod framebuffer;
@@ -24,7 +25,8 @@ mod tnl;
 
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
-pub use context::{Context, ContextBuilder, TextureNamespace};
+pub use context::{Context, ContextBuilder, ShareGroup};
+pub use dlist::ListMode;
 pub use enums::*;
 pub use error::{Error, GlResult};
 pub use texture::object::TexTarget;

@@ -242,7 +242,7 @@ fn modulate_multiplies_like_mesa() {
 fn namespaces_share_objects() {
     let a = ctx(4, 4);
     let mut b = Context::builder(4, 4)
-        .share_namespace(&a.texture_namespace())
+        .share_group(&a.share_group())
         .build()
         .unwrap();
     let mut a = a;

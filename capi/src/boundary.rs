@@ -47,9 +47,24 @@ pub(crate) fn with_ctx<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
     }
 }
 
-/// Runs a fallible command and records its error in the sticky GL error flag.
+/// Runs a command that display lists compile (GL 1.5 §5.4). While a list
+/// is being built the core records the command itself, so an error that
+/// reaches here came from decoding its arguments (a bad enum): it is
+/// compiled too and raised when the list executes ([`Context::command_error`]).
 #[inline]
 pub(crate) fn run(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
+    with_ctx((), |c| {
+        if let Err(e) = f(c) {
+            c.command_error(e)
+        }
+    })
+}
+
+/// Runs a command that is executed immediately even while a display list
+/// is being built (§5.4: glGen*, glDelete*, glGet*, glIs*, client state,
+/// glPixelStore, glReadPixels, glFlush, glFinish …): its error is raised now.
+#[inline]
+pub(crate) fn run_now(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
     with_ctx((), |c| {
         if let Err(e) = f(c) {
             c.record_error(e)
@@ -57,16 +72,30 @@ pub(crate) fn run(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
     })
 }
 
-/// Runs a command that is illegal between glBegin and glEnd: that error
-/// comes first (as in Mesa), before any enum is decoded.
+/// Checks for an open glBegin first (as Mesa does, before any enum is
+/// decoded). While a display list is being built in GL_COMPILE mode no
+/// glBegin is open, so nothing is rejected at compile time.
+#[inline]
+fn outside(
+    c: &mut Context,
+    f: impl FnOnce(&mut Context) -> Result<(), Error>,
+) -> Result<(), Error> {
+    if c.in_begin_end() {
+        return Err(Error::InvalidOperation);
+    }
+    f(c)
+}
+
+/// [`run`] for a command that is illegal between glBegin and glEnd.
 #[inline]
 pub(crate) fn run_outside(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
-    run(|c| {
-        if c.in_begin_end() {
-            return Err(Error::InvalidOperation);
-        }
-        f(c)
-    })
+    run(|c| outside(c, f))
+}
+
+/// [`run_now`] for a command that is illegal between glBegin and glEnd.
+#[inline]
+pub(crate) fn run_outside_now(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
+    run_now(|c| outside(c, f))
 }
 
 /// Like [`run`] for commands that return a value; `default` on error.
@@ -125,7 +154,7 @@ pub(crate) unsafe fn query_into<T, S>(
     q: impl FnOnce(&mut Context) -> Result<Vec<S>, Error>,
     conv: impl Fn(S) -> T,
 ) {
-    run(|c| {
+    run_now(|c| {
         if c.in_begin_end() {
             return Err(Error::InvalidOperation);
         }

@@ -5,7 +5,7 @@
 
 use std::ffi::c_char;
 
-use crate::boundary::{run, run_outside, run_ret, slice_mut, with_ctx};
+use crate::boundary::{run, run_now, run_outside, run_outside_now, run_ret, slice_mut, with_ctx};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
@@ -329,13 +329,13 @@ pub extern "C" fn glClearIndex(cidx: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glFlush() {
-    run(|c| c.flush());
+    run_now(|c| c.flush());
     crate::osmesa::publish_current();
 }
 
 #[no_mangle]
 pub extern "C" fn glFinish() {
-    run(|c| c.finish());
+    run_now(|c| c.finish());
     crate::osmesa::publish_current();
 }
 
@@ -350,7 +350,7 @@ unsafe fn get_into<T>(
     out: *mut T,
     conv: impl Fn(&Context, u32) -> Result<Vec<T>, Error>,
 ) {
-    run(|c| {
+    run_now(|c| {
         let v = conv(c, pname)?;
         // SAFETY: the caller promises room for all values of pname.
         if let Some(o) = unsafe { slice_mut(out, v.len()) } {
@@ -405,12 +405,12 @@ pub unsafe extern "C" fn glGetDoublev(pname: GLenum, data: *mut GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
-    run(|c| c.pixel_store(pname, param as f64))
+    run_now(|c| c.pixel_store(pname, param as f64))
 }
 
 #[no_mangle]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    run(|c| c.pixel_store(pname, param as f64))
+    run_now(|c| c.pixel_store(pname, param as f64))
 }
 
 /// # Safety
@@ -425,7 +425,7 @@ pub unsafe extern "C" fn glReadPixels(
     ty: GLenum,
     pixels: *mut GLvoid,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let (f, t) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
         let n = c.read_pixels_size(w, h, f, t);
         // SAFETY: the C caller provides a buffer for this image.

@@ -7,6 +7,7 @@ mod boundary;
 mod commands;
 mod immediate;
 mod lighting;
+mod lists;
 mod missing;
 mod multitex;
 mod osmesa;

@@ -35,16 +35,6 @@ pub extern "C" fn glBitmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glCallList(_list: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
     crate::boundary::missing();
 }
@@ -72,11 +62,6 @@ pub extern "C" fn glCopyPixels(
     _height: GLsizei,
     _type: GLenum,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
 
@@ -133,11 +118,6 @@ pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glEnableClientState(_array: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEndList() {
     crate::boundary::missing();
 }
 
@@ -204,12 +184,6 @@ pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
 #[no_mangle]
 pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
     crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
-    crate::boundary::missing();
-    0
 }
 
 #[no_mangle]
@@ -313,23 +287,12 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 }
 
 #[no_mangle]
-pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glListBase(_base: GLuint) {
     crate::boundary::missing();
 }
 
@@ -425,11 +388,6 @@ pub extern "C" fn glMapGrid2f(
     _v1: GLfloat,
     _v2: GLfloat,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
     crate::boundary::missing();
 }
 

@@ -10,7 +10,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::boundary::{current_ptr, set_current};
 use crate::types::*;
 use sgl::gl::*;
-use sgl::{BufferFormat, Context, TextureNamespace};
+use sgl::{BufferFormat, Context, ShareGroup};
 
 pub const OSMESA_BGRA: GLenum = 0x1;
 pub const OSMESA_ARGB: GLenum = 0x2;
@@ -50,8 +50,9 @@ pub struct OsmesaContext {
     y_up: bool,
     /// Backing store handed out by OSMesaGetDepthBuffer.
     depth_copy: Vec<u32>,
-    /// Texture objects, shared with the `sharelist` context given at creation.
-    textures: TextureNamespace,
+    /// Texture objects and display lists, shared with the `sharelist`
+    /// context given at creation.
+    share: ShareGroup,
 }
 
 impl OsmesaContext {
@@ -117,16 +118,16 @@ fn guard<R>(default: R, f: impl FnOnce() -> R) -> R {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
 }
 
-/// The texture namespace of a new context: its `sharelist`'s, or a new one.
+/// The share group of a new context: its `sharelist`'s, or a new one.
 ///
 /// # Safety
 /// `share` is NULL or a live context from OSMesaCreateContext*.
-unsafe fn namespace_of(share: *mut OsmesaContext) -> TextureNamespace {
+unsafe fn namespace_of(share: *mut OsmesaContext) -> ShareGroup {
     if share.is_null() {
-        TextureNamespace::new()
+        ShareGroup::new()
     } else {
         // SAFETY: caller contract.
-        unsafe { (*share).textures.clone() }
+        unsafe { (*share).share.clone() }
     }
 }
 
@@ -135,7 +136,7 @@ fn create(
     depth: GLint,
     stencil: GLint,
     accum: GLint,
-    textures: TextureNamespace,
+    share: ShareGroup,
 ) -> *mut OsmesaContext {
     let fmt = match format {
         GL_RGBA => BufferFormat::Rgba,
@@ -164,7 +165,7 @@ fn create(
         row_length: 0,
         y_up: true,
         depth_copy: Vec::new(),
-        textures,
+        share,
     }))
 }
 
@@ -327,7 +328,7 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                     .depth_bits(c.depth_bits)
                     .stencil_bits(c.stencil_bits)
                     .accum_bits(c.accum_bits)
-                    .share_namespace(&c.textures)
+                    .share_group(&c.share)
                     .build();
                 match built {
                     Ok(g) => c.gl = Some(g),

@@ -4,7 +4,7 @@
 #![allow(non_snake_case)]
 #![allow(clippy::too_many_arguments)]
 
-use crate::boundary::{query_into, run, run_outside, slice_mut};
+use crate::boundary::{query_into, run, run_now, run_outside, run_outside_now, slice_mut};
 use crate::types::*;
 use sgl::*;
 
@@ -355,7 +355,7 @@ pub unsafe extern "C" fn glGetTexImage(
     ty: GLenum,
     pixels: *mut GLvoid,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let t = any_target(target)?;
         let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
         let n = c.tex_image_size(t, level, f, ty);
@@ -503,5 +503,5 @@ pub extern "C" fn glCompressedTexSubImage3D(
 
 #[no_mangle]
 pub extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, _img: *mut GLvoid) {
-    run(|c| c.get_compressed_tex_image(target, level))
+    run_now(|c| c.get_compressed_tex_image(target, level))
 }

@@ -2,7 +2,9 @@
 //! §3.8.12, §2.7): thin wrappers over the core.
 #![allow(non_snake_case)]
 
-use crate::boundary::{query_into, read_vec as read, run, run_outside, run_ret, slice_mut};
+use crate::boundary::{
+    query_into, read_vec as read, run_now, run_outside, run_outside_now, run_ret, slice_mut,
+};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
@@ -11,7 +13,7 @@ use sgl::*;
 /// `textures` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
-    run(|c| {
+    run_now(|c| {
         let names = c.gen_textures(n)?;
         // SAFETY: caller contract.
         if let Some(out) = unsafe { slice_mut(textures, names.len()) } {
@@ -25,7 +27,7 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
 /// `textures` is NULL or holds `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -209,7 +211,7 @@ pub extern "C" fn glActiveTexture(texture: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture(texture: GLenum) {
-    run(|c| c.client_active_texture(texture))
+    run_now(|c| c.client_active_texture(texture))
 }
 
 // ---- glTexEnv, glTexGen ----

@@ -329,10 +329,14 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
-    CHECK(glGenLists(1) == 0, "unimplemented glGenLists returns 0");
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenLists");
-    CHECK(glIsList(1) == GL_FALSE, "unimplemented glIsList returns FALSE");
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glIsList");
+    {
+        GLuint l = glGenLists(2);
+        CHECK(l != 0 && glIsList(l) && glIsList(l + 1), "glGenLists makes empty lists");
+        glDeleteLists(l, 2);
+        CHECK(!glIsList(l) && !glIsList(l + 1), "glDeleteLists frees them");
+        glGenLists(-1);
+        EXPECT_ERR(GL_INVALID_VALUE, "glGenLists(-1)");
+    }
     CHECK(glRenderMode(GL_SELECT) == 0, "unimplemented glRenderMode returns 0");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glRenderMode");
     (void)names;

@@ -2,6 +2,7 @@
 //! colour, normal and texture coordinates, glRect.
 
 use crate::context::Context;
+use crate::dlist::{compile, Item};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::tnl::Vertex;
@@ -9,6 +10,7 @@ use crate::tnl::Vertex;
 impl Context {
     /// glBegin. GL_INVALID_OPERATION when a glBegin is already open.
     pub fn begin(&mut self, mode: Primitive) -> GlResult {
+        compile!(self, |c| c.begin(mode));
         if self.begin.is_some() {
             return Err(Error::InvalidOperation);
         }
@@ -27,6 +29,7 @@ impl Context {
     /// glEnd: draws the vertices since glBegin. GL_INVALID_OPERATION
     /// without an open glBegin.
     pub fn end(&mut self) -> GlResult {
+        compile!(self, |c| c.end());
         let Some(mode) = self.begin.take() else {
             return Err(Error::InvalidOperation);
         };
@@ -42,6 +45,9 @@ impl Context {
     /// glVertex4f. Outside glBegin/glEnd a vertex has no effect (the spec
     /// leaves it undefined; Mesa ignores it too).
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.dl.compiling() && !self.dl_attr(Item::Vertex([x, y, z, w])) {
+            return;
+        }
         if self.begin.is_some() {
             self.verts.push(Vertex {
                 obj: [x, y, z, w],
@@ -62,6 +68,9 @@ impl Context {
 
     /// glColor4f: the current colour (GL 1.5 §2.7).
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.dl.compiling() && !self.dl_attr(Item::Color([r, g, b, a])) {
+            return;
+        }
         self.st.current.color = [r, g, b, a];
         if self.st.light.color_material {
             self.st.light.track_color([r, g, b, a]);
@@ -75,17 +84,24 @@ impl Context {
 
     /// glNormal3f: the current normal.
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
+        if self.dl.compiling() && !self.dl_attr(Item::Normal([x, y, z])) {
+            return;
+        }
         self.st.current.normal = [x, y, z];
     }
 
     /// glTexCoord4f: texture coordinates of unit 0.
     pub fn tex_coord(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        if self.dl.compiling() && !self.dl_attr(Item::TexCoord([s, t, r, q])) {
+            return;
+        }
         self.st.current.texcoord[0] = [s, t, r, q];
     }
 
     /// glMultiTexCoord4f(GL_TEXTUREi, …): texture coordinates of unit i
     /// (GL_INVALID_ENUM beyond GL_MAX_TEXTURE_UNITS). Legal anywhere.
     pub fn multi_tex_coord(&mut self, target: u32, s: f32, t: f32, r: f32, q: f32) -> GlResult {
+        compile!(self, |c| c.multi_tex_coord(target, s, t, r, q));
         let u = crate::api::texture::unit_of(target)?;
         self.st.current.texcoord[u] = [s, t, r, q];
         Ok(())
@@ -93,6 +109,7 @@ impl Context {
 
     /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) (GL 1.5 §2.10).
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        compile!(self, |c| c.rect(x1, y1, x2, y2));
         self.outside_begin_end()?;
         self.begin(Primitive::Polygon)?;
         self.vertex(x1, y1, 0.0, 1.0);

@@ -1,6 +1,7 @@
 //! Fog commands (GL 1.5 §3.10, §2.7): glFog{if}[v] and glFogCoord.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::error::{Error, GlResult};
 use crate::gl::*;
 use crate::raster::fragment::FogMode;
@@ -11,6 +12,7 @@ impl Context {
     /// GL_INVALID_VALUE for a negative density, GL_INVALID_ENUM for an
     /// unknown pname or mode.
     pub fn fog(&mut self, pname: u32, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c.fog(pname, &params));
         self.outside_begin_end()?;
         let n = if pname == GL_FOG_COLOR { 4 } else { 1 };
         let v = params.get(..n).ok_or(Error::InvalidValue)?;
@@ -50,6 +52,7 @@ impl Context {
 
     /// glFogCoordf: the current fog coordinate (legal anywhere).
     pub fn fog_coord(&mut self, c: f32) {
+        compile!(self, |g| g.fog_coord(c));
         self.st.current.fog_coord = c;
     }
 }

@@ -142,6 +142,10 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
             GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
+            GL_LIST_BASE => (Int, vec![self.list_state().0 as f64]),
+            GL_LIST_INDEX => (Int, vec![self.list_state().1 as f64]),
+            GL_LIST_MODE => (Enum, vec![e(self.list_state().2)]),
+            GL_MAX_LIST_NESTING => (Int, vec![crate::dlist::MAX_LIST_NESTING as f64]),
             GL_FOG_MODE => (
                 Enum,
                 vec![e(match st.fog.params.mode {

@@ -2,6 +2,7 @@
 //! glColorMaterial, glGetLight, glGetMaterial.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::*;
 use crate::error::{Error, GlResult};
 use crate::light::{Material, MaterialRun};
@@ -20,6 +21,8 @@ impl Context {
     /// (§2.14.1). GL_INVALID_VALUE for a spot exponent outside [0,128], a
     /// cutoff outside [0,90] other than 180, a negative attenuation.
     pub fn light(&mut self, light: Light, pname: LightParam, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .light(light, pname, &params));
         self.outside_begin_end()?;
         let i = light.0 as usize;
         if i >= crate::light::MAX_LIGHTS {
@@ -96,6 +99,8 @@ impl Context {
     /// GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (as a float), anything
     /// else is GL_INVALID_ENUM.
     pub fn light_model(&mut self, pname: LightModelParam, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .light_model(pname, &params));
         self.outside_begin_end()?;
         let l = &mut self.st.light;
         match pname {
@@ -121,6 +126,8 @@ impl Context {
     /// parameters it tracks ignore glMaterial, as in Mesa (the current
     /// colour takes precedence, §2.14.3).
     pub fn material(&mut self, face: Face, pname: MaterialParam, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .material(face, pname, &params));
         let mut v = [0.0f32; 4];
         let n = pname.count();
         v[..n].copy_from_slice(params.get(..n).ok_or(Error::InvalidValue)?);
@@ -216,6 +223,7 @@ impl Context {
     /// glColorMaterial. While GL_COLOR_MATERIAL is on, the newly tracked
     /// parameters take the current colour at once (as Mesa does).
     pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) -> GlResult {
+        compile!(self, |c| c.color_material(face, mode));
         self.outside_begin_end()?;
         let l = &mut self.st.light;
         l.color_material_face = face;

@@ -4,6 +4,7 @@
 //! `image::RgbaImage`.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::{PixelFormat, PixelType};
 use crate::error::{Error, GlResult};
 use crate::framebuffer::{unpack_rgba, Tile};
@@ -354,6 +355,7 @@ fn visible_store(ps: &PixelStore, w: i32, dx: i32, dy: i32) -> PixelStore {
 impl Context {
     /// glPixelTransfer{if} (GL 1.5 §3.6.5).
     pub fn pixel_transfer(&mut self, pname: u32, value: f32) -> GlResult {
+        compile!(self, |c| c.pixel_transfer(pname, value));
         self.outside_begin_end()?;
         self.st.transfer.set(pname, value)
     }
@@ -361,6 +363,8 @@ impl Context {
     /// glPixelMap{fv,uiv,usv} with values already as floats (colour maps'
     /// integer forms normalized by the caller).
     pub fn pixel_map(&mut self, map: u32, values: &[f32]) -> GlResult {
+        compile!(self, [values = values.to_vec()], |c| c
+            .pixel_map(map, &values));
         self.outside_begin_end()?;
         self.st.transfer.set_map(map, values)
     }

@@ -3,6 +3,7 @@
 //! glFrontFace, glShadeModel, glBlendFunc, glHint, glClear*, glFinish, glFlush.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::*;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::pack_rgba;
@@ -56,11 +57,13 @@ impl Context {
 
     /// glEnable.
     pub fn enable(&mut self, cap: Cap) -> GlResult {
+        compile!(self, |c| c.enable(cap));
         self.set_cap(cap, true)
     }
 
     /// glDisable.
     pub fn disable(&mut self, cap: Cap) -> GlResult {
+        compile!(self, |c| c.disable(cap));
         self.set_cap(cap, false)
     }
 
@@ -99,6 +102,7 @@ impl Context {
     /// glViewport: GL_INVALID_VALUE for a negative width or height; sizes
     /// are clamped to GL_MAX_VIEWPORT_DIMS (GL 1.5 §2.11.1).
     pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        compile!(self, |c| c.viewport(x, y, w, h));
         self.outside_begin_end()?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
@@ -113,6 +117,7 @@ impl Context {
 
     /// glDepthRange: both values clamped to [0,1].
     pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
+        compile!(self, |c| c.depth_range(near, far));
         self.outside_begin_end()?;
         self.st.viewport.near = near.clamp(0.0, 1.0);
         self.st.viewport.far = far.clamp(0.0, 1.0);
@@ -121,6 +126,7 @@ impl Context {
 
     /// glDepthFunc.
     pub fn depth_func(&mut self, f: CompareFunc) -> GlResult {
+        compile!(self, |c| c.depth_func(f));
         self.outside_begin_end()?;
         self.st.depth.func = f;
         Ok(())
@@ -128,6 +134,7 @@ impl Context {
 
     /// glDepthMask.
     pub fn depth_mask(&mut self, on: bool) -> GlResult {
+        compile!(self, |c| c.depth_mask(on));
         self.outside_begin_end()?;
         self.st.depth.mask = on;
         Ok(())
@@ -135,6 +142,7 @@ impl Context {
 
     /// glColorMask.
     pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) -> GlResult {
+        compile!(self, |c| c.color_mask(r, g, b, a));
         self.outside_begin_end()?;
         self.st.color.mask = [r, g, b, a];
         Ok(())
@@ -142,6 +150,7 @@ impl Context {
 
     /// glScissor: GL_INVALID_VALUE for a negative width or height.
     pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        compile!(self, |c| c.scissor(x, y, w, h));
         self.outside_begin_end()?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
@@ -152,6 +161,7 @@ impl Context {
 
     /// glCullFace.
     pub fn cull_face(&mut self, f: Face) -> GlResult {
+        compile!(self, |c| c.cull_face(f));
         self.outside_begin_end()?;
         self.st.polygon.cull_face = f;
         Ok(())
@@ -159,6 +169,7 @@ impl Context {
 
     /// glFrontFace.
     pub fn front_face(&mut self, f: FrontFace) -> GlResult {
+        compile!(self, |c| c.front_face(f));
         self.outside_begin_end()?;
         self.st.polygon.front_face = f;
         Ok(())
@@ -166,6 +177,7 @@ impl Context {
 
     /// glShadeModel.
     pub fn shade_model(&mut self, m: ShadeModel) -> GlResult {
+        compile!(self, |c| c.shade_model(m));
         self.outside_begin_end()?;
         self.st.polygon.shade_model = m;
         Ok(())
@@ -176,6 +188,7 @@ impl Context {
     /// not implemented yet (GL_INVALID_OPERATION rather than a silent
     /// wrong blend).
     pub fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) -> GlResult {
+        compile!(self, |c| c.blend_func(src, dst));
         self.blend_func_separate(src, dst, src, dst)
     }
 
@@ -188,6 +201,8 @@ impl Context {
         src_alpha: BlendFactor,
         dst_alpha: BlendFactor,
     ) -> GlResult {
+        compile!(self, |c| c
+            .blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
         self.outside_begin_end()?;
         if dst_rgb == BlendFactor::SrcAlphaSaturate || dst_alpha == BlendFactor::SrcAlphaSaturate {
             return Err(Error::InvalidEnum);
@@ -203,6 +218,7 @@ impl Context {
     /// glBlendEquation (GL 1.4): GL_FUNC_ADD, GL_FUNC_SUBTRACT,
     /// GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX; else GL_INVALID_ENUM.
     pub fn blend_equation(&mut self, mode: u32) -> GlResult {
+        compile!(self, |c| c.blend_equation(mode));
         use crate::raster::fragment::BlendEq;
         self.outside_begin_end()?;
         self.st.color.blend_eq = match mode {
@@ -218,6 +234,7 @@ impl Context {
 
     /// glBlendColor (GL 1.4): clamped to [0,1].
     pub fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) -> GlResult {
+        compile!(self, |c| c.blend_color(r, g, b, a));
         self.outside_begin_end()?;
         self.st.color.blend_color = [r, g, b, a].map(|x| x.clamp(0.0, 1.0));
         Ok(())
@@ -225,6 +242,7 @@ impl Context {
 
     /// glHint.
     pub fn hint(&mut self, target: HintTarget, mode: HintMode) -> GlResult {
+        compile!(self, |c| c.hint(target, mode));
         self.outside_begin_end()?;
         let h = &mut self.st.hints;
         match target {
@@ -241,6 +259,7 @@ impl Context {
 
     /// glClearColor: values clamped to [0,1] (GL 1.5 §4.2.3).
     pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        compile!(self, |c| c.clear_color(r, g, b, a));
         if self.begin.is_some() {
             self.record_error(Error::InvalidOperation);
             return;
@@ -250,6 +269,7 @@ impl Context {
 
     /// glClearDepth: clamped to [0,1].
     pub fn clear_depth(&mut self, d: f64) -> GlResult {
+        compile!(self, |c| c.clear_depth(d));
         self.outside_begin_end()?;
         self.st.depth.clear = d.clamp(0.0, 1.0);
         Ok(())
@@ -257,6 +277,7 @@ impl Context {
 
     /// glClearStencil.
     pub fn clear_stencil(&mut self, s: i32) -> GlResult {
+        compile!(self, |c| c.clear_stencil(s));
         self.outside_begin_end()?;
         self.st.stencil.clear = s;
         Ok(())
@@ -264,6 +285,7 @@ impl Context {
 
     /// glClearIndex (stored; softgl contexts are RGBA).
     pub fn clear_index(&mut self, c: f32) -> GlResult {
+        compile!(self, |g| g.clear_index(c));
         self.outside_begin_end()?;
         self.st.color.clear_index = c;
         Ok(())
@@ -272,6 +294,7 @@ impl Context {
     /// glClear: GL_INVALID_VALUE for bits other than colour, depth, stencil
     /// and accumulation. Honours the scissor and the write masks.
     pub fn clear(&mut self, mask: u32) -> GlResult {
+        compile!(self, |c| c.clear(mask));
         self.outside_begin_end()?;
         let all =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
@@ -330,6 +353,7 @@ impl Context {
 impl Context {
     /// glAlphaFunc (GL 1.5 §4.1.4): the reference is clamped to [0,1].
     pub fn alpha_func(&mut self, func: CompareFunc, reference: f32) -> GlResult {
+        compile!(self, |c| c.alpha_func(func, reference));
         self.outside_begin_end()?;
         self.st.color.alpha_func = func;
         self.st.color.alpha_ref = reference.clamp(0.0, 1.0);
@@ -341,6 +365,7 @@ impl Context {
     /// glLogicOp (GL 1.5 §4.1.10): GL_INVALID_ENUM for a value outside
     /// GL_CLEAR..GL_SET.
     pub fn logic_op(&mut self, opcode: u32) -> GlResult {
+        compile!(self, |c| c.logic_op(opcode));
         self.outside_begin_end()?;
         self.st.color.logic_op =
             crate::raster::fragment::LogicOp::from_gl(opcode).ok_or(Error::InvalidEnum)?;
@@ -349,6 +374,7 @@ impl Context {
 
     /// glPolygonOffset (GL 1.5 §3.5.5).
     pub fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        compile!(self, |c| c.polygon_offset(factor, units));
         self.outside_begin_end()?;
         self.st.polygon.offset_factor = factor;
         self.st.polygon.offset_units = units;
@@ -361,6 +387,7 @@ impl Context {
     /// 8-bit buffer's range (at once, as Mesa does, so glGet reports it
     /// clamped).
     pub fn stencil_func(&mut self, func: CompareFunc, reference: i32, mask: u32) -> GlResult {
+        compile!(self, |c| c.stencil_func(func, reference, mask));
         self.outside_begin_end()?;
         let s = &mut self.st.stencil;
         s.func = func;
@@ -373,6 +400,7 @@ impl Context {
     /// REPLACE, INCR, DECR, INVERT, INCR_WRAP or DECR_WRAP, else
     /// GL_INVALID_ENUM.
     pub fn stencil_op(&mut self, sfail: u32, dpfail: u32, dppass: u32) -> GlResult {
+        compile!(self, |c| c.stencil_op(sfail, dpfail, dppass));
         use crate::raster::fragment::StencilOp;
         self.outside_begin_end()?;
         let op = |v| StencilOp::from_gl(v).ok_or(Error::InvalidEnum);
@@ -383,6 +411,7 @@ impl Context {
 
     /// glStencilMask.
     pub fn stencil_mask(&mut self, mask: u32) -> GlResult {
+        compile!(self, |c| c.stencil_mask(mask));
         self.outside_begin_end()?;
         self.st.stencil.write_mask = mask;
         Ok(())
@@ -393,6 +422,7 @@ impl Context {
     /// glPointSize (GL 1.5 §3.3): GL_INVALID_VALUE unless size > 0.
     /// Non-antialiased points are squares of the size rounded (half down).
     pub fn point_size(&mut self, size: f32) -> GlResult {
+        compile!(self, |c| c.point_size(size));
         self.outside_begin_end()?;
         if size.is_nan() || size <= 0.0 {
             return Err(Error::InvalidValue);

@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::api::get::GetKind;
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::{PixelFormat, PixelType};
 use crate::error::{Error, GlResult};
 use crate::gl::*;
@@ -209,6 +210,31 @@ impl Context {
         border: i32,
         p: &PixelData,
     ) -> GlResult {
+        // §5.4: proxy targets execute immediately; others copy the client
+        // image as the pixel store of compile time reads it.
+        if !matches!(target, ImageTarget::Proxy(_)) {
+            compile!(
+                self,
+                [
+                    data = p.data.map(<[u8]>::to_vec),
+                    unpack = self.st.unpack,
+                    format = p.format,
+                    ty = p.ty
+                ],
+                |c| c.with_unpack(unpack, |c| c.tex_image(
+                    target,
+                    level,
+                    internal_format,
+                    size,
+                    border,
+                    &PixelData {
+                        format,
+                        ty,
+                        data: data.as_deref()
+                    }
+                ))
+            );
+        }
         self.outside_begin_end()?;
         let t = target.target();
         let level = check_level(level)?;
@@ -268,6 +294,26 @@ impl Context {
         size: [i32; 3],
         p: &PixelData,
     ) -> GlResult {
+        compile!(
+            self,
+            [
+                data = p.data.map(<[u8]>::to_vec),
+                unpack = self.st.unpack,
+                format = p.format,
+                ty = p.ty
+            ],
+            |c| c.with_unpack(unpack, |c| c.tex_sub_image(
+                target,
+                level,
+                offset,
+                size,
+                &PixelData {
+                    format,
+                    ty,
+                    data: data.as_deref()
+                }
+            ))
+        );
         self.outside_begin_end()?;
         if let ImageTarget::Proxy(_) = target {
             return Err(Error::InvalidEnum);
@@ -402,6 +448,16 @@ impl Context {
         h: i32,
         border: i32,
     ) -> GlResult {
+        compile!(self, |c| c.copy_tex_image(
+            target,
+            level,
+            internal_format,
+            x,
+            y,
+            w,
+            h,
+            border
+        ));
         self.outside_begin_end()?;
         if let ImageTarget::Proxy(_) = target {
             return Err(Error::InvalidEnum);
@@ -444,6 +500,8 @@ impl Context {
         w: i32,
         h: i32,
     ) -> GlResult {
+        compile!(self, |c| c
+            .copy_tex_sub_image(target, level, offset, x, y, w, h));
         self.outside_begin_end()?;
         if let ImageTarget::Proxy(_) = target {
             return Err(Error::InvalidEnum);
@@ -607,6 +665,7 @@ impl Context {
     /// 0), so every `internalformat`/`format` is GL_INVALID_ENUM; a bad
     /// target is GL_INVALID_ENUM as well.
     pub fn compressed_tex_image(&mut self, target: u32, dims: usize) -> GlResult {
+        compile!(self, |c| c.compressed_tex_image(target, dims));
         self.outside_begin_end()?;
         ImageTarget::decode(target, dims)?;
         Err(Error::InvalidEnum)

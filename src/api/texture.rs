@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::api::get::GetKind;
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::CompareFunc;
 use crate::error::{Error, GlResult};
 use crate::gl::*;
@@ -29,6 +30,7 @@ impl Context {
     /// the object at its first binding. GL_INVALID_OPERATION if the object
     /// was created with another target.
     pub fn bind_texture(&mut self, target: TexTarget, name: u32) -> GlResult {
+        compile!(self, |c| c.bind_texture(target, name));
         self.outside_begin_end()?;
         if name != 0 {
             let mut ns = self.tex_ns.lock();
@@ -73,6 +75,11 @@ impl Context {
     /// glPrioritizeTextures: priorities clamped to [0,1]; names that are
     /// not textures, and 0, are ignored.
     pub fn prioritize_textures(&mut self, names: &[u32], priorities: &[f32]) -> GlResult {
+        compile!(
+            self,
+            [names = names.to_vec(), priorities = priorities.to_vec()],
+            |c| c.prioritize_textures(&names, &priorities)
+        );
         self.outside_begin_end()?;
         let mut ns = self.tex_ns.lock();
         for (&name, &p) in names.iter().zip(priorities) {
@@ -135,6 +142,8 @@ impl Context {
     /// reference page: GL_INVALID_ENUM for a bad pname or value,
     /// GL_INVALID_VALUE for a negative base or maximum level (§3.8.8).
     pub fn tex_parameter(&mut self, target: TexTarget, pname: u32, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .tex_parameter(target, pname, &params));
         self.outside_begin_end()?;
         let n = if pname == GL_TEXTURE_BORDER_COLOR {
             4
@@ -258,6 +267,7 @@ impl Context {
     /// glActiveTexture(GL_TEXTURE0 + unit): GL_INVALID_ENUM beyond
     /// GL_MAX_TEXTURE_UNITS.
     pub fn active_texture(&mut self, texture: u32) -> GlResult {
+        compile!(self, |c| c.active_texture(texture));
         self.outside_begin_end()?;
         self.st.texture.active = unit_of(texture)?;
         Ok(())
@@ -340,6 +350,8 @@ impl Context {
     /// GL_TEXTURE_FILTER_CONTROL; enums as floats, integer colours already
     /// mapped by table 2.9).
     pub fn tex_env(&mut self, target: u32, pname: u32, params: &[f32]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .tex_env(target, pname, &params));
         self.outside_begin_end()?;
         let u = self.st.texture.active;
         let mut env = self.st.texture.units[u].env;
@@ -359,6 +371,8 @@ impl Context {
     /// glTexGen{ifd}[v] for the active unit: GL_EYE_PLANE is transformed
     /// by the inverse of the current modelview (§2.11.4).
     pub fn tex_gen(&mut self, coord: u32, pname: u32, params: &[f64]) -> GlResult {
+        compile!(self, [params = params.to_vec()], |c| c
+            .tex_gen(coord, pname, &params));
         self.outside_begin_end()?;
         let mv = *self.st.transform.modelview.top();
         let u = self.st.texture.active;
