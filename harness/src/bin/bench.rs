@@ -52,6 +52,14 @@ const WORKLOADS: &[Workload] = &[
         name: "textured",
         frames: [150, 30],
     },
+    Workload {
+        name: "gears_imm",
+        frames: [800, 300],
+    },
+    Workload {
+        name: "gears_lists",
+        frames: [800, 300],
+    },
 ];
 
 const SIZES: [(u32, u32); 2] = [(640, 480), (1920, 1080)];
