@@ -400,3 +400,45 @@ fn dump_scenes() {
             .unwrap();
     }
 }
+
+/// The fast fill kernel (src/raster/fast.rs: untextured, opaque, depth test
+/// only) and the generic fragment path give the same image: blending with
+/// GL_ONE, GL_ZERO and a colour mask that keeps every channel change nothing
+/// but route every triangle through the generic path.
+#[test]
+fn fast_kernel_matches_the_generic_path() {
+    fn generic(gl: &mut Context) {
+        gl.enable(Cap::Blend).unwrap();
+        gl.blend_func(BlendFactor::One, BlendFactor::Zero).unwrap();
+    }
+    type Draw = fn(&mut Context);
+    let scenes: [(&str, Draw); 2] = [
+        ("smooth_depth_triangles", smooth_depth_triangles),
+        ("clipped_perspective", clipped_perspective),
+    ];
+    for (name, scene) in scenes {
+        for masked in [false, true] {
+            let run = |route: fn(&mut Context)| {
+                let mut gl = Context::builder(W, H)
+                    .depth_bits(24)
+                    .threads(2)
+                    .tile_size(16)
+                    .build()
+                    .unwrap();
+                route(&mut gl);
+                if masked {
+                    gl.color_mask(true, false, true, true).unwrap();
+                }
+                scene(&mut gl);
+                gl.finish().unwrap();
+                (gl.read_image().into_raw(), gl.depth_buffer())
+            };
+            let fast = run(|_| {});
+            let slow = run(generic);
+            assert!(
+                fast == slow,
+                "{name} (colour mask {masked}): fast kernel differs"
+            );
+        }
+    }
+}

@@ -4,6 +4,7 @@
 //! and run their commands in submission order, so the image is identical
 //! whatever the thread count or tile size.
 
+mod fast;
 pub mod fragment;
 pub mod setup;
 pub mod textured;
@@ -342,6 +343,9 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
+    if tex.is_none() && fast::fits(st) {
+        return fast::raster_tri(t, p, st, tile, r, flat);
+    }
     let [e0, e1, e2] = t.edges;
     let Tile {
         color,

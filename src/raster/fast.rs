@@ -1,0 +1,219 @@
+//! The fast fill kernel for the commonest triangle state: untextured, no
+//! fog, alpha test, stencil, logic op, blending or colour sum — only the
+//! depth test (any function, with or without the write) and the colour
+//! mask. Each depth function gets its own instantiation, and a block of 8
+//! pixels is tested, shaded and written with whole-block selects, so the
+//! loops become vector code. The arithmetic is the generic path's
+//! (`raster_tri` in mod.rs), so images are bit-identical whichever runs.
+
+use super::fragment::FragState;
+use super::setup::{Plane, Rect, Tri};
+use super::{unorm24_v, unorm8_v, BLOCK};
+use crate::enums::CompareFunc;
+use crate::framebuffer::Tile;
+
+/// Whether the fast kernel handles triangles drawn with `st`.
+#[inline]
+pub(super) fn fits(st: &FragState) -> bool {
+    st.tex.is_none()
+        && st.fog.is_none()
+        && st.alpha_test.is_none()
+        && st.stencil.is_none()
+        && st.logic_op.is_none()
+        && st.blend.is_none()
+        && !st.varyings.color_sum
+}
+
+/// Rasterizes `t` within `r` (already clipped to the tile). `flat` is the
+/// converted colour of a flat-shaded triangle.
+#[inline(always)]
+pub(super) fn raster_tri(
+    t: &Tri,
+    p: &[Plane],
+    st: &FragState,
+    tile: &mut Tile,
+    r: Rect,
+    flat: Option<[u8; 4]>,
+) {
+    if !st.depth_test {
+        return run(t, p, st, tile, r, flat, false, |_, _| true);
+    }
+    let w = st.depth_write;
+    match st.depth_func {
+        CompareFunc::Never => {}
+        CompareFunc::Less => run(t, p, st, tile, r, flat, w, |z, d| z < d),
+        CompareFunc::Equal => run(t, p, st, tile, r, flat, w, |z, d| z == d),
+        CompareFunc::Lequal => run(t, p, st, tile, r, flat, w, |z, d| z <= d),
+        CompareFunc::Greater => run(t, p, st, tile, r, flat, w, |z, d| z > d),
+        CompareFunc::Notequal => run(t, p, st, tile, r, flat, w, |z, d| z != d),
+        CompareFunc::Gequal => run(t, p, st, tile, r, flat, w, |z, d| z >= d),
+        CompareFunc::Always => run(t, p, st, tile, r, flat, w, |_, _| true),
+    }
+}
+
+// Lane loops index several per-lane arrays at once.
+#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[inline(always)]
+fn run(
+    t: &Tri,
+    p: &[Plane],
+    st: &FragState,
+    tile: &mut Tile,
+    r: Rect,
+    flat: Option<[u8; 4]>,
+    write_z: bool,
+    test: impl Fn(u32, u32) -> bool + Copy,
+) {
+    let [e0, e1, e2] = t.edges;
+    let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
+    let Tile { color, depth, .. } = tile;
+    let depth_on = st.depth_test;
+    let cmask = st.color_mask;
+    let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
+    // The edge functions' per-lane offsets (no 64-bit multiply per pixel).
+    let o0: [i64; BLOCK] = std::array::from_fn(|l| e0.a * l as i64);
+    let o1: [i64; BLOCK] = std::array::from_fn(|l| e1.a * l as i64);
+    let o2: [i64; BLOCK] = std::array::from_fn(|l| e2.a * l as i64);
+    let flat = flat.map(u32::from_le_bytes);
+    let step = BLOCK as i64;
+    for y in r.y0..r.y1 {
+        let mut v0 = e0.eval(r.x0, y);
+        let mut v1 = e1.eval(r.x0, y);
+        let mut v2 = e2.eval(r.x0, y);
+        let fy = y as f32;
+        let row = ((y - ty0) * tw - tx0) as isize;
+        let mut x = r.x0;
+        while x < r.x1 {
+            let n = ((r.x1 - x) as usize).min(BLOCK);
+            // Lane masks are all-ones or zero, so every step is a select.
+            let mut m = [0u32; BLOCK];
+            for l in 0..BLOCK {
+                let s = (v0 + o0[l]) | (v1 + o1[l]) | (v2 + o2[l]);
+                m[l] = (((!s as u64) >> 63) as u32).wrapping_neg() & LANES_BELOW[n][l];
+            }
+            v0 += e0.a * step;
+            v1 += e1.a * step;
+            v2 += e2.a * step;
+            let bx = x;
+            let i0 = (row + x as isize) as usize;
+            x += BLOCK as i32;
+            if !any(&m) {
+                continue;
+            }
+            // Whole-block loads and stores need 8 pixels in the buffer;
+            // lanes past the span's end are written back unchanged (they
+            // are this tile's, which this thread owns).
+            if i0 + BLOCK > color.len() {
+                tail(t, p, st, color, depth, i0, bx, fy, &m, flat, write_z, test);
+                continue;
+            }
+            let mut fx = [0.0f32; BLOCK];
+            for l in 0..BLOCK {
+                fx[l] = bx as f32 + lanes[l];
+            }
+            if depth_on {
+                let mut z = [0u32; BLOCK];
+                for l in 0..BLOCK {
+                    z[l] = unorm24_v(t.z.eval(fx[l], fy));
+                }
+                let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
+                for l in 0..BLOCK {
+                    m[l] &= (test(z[l], d[l]) as u32).wrapping_neg();
+                }
+                if write_z {
+                    for l in 0..BLOCK {
+                        d[l] = (z[l] & m[l]) | (d[l] & !m[l]);
+                    }
+                }
+                if !any(&m) {
+                    continue;
+                }
+            }
+            let c: [u32; BLOCK] = match flat {
+                Some(c) => [c; BLOCK],
+                None => smooth(t, p, &fx, fy),
+            };
+            let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
+            for l in 0..BLOCK {
+                let w = m[l] & cmask;
+                cb[l] = (c[l] & w) | (cb[l] & !w);
+            }
+        }
+    }
+}
+
+/// `LANES_BELOW[n][l]`: all ones for the lanes `l < n` of a block.
+const LANES_BELOW: [[u32; BLOCK]; BLOCK + 1] = {
+    let mut t = [[0u32; BLOCK]; BLOCK + 1];
+    let mut n = 0;
+    while n <= BLOCK {
+        let mut l = 0;
+        while l < n {
+            t[n][l] = !0;
+            l += 1;
+        }
+        n += 1;
+    }
+    t
+};
+
+#[inline(always)]
+fn any(m: &[u32; BLOCK]) -> bool {
+    m.iter().fold(0, |a, &b| a | b) != 0
+}
+
+/// The smooth colour of 8 lanes: each plane divided by 1/w, then unorm8.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
+    let mut c = [0u32; BLOCK];
+    for l in 0..BLOCK {
+        let w = 1.0f32 / t.oow.eval(fx[l], fy);
+        let r = unorm8_v(p[0].eval(fx[l], fy) * w);
+        let g = unorm8_v(p[1].eval(fx[l], fy) * w);
+        let b = unorm8_v(p[2].eval(fx[l], fy) * w);
+        let a = unorm8_v(p[3].eval(fx[l], fy) * w);
+        c[l] = r | (g << 8) | (b << 16) | (a << 24);
+    }
+    c
+}
+
+/// A block at the very end of the tile buffer, one pixel at a time.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn tail(
+    t: &Tri,
+    p: &[Plane],
+    st: &FragState,
+    color: &mut [u32],
+    depth: &mut [u32],
+    i0: usize,
+    x: i32,
+    fy: f32,
+    inside: &[u32; BLOCK],
+    flat: Option<u32>,
+    write_z: bool,
+    test: impl Fn(u32, u32) -> bool,
+) {
+    for (l, &inl) in inside.iter().enumerate() {
+        if inl == 0 {
+            continue;
+        }
+        let i = i0 + l;
+        let fx = (x + l as i32) as f32;
+        if st.depth_test {
+            let z = unorm24_v(t.z.eval(fx, fy));
+            if !test(z, depth[i]) {
+                continue;
+            }
+            if write_z {
+                depth[i] = z;
+            }
+        }
+        let c = match flat {
+            Some(c) => c,
+            None => smooth(t, p, &[fx; BLOCK], fy)[0],
+        };
+        color[i] = (c & st.color_mask) | (color[i] & !st.color_mask);
+    }
+}
