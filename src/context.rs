@@ -144,6 +144,7 @@ impl ContextBuilder {
             lit_back: Vec::new(),
             tex_ns: share.textures,
             dl: ListState::new(share.lists),
+            attrib: Default::default(),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
         })
@@ -205,6 +206,8 @@ pub struct Context {
     pub(crate) tex_ns: SharedNamespace,
     /// Display lists: the shared namespace and the list being built.
     pub(crate) dl: ListState,
+    /// glPushAttrib / glPushClientAttrib stacks.
+    pub(crate) attrib: crate::api::attrib::AttribStacks,
     /// The default textures (name 0) of each target; never shared.
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).

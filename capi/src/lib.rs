@@ -3,6 +3,7 @@
 //! wrappers only: decode, fetch the current context, call the core. No
 //! panic crosses this boundary (see `boundary`).
 
+mod attrib;
 mod boundary;
 mod commands;
 mod immediate;

@@ -5,8 +5,8 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use crate::types::{
-    GLbitfield, GLboolean, GLbyte, GLdouble, GLenum, GLfloat, GLint, GLintptr, GLshort, GLsizei,
-    GLsizeiptr, GLubyte, GLuint, GLushort, GLvoid,
+    GLboolean, GLbyte, GLdouble, GLenum, GLfloat, GLint, GLintptr, GLshort, GLsizei, GLsizeiptr,
+    GLubyte, GLuint, GLushort, GLvoid,
 };
 
 // GL_VERSION_1_1
@@ -417,27 +417,7 @@ pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPopAttrib() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushAttrib(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib(_mask: GLbitfield) {
     crate::boundary::missing();
 }
 

@@ -146,6 +146,11 @@ impl Context {
             GL_LIST_INDEX => (Int, vec![self.list_state().1 as f64]),
             GL_LIST_MODE => (Enum, vec![e(self.list_state().2)]),
             GL_MAX_LIST_NESTING => (Int, vec![crate::dlist::MAX_LIST_NESTING as f64]),
+            GL_ATTRIB_STACK_DEPTH => (Int, vec![self.attrib.depths().0 as f64]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => (Int, vec![self.attrib.depths().1 as f64]),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
+                (Int, vec![crate::api::attrib::MAX_ATTRIB_STACK_DEPTH as f64])
+            }
             GL_FOG_MODE => (
                 Enum,
                 vec![e(match st.fog.params.mode {

@@ -1,6 +1,7 @@
 //! GL commands, one file per area of the specification. Each command
 //! validates everything first and changes state only when it succeeds.
 
+pub(crate) mod attrib;
 mod begin_end;
 mod fog;
 mod get;

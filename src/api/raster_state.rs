@@ -13,7 +13,7 @@ use crate::raster::Clear;
 use crate::state::MAX_VIEWPORT_DIM;
 
 impl Context {
-    fn set_cap(&mut self, cap: Cap, on: bool) -> GlResult {
+    pub(crate) fn set_cap(&mut self, cap: Cap, on: bool) -> GlResult {
         self.outside_begin_end()?;
         let e = &mut self.st.enables;
         let l = &mut self.st.light;
