@@ -128,6 +128,7 @@ impl ContextBuilder {
             tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
+            modes: Default::default(),
         })
     }
 }
@@ -189,6 +190,8 @@ pub struct Context {
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).
     pub(crate) tex_proxies: [TexObject; 4],
+    /// glRenderMode, selection and feedback state (§5.2, §5.3).
+    pub(crate) modes: crate::feedback::RenderModes,
 }
 
 impl Context {
@@ -455,7 +458,19 @@ impl Context {
             point_size: self.st.raster.point_size,
             frag: self.frag_state(),
         };
-        if !ps.clip.is_empty() {
+        if self.modes.mode != crate::enums::RenderMode::Render {
+            // Selection and feedback: nothing is rasterized (§5.2, §5.3),
+            // and the scissor rectangle does not matter.
+            let mut sink = crate::feedback::ModeSink {
+                modes: &mut self.modes,
+                fb_h: self.fb.height as f32,
+            };
+            let mut asm = crate::prim::Assembler::with_sink(&ps, &mut self.scene, &mut sink);
+            if let Some(b) = back {
+                asm = asm.with_back_colors(b);
+            }
+            asm.run(mode, cv);
+        } else if !ps.clip.is_empty() {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
@@ -474,10 +489,19 @@ impl Context {
         let mut eye_n: Vec<[f32; 3]> = Vec::new();
         let mut gen: Vec<[f32; 4]> = Vec::new();
         let mut m = self.tex_capture;
+        let textured = self.textured_units();
         while m != 0 {
             let u = m.trailing_zeros() as usize;
             m &= m - 1;
             let mut coords: &[[f32; 4]] = &self.tex_verts[u];
+            if textured & (1 << u) == 0 {
+                // Unit 0 captured for feedback without a texture: Mesa feeds
+                // back the coordinates as given, without texgen or matrix.
+                for (c, &t) in cv.iter_mut().zip(coords) {
+                    c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+                }
+                continue;
+            }
             let g = &self.st.texture.units[u].gen;
             if g.any_enabled() {
                 if g.needs_eye() && eye.is_empty() {

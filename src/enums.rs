@@ -337,3 +337,16 @@ gl_enum!(
         TwoSide = GL_LIGHT_MODEL_TWO_SIDE, ColorControl = GL_LIGHT_MODEL_COLOR_CONTROL,
     }
 );
+
+gl_enum!(
+    /// glRenderMode (GL 1.5 §5.2, §5.3).
+    RenderMode { Render = GL_RENDER, Select = GL_SELECT, Feedback = GL_FEEDBACK }
+);
+
+gl_enum!(
+    /// glFeedbackBuffer types: what each fed-back vertex holds (GL 1.5 table 5.2).
+    FeedbackType {
+        D2 = GL_2D, D3 = GL_3D, D3Color = GL_3D_COLOR, D3ColorTexture = GL_3D_COLOR_TEXTURE,
+        D4ColorTexture = GL_4D_COLOR_TEXTURE,
+    }
+);

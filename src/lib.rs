@@ -10,6 +10,7 @@ mod api;
 mod context;
 mod enums;
 mod error;
+mod feedback;
 mod framebuffer;
 mod light;
 mod math;
@@ -18,6 +19,7 @@ mod math;
 mod pixel;
 mod prim;
 mod raster;
+mod select;
 mod state;
 mod texture;
 mod tnl;
@@ -28,6 +30,8 @@ pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};
 pub use texture::object::TexTarget;
+pub use api::render_mode::{ModeValues, RenderModeResult};
+pub use select::MAX_NAME_STACK_DEPTH;
 
 pub use pixel::transfer::{
     is_color_map as pixel_map_is_color, map_index as pixel_map_index, MAX_MAP as MAX_PIXEL_MAP,

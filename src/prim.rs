@@ -84,6 +84,15 @@ fn to_window<const N: usize>(ps: &PrimState, c: &ClipVert<N>) -> WinVert {
     WinVert { x, y, z, oow }
 }
 
+/// Where primitives that survive clipping and culling go instead of setup
+/// and binning in GL_SELECT and GL_FEEDBACK mode (GL 1.5 §5.2, §5.3):
+/// window coordinates (y down, as setup takes them) and attribute slots.
+pub trait PrimSink {
+    fn point(&mut self, w: &WinVert, a: &[f32]);
+    fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2]);
+    fn triangle(&mut self, w: [&WinVert; 3], a: [&[f32]; 3]);
+}
+
 /// Processes one batch of transformed vertices drawn with `mode`.
 pub struct Assembler<'a> {
     pub ps: &'a PrimState,
@@ -93,6 +102,8 @@ pub struct Assembler<'a> {
     codes: Vec<u8>,
     /// Back-face colours of two-sided lighting, per vertex.
     back: Option<&'a [LitColor]>,
+    /// Selection or feedback instead of rasterization.
+    sink: Option<&'a mut dyn PrimSink>,
 }
 
 impl<'a> Assembler<'a> {
@@ -105,6 +116,20 @@ impl<'a> Assembler<'a> {
             win: Vec::new(),
             codes: Vec::new(),
             back: None,
+            sink: None,
+        }
+    }
+
+    /// An assembler whose primitives go to `sink`, never to the scene.
+    pub fn with_sink(ps: &'a PrimState, scene: &'a mut Scene, sink: &'a mut dyn PrimSink) -> Self {
+        Assembler {
+            ps,
+            scene,
+            state: 0,
+            win: Vec::new(),
+            codes: Vec::new(),
+            back: None,
+            sink: Some(sink),
         }
     }
 
@@ -136,7 +161,9 @@ impl<'a> Assembler<'a> {
         // volume through its clipping pipeline, which splits quads along
         // the 1–3 diagonal; unclipped batches go to llvmpipe's own quad
         // split along 0–2. The diagonal changes colours, so follow it.
-        let any_outside = self.codes.iter().any(|&c| c & OUT_VIEW != 0);
+        // Mesa's selection and feedback always take the clipping pipeline.
+        let any_outside =
+            self.sink.is_some() || self.codes.iter().any(|&c| c & OUT_VIEW != 0);
         match mode {
             Primitive::Points => {
                 for i in 0..n {
@@ -218,6 +245,10 @@ impl<'a> Assembler<'a> {
         if self.codes[i] != 0 {
             return;
         }
+        if let Some(s) = self.sink.as_deref_mut() {
+            s.point(&self.win[i], &v[i].v);
+            return;
+        }
         if let Some(p) = setup::setup_point(
             &self.win[i],
             &v[i].v,
@@ -279,6 +310,10 @@ impl<'a> Assembler<'a> {
             };
             (ea, eb)
         };
+        if let Some(s) = self.sink.as_deref_mut() {
+            s.line([&wa, &wb], [&pa, &pb]);
+            return;
+        }
         let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
         let attrs: [&[f32]; 2] = [&pa, &pb];
         if let Some(l) = setup::setup_line(
@@ -461,6 +496,11 @@ impl<'a> Assembler<'a> {
             if culled {
                 return;
             }
+        }
+        if let Some(s) = self.sink.as_deref_mut() {
+            // Feedback colours are per vertex even when flat shading (Mesa).
+            s.triangle([&w[0], &w[1], &w[2]], a);
+            return;
         }
         let var = self.ps.frag.varyings;
         let (clip, state) = (self.ps.clip, self.state);

@@ -202,11 +202,6 @@ pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
     crate::boundary::missing();
     0
@@ -229,11 +224,6 @@ pub extern "C" fn glGetMapfv(_target: GLenum, _query: GLenum, _v: *mut GLfloat) 
 
 #[no_mangle]
 pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
     crate::boundary::missing();
 }
 
@@ -303,11 +293,6 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glInitNames() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
@@ -330,11 +315,6 @@ pub extern "C" fn glLineWidth(_width: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glListBase(_base: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -439,11 +419,6 @@ pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *co
 }
 
 #[no_mangle]
-pub extern "C" fn glPassThrough(_token: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
     crate::boundary::missing();
 }
@@ -469,22 +444,12 @@ pub extern "C" fn glPopClientAttrib() {
 }
 
 #[no_mangle]
-pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPushAttrib(_mask: GLbitfield) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glPushClientAttrib(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -610,17 +575,6 @@ pub extern "C" fn glRasterPos4sv(_v: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(_src: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRenderMode(_mode: GLenum) -> GLint {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
     crate::boundary::missing();
 }
 

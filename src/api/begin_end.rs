@@ -15,7 +15,7 @@ impl Context {
         self.begin = Some(mode);
         self.verts.clear();
         self.mat_runs.clear();
-        self.tex_capture = self.textured_units();
+        self.tex_capture = self.textured_units() | self.feedback_units();
         self.fog_capture = self.st.fog.enabled && self.st.fog.coord_src;
         self.fog_verts.clear();
         for t in &mut self.tex_verts {
@@ -94,7 +94,9 @@ impl Context {
     /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) (GL 1.5 §2.10).
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
         self.outside_begin_end()?;
-        self.begin(Primitive::Polygon)?;
+        // GL 1.5 §2.10: a polygon; drawn as Mesa's vbo does, as a quad (the
+        // same four edges and one colour, Mesa's triangle split).
+        self.begin(Primitive::Quads)?;
         self.vertex(x1, y1, 0.0, 1.0);
         self.vertex(x2, y1, 0.0, 1.0);
         self.vertex(x2, y2, 0.0, 1.0);

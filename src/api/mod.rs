@@ -8,6 +8,7 @@ mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;
+pub(crate) mod render_mode;
 mod teximage;
 mod texture;
 
