@@ -380,9 +380,17 @@ impl<'a> Assembler<'a> {
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
                 // Re-run this triangle with the back colours in place.
-                let bv: [ClipVert<N>; 3] = idx.map(|i| ClipVert {
-                    clip: v[i].clip,
-                    v: crate::tnl::lit_attrs(&back[i]),
+                // Only the colour slots change: texture coordinates and
+                // fog stay the vertex's.
+                let bv: [ClipVert<N>; 3] = idx.map(|i| {
+                    let colors = setup::slot::SECONDARY + 3;
+                    let mut a = v[i].v;
+                    let b: [f32; N] = crate::tnl::lit_attrs(&back[i]);
+                    a[..colors].copy_from_slice(&b[..colors]);
+                    ClipVert {
+                        clip: v[i].clip,
+                        v: a,
+                    }
                 });
                 let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
                 let flat = self.ps.flat.then(|| bv[pvk].v);

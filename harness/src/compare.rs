@@ -302,10 +302,35 @@ pub fn read_png(path: &Path) -> Result<RgbaImage, String> {
 /// Runs `cmd` with `args`, stdout/stderr going to `log`, killing it after
 /// `limit`. Ok when it exited with status 0; Err with a description
 /// (exit status or signal, and the end of its output) otherwise.
-pub fn run_with_timeout(mut cmd: Command, log: &Path, limit: Duration) -> Result<(), String> {
+pub fn run_with_timeout(cmd: Command, log: &Path, limit: Duration) -> Result<(), String> {
+    run_capturing(cmd, None, log, limit)
+}
+
+/// Like [`run_with_timeout`], with the program's standard output written to
+/// `stdout` apart from its standard error (which goes to `log`), so that the
+/// printed text can be compared.
+pub fn run_with_timeout_stdout(
+    cmd: Command,
+    stdout: &Path,
+    log: &Path,
+    limit: Duration,
+) -> Result<(), String> {
+    run_capturing(cmd, Some(stdout), log, limit)
+}
+
+fn run_capturing(
+    mut cmd: Command,
+    stdout: Option<&Path>,
+    log: &Path,
+    limit: Duration,
+) -> Result<(), String> {
     let f = std::fs::File::create(log).map_err(|e| format!("creating {}: {e}", log.display()))?;
     let f2 = f.try_clone().map_err(|e| e.to_string())?;
-    cmd.stdin(Stdio::null()).stdout(f).stderr(f2);
+    let out = match stdout {
+        Some(p) => std::fs::File::create(p).map_err(|e| format!("creating {}: {e}", p.display()))?,
+        None => f2.try_clone().map_err(|e| e.to_string())?,
+    };
+    cmd.stdin(Stdio::null()).stdout(out).stderr(f2);
     let mut child = cmd
         .spawn()
         .map_err(|e| format!("starting {:?}: {e}", cmd.get_program()))?;
@@ -501,3 +526,24 @@ mod tests {
         assert_eq!(p.get_pixel(2 * 6 + 1, 1).0, [255, 0, 255]);
     }
 }
+
+/// Where two program outputs first differ, for a report line: None when
+/// they are identical.
+pub fn text_difference(expected: &str, actual: &str) -> Option<String> {
+    if expected == actual {
+        return None;
+    }
+    let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+    let n = e.len().max(a.len());
+    let i = (0..n).find(|&i| e.get(i) != a.get(i)).unwrap_or(n);
+    let show = |l: Option<&&str>| l.map_or("(no line)".to_string(), |l| format!("{l:?}"));
+    Some(format!(
+        "printed output differs at line {}: expected {}, got {} ({} vs {} lines)",
+        i + 1,
+        show(e.get(i)),
+        show(a.get(i)),
+        e.len(),
+        a.len()
+    ))
+}
+

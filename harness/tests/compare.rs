@@ -12,6 +12,11 @@
 //! - `REPLACE=1` rewrites the committed references from live Mesa (and then
 //!   runs the comparison as usual); without libOSMesa it is an error.
 //!
+//! - What a program prints on standard output must be identical on both
+//!   libraries (text); `tests/reference/<scene>.txt` keeps Mesa's output for
+//!   the scenes that print anything (written by `REPLACE=1`), used without
+//!   libOSMesa and checked against live Mesa like the image.
+//!
 //! Metric and pass rule: see `softgl_harness::compare`. Every scene leaves
 //! `target/compare/<scene>.png` (expected | actual | diff) and the table is in
 //! `target/compare/report.txt`.
@@ -20,8 +25,8 @@
 
 use image::RgbaImage;
 use softgl_harness::compare::{
-    compare, read_pam, read_png, resolved_libosmesa, run_with_timeout, side_by_side, table_header,
-    table_row, Metrics,
+    compare, read_pam, read_png, resolved_libosmesa, run_with_timeout_stdout, side_by_side,
+    table_header, table_row, text_difference, Metrics,
 };
 use softgl_harness::{
     build_softgl, command, compile_c, out_dir, root, system_osmesa_available, LinkWith, RunOn,
@@ -98,13 +103,35 @@ fn coverage_clear(scene: &str) -> Option<[u8; 4]> {
         .map(|&(_, c)| c)
 }
 
-/// Runs `exe` on `on`, writing to `pam`; returns the image.
-fn render(exe: &Path, on: RunOn, softgl_dir: &Path, pam: &Path) -> Result<RgbaImage, String> {
+/// A scene's result: the image and what the program printed.
+struct Rendered {
+    image: RgbaImage,
+    stdout: String,
+}
+
+/// Runs `exe` on `on`, writing to `pam`; returns the image and the output.
+fn render(exe: &Path, on: RunOn, softgl_dir: &Path, pam: &Path) -> Result<Rendered, String> {
     let _ = std::fs::remove_file(pam);
     let mut cmd = command(exe, on, softgl_dir);
     cmd.arg(pam);
-    run_with_timeout(cmd, &pam.with_extension("log"), RUN_LIMIT)?;
-    read_pam(pam)
+    let out = pam.with_extension("stdout");
+    run_with_timeout_stdout(cmd, &out, &pam.with_extension("log"), RUN_LIMIT)?;
+    let stdout =
+        std::fs::read_to_string(&out).map_err(|e| format!("reading {}: {e}", out.display()))?;
+    Ok(Rendered {
+        image: read_pam(pam)?,
+        stdout,
+    })
+}
+
+/// The committed printed output of `scene` ("" for a scene that prints nothing).
+fn reference_text(ref_dir: &Path, scene: &str) -> Result<String, String> {
+    let p = ref_dir.join(format!("{scene}.txt"));
+    match std::fs::read_to_string(&p) {
+        Ok(s) => Ok(s),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(String::new()),
+        Err(e) => Err(format!("reading {}: {e}", p.display())),
+    }
 }
 
 struct Outcome {
@@ -172,7 +199,7 @@ fn c_examples_match_osmesa() {
     let exe_of = |scene: &str| work.join(scene);
 
     // Expected images: live Mesa, or the committed references.
-    let mut expected: Vec<Result<RgbaImage, String>> = Vec::new();
+    let mut expected: Vec<Result<Rendered, String>> = Vec::new();
     let mut built_ok: Vec<Result<(), String>> = Vec::new();
     let softgl_build;
     if live {
@@ -202,10 +229,16 @@ fn c_examples_match_osmesa() {
         if replace {
             std::fs::create_dir_all(&ref_dir).unwrap();
             for ((scene, _), img) in scenes.iter().zip(&expected) {
-                let img = img
+                let r = img
                     .as_ref()
                     .unwrap_or_else(|e| panic!("{scene}: {e}; reference not rewritten"));
-                img.save(ref_dir.join(format!("{scene}.png"))).unwrap();
+                r.image.save(ref_dir.join(format!("{scene}.png"))).unwrap();
+                let txt = ref_dir.join(format!("{scene}.txt"));
+                if r.stdout.is_empty() {
+                    let _ = std::fs::remove_file(&txt);
+                } else {
+                    std::fs::write(&txt, &r.stdout).unwrap();
+                }
             }
             println!(
                 "REPLACE=1: rewrote {} references in {}",
@@ -225,8 +258,14 @@ fn c_examples_match_osmesa() {
                 Err(e) => Err(e.clone()),
             });
             let path = ref_dir.join(format!("{scene}.png"));
-            expected.push(read_png(&path).map_err(|e| {
+            let image = read_png(&path).map_err(|e| {
                 format!("no usable committed reference ({e}); generate it with REPLACE=1 where libOSMesa is installed")
+            });
+            expected.push(image.and_then(|image| {
+                Ok(Rendered {
+                    image,
+                    stdout: reference_text(&ref_dir, scene)?,
+                })
             }));
         }
     }
@@ -282,7 +321,15 @@ fn c_examples_match_osmesa() {
         match exp {
             Err(e) if o.problems.contains(e) => {}
             Err(e) => o.problems.push(e.clone()),
-            Ok(exp) => {
+            Ok(Rendered {
+                image: exp,
+                stdout: exp_text,
+            }) => {
+                if let Ok(act) = &actual {
+                    if let Some(d) = text_difference(exp_text, &act.stdout) {
+                        o.problems.push(d);
+                    }
+                }
                 if let Some(clear) = cov {
                     // A coverage check on an image that is all background or
                     // all foreground would check nothing.
@@ -292,9 +339,9 @@ fn c_examples_match_osmesa() {
                     }
                 }
                 if let Ok(act) = &actual {
-                    o.metrics = Some(compare(exp, act, cov));
+                    o.metrics = Some(compare(exp, &act.image, cov));
                 }
-                side_by_side(exp, actual.as_ref().ok())
+                side_by_side(exp, actual.as_ref().ok().map(|r| &r.image))
                     .save(out.join(format!("{scene}.png")))
                     .unwrap();
             }
@@ -312,6 +359,17 @@ fn c_examples_match_osmesa() {
                     "missing".into()
                 }
                 (Ok(exp), Ok(r)) => {
+                    match reference_text(&ref_dir, scene) {
+                        Ok(t) => {
+                            if text_difference(&exp.stdout, &t).is_some() {
+                                o.problems.push(format!(
+                                    "committed tests/reference/{scene}.txt differs from what live Mesa prints: run with REPLACE=1"
+                                ));
+                            }
+                        }
+                        Err(e) => o.problems.push(e),
+                    }
+                    let exp = &exp.image;
                     let m = compare(exp, &r, cov);
                     if m.identical() {
                         "= Mesa".into()
