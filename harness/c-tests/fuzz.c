@@ -333,8 +333,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenLists");
     CHECK(glIsList(1) == GL_FALSE, "unimplemented glIsList returns FALSE");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glIsList");
-    CHECK(glRenderMode(GL_SELECT) == 0, "unimplemented glRenderMode returns 0");
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glRenderMode");
     (void)names;
 }
 

@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    select: PathBuf,
+    select_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,8 +86,23 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let select = out.join("select");
+        compile_c(&src.join("select.c"), &select, LinkWith::Softgl, &lib, &inc);
+        let select_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("select-mesa");
+            compile_c(
+                &src.join("select.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
+            select,
+            select_mesa,
             threads,
             lighting,
             lighting_mesa,
@@ -200,6 +217,25 @@ fn texture_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 70);
         }
         None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
+    }
+}
+
+#[test]
+fn selection_and_feedback_errors_and_results() {
+    let out = run(&built().select, &[], 73);
+    assert!(out.contains("ok z 0 and 1 scale to 0 and 2^32-1"));
+    assert!(out.contains("ok one more glPushName"));
+}
+
+/// The selection and feedback expectations hold on Mesa too (minus the
+/// marked ones).
+#[test]
+fn selection_and_feedback_expectations_hold_on_mesa() {
+    match &built().select_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 69);
+        }
+        None => eprintln!("system libOSMesa not installed: selection checks not run on Mesa"),
     }
 }
 

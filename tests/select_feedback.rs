@@ -1,0 +1,353 @@
+//! Selection and feedback (GL 1.5 §5.2, §5.3) through the Rust API: every
+//! error of glRenderMode, glSelectBuffer, the name stack commands,
+//! glFeedbackBuffer and glPassThrough (their reference pages), that an
+//! erroring call changes nothing, the hit records and feedback values, and
+//! that nothing is rasterized in either mode.
+
+mod common;
+
+use common::ctx;
+use softgl::gl::*;
+use softgl::*;
+
+fn geti(gl: &Context, pname: u32) -> i32 {
+    gl.get_integers(pname).unwrap()[0]
+}
+
+/// The queryable selection/feedback state, to check erroring calls.
+fn mode_state(gl: &Context) -> Vec<i32> {
+    [
+        GL_RENDER_MODE,
+        GL_NAME_STACK_DEPTH,
+        GL_SELECTION_BUFFER_SIZE,
+        GL_FEEDBACK_BUFFER_SIZE,
+        GL_FEEDBACK_BUFFER_TYPE,
+    ]
+    .iter()
+    .map(|&p| geti(gl, p))
+    .collect()
+}
+
+fn point(gl: &mut Context, z: f32) {
+    gl.begin(Primitive::Points).unwrap();
+    gl.vertex(0.0, 0.0, z, 1.0);
+    gl.end().unwrap();
+}
+
+fn select_values(r: RenderModeResult) -> (i32, Vec<u32>) {
+    match r.values {
+        ModeValues::Select { values, .. } => (r.count, values),
+        v => panic!("not selection values: {v:?}"),
+    }
+}
+
+fn feedback_values(r: RenderModeResult) -> (i32, Vec<f32>) {
+    match r.values {
+        ModeValues::Feedback { values, .. } => (r.count, values),
+        v => panic!("not feedback values: {v:?}"),
+    }
+}
+
+#[test]
+fn enums_decode_exactly_the_spec_values() {
+    for m in [GL_RENDER, GL_SELECT, GL_FEEDBACK] {
+        assert_eq!(RenderMode::try_from(m).unwrap().gl(), m);
+    }
+    for t in [GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE] {
+        assert_eq!(FeedbackType::try_from(t).unwrap().gl(), t);
+    }
+    for bad in [0, GL_RENDER + 3, GL_RGB, GL_4D_COLOR_TEXTURE + 1] {
+        assert_eq!(RenderMode::try_from(bad), Err(Error::InvalidEnum));
+        assert_eq!(FeedbackType::try_from(bad), Err(Error::InvalidEnum));
+    }
+}
+
+#[test]
+fn initial_state() {
+    let gl = ctx(16, 16);
+    assert_eq!(
+        mode_state(&gl),
+        vec![GL_RENDER as i32, 0, 0, 0, GL_2D as i32]
+    );
+    assert_eq!(geti(&gl, GL_MAX_NAME_STACK_DEPTH), 64);
+    assert_eq!(gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER), Some(0));
+    assert_eq!(gl.render_mode_pointer(GL_FEEDBACK_BUFFER_POINTER), Some(0));
+    assert_eq!(gl.render_mode_pointer(GL_VERTEX_ARRAY_POINTER), None);
+}
+
+#[test]
+fn render_mode_errors() {
+    let mut gl = ctx(16, 16);
+    let before = mode_state(&gl);
+    // Before glSelectBuffer / glFeedbackBuffer.
+    assert_eq!(gl.render_mode(RenderMode::Select), Err(Error::InvalidOperation));
+    assert_eq!(gl.render_mode(RenderMode::Feedback), Err(Error::InvalidOperation));
+    assert_eq!(mode_state(&gl), before);
+    gl.select_buffer(8, 1).unwrap();
+    gl.feedback_buffer(8, FeedbackType::D3, 2).unwrap();
+    // Inside glBegin/glEnd.
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.render_mode(RenderMode::Select), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_eq!(gl.current_render_mode(), RenderMode::Render);
+    // A size-0 buffer is a call of glSelectBuffer (§5.2).
+    gl.select_buffer(0, 0).unwrap();
+    assert_eq!(gl.render_mode(RenderMode::Select).unwrap().count, 0);
+    assert_eq!(geti(&gl, GL_RENDER_MODE), GL_SELECT as i32);
+}
+
+#[test]
+fn select_buffer_errors() {
+    let mut gl = ctx(16, 16);
+    assert_eq!(gl.select_buffer(-1, 1), Err(Error::InvalidValue));
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.select_buffer(4, 1), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_eq!(geti(&gl, GL_SELECTION_BUFFER_SIZE), 0);
+    gl.select_buffer(4, 0x1000).unwrap();
+    assert_eq!(geti(&gl, GL_SELECTION_BUFFER_SIZE), 4);
+    assert_eq!(gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER), Some(0x1000));
+    gl.render_mode(RenderMode::Select).unwrap();
+    let before = mode_state(&gl);
+    assert_eq!(gl.select_buffer(8, 0x2000), Err(Error::InvalidOperation));
+    assert_eq!(mode_state(&gl), before);
+    assert_eq!(gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER), Some(0x1000));
+}
+
+#[test]
+fn feedback_buffer_errors() {
+    let mut gl = ctx(16, 16);
+    assert_eq!(gl.feedback_buffer(-1, FeedbackType::D2, 1), Err(Error::InvalidValue));
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.feedback_buffer(4, FeedbackType::D3, 1), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_eq!(geti(&gl, GL_FEEDBACK_BUFFER_SIZE), 0);
+    gl.feedback_buffer(4, FeedbackType::D3ColorTexture, 0x10).unwrap();
+    assert_eq!(geti(&gl, GL_FEEDBACK_BUFFER_TYPE), GL_3D_COLOR_TEXTURE as i32);
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    let before = mode_state(&gl);
+    assert_eq!(gl.feedback_buffer(8, FeedbackType::D2, 0x20), Err(Error::InvalidOperation));
+    assert_eq!(mode_state(&gl), before);
+    assert_eq!(gl.render_mode_pointer(GL_FEEDBACK_BUFFER_POINTER), Some(0x10));
+}
+
+#[test]
+fn name_stack_errors_and_ignored_outside_selection() {
+    let mut gl = ctx(16, 16);
+    // GL_RENDER: ignored, no error.
+    gl.push_name(1).unwrap();
+    gl.load_name(2).unwrap();
+    gl.pop_name().unwrap();
+    gl.pop_name().unwrap();
+    gl.init_names().unwrap();
+    assert_eq!(geti(&gl, GL_NAME_STACK_DEPTH), 0);
+    gl.select_buffer(64, 1).unwrap();
+    gl.render_mode(RenderMode::Select).unwrap();
+    assert_eq!(gl.load_name(3), Err(Error::InvalidOperation));
+    assert_eq!(gl.pop_name(), Err(Error::StackUnderflow));
+    for i in 0..MAX_NAME_STACK_DEPTH as u32 {
+        gl.push_name(i).unwrap();
+    }
+    assert_eq!(gl.push_name(99), Err(Error::StackOverflow));
+    assert_eq!(geti(&gl, GL_NAME_STACK_DEPTH), 64);
+    assert_eq!(gl.name_stack().last(), Some(&63));
+    gl.init_names().unwrap();
+    gl.push_name(5).unwrap();
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.push_name(1), Err(Error::InvalidOperation));
+    assert_eq!(gl.pop_name(), Err(Error::InvalidOperation));
+    assert_eq!(gl.load_name(1), Err(Error::InvalidOperation));
+    assert_eq!(gl.init_names(), Err(Error::InvalidOperation));
+    assert_eq!(gl.pass_through(1.0), Err(Error::InvalidOperation));
+    gl.end().unwrap();
+    assert_eq!(gl.name_stack(), &[5]);
+    gl.load_name(6).unwrap();
+    assert_eq!(gl.name_stack(), &[6]);
+    // glRenderMode clears the stack.
+    gl.render_mode(RenderMode::Render).unwrap();
+    assert_eq!(geti(&gl, GL_NAME_STACK_DEPTH), 0);
+}
+
+#[test]
+fn hit_records() {
+    let mut gl = ctx(32, 32);
+    gl.select_buffer(64, 1).unwrap();
+    gl.render_mode(RenderMode::Select).unwrap();
+    point(&mut gl, 0.5); // empty stack
+    gl.push_name(3).unwrap();
+    point(&mut gl, -0.5);
+    point(&mut gl, 1.0);
+    gl.push_name(4).unwrap();
+    point(&mut gl, 2.0); // outside the clip volume: no hit
+    gl.load_name(5).unwrap();
+    // A triangle through the near plane: the hit has the clipped z range.
+    gl.begin(Primitive::Triangles).unwrap();
+    gl.vertex(-0.5, -0.5, -3.0, 1.0);
+    gl.vertex(0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.0, 0.5, 0.0, 1.0);
+    gl.end().unwrap();
+    gl.enable(Cap::CullFace).unwrap();
+    gl.load_name(6).unwrap();
+    gl.begin(Primitive::Triangles).unwrap(); // clockwise: culled
+    gl.vertex(-0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.0, 0.5, 0.0, 1.0);
+    gl.vertex(0.5, -0.5, 0.0, 1.0);
+    gl.end().unwrap();
+    gl.load_name(7).unwrap();
+    gl.rect(-0.5, -0.5, 0.5, 0.5).unwrap();
+    let (n, v) = select_values(gl.render_mode(RenderMode::Render).unwrap());
+    let half = 2147483648; // round(0.5 · (2³² − 1))
+    assert_eq!(n, 4);
+    assert_eq!(
+        v,
+        vec![
+            0, 3221225471, 3221225471, // round(0.75 · (2³² − 1))
+            1, 1073741824, u32::MAX, 3, //
+            2, 0, half, 3, 5, //
+            2, half, half, 3, 7,
+        ]
+    );
+}
+
+#[test]
+fn selection_overflow() {
+    let mut gl = ctx(16, 16);
+    gl.select_buffer(5, 1).unwrap();
+    gl.render_mode(RenderMode::Select).unwrap();
+    gl.push_name(1).unwrap();
+    point(&mut gl, 0.0);
+    gl.push_name(2).unwrap();
+    point(&mut gl, 0.0);
+    let (n, v) = select_values(gl.render_mode(RenderMode::Select).unwrap());
+    assert_eq!((n, v), (-1, vec![1, 2147483648, 2147483648, 1, 2]));
+    // The next session starts afresh.
+    let (n, v) = select_values(gl.render_mode(RenderMode::Render).unwrap());
+    assert_eq!((n, v.len()), (0, 0));
+}
+
+#[test]
+fn feedback_tokens_and_vertices() {
+    let mut gl = ctx(64, 48);
+    gl.feedback_buffer(1000, FeedbackType::D4ColorTexture, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.pass_through(7.5).unwrap();
+    gl.color(2.0, 0.5, -1.0, 1.0); // clamped
+    gl.tex_coord(0.25, 0.5, 0.0, 2.0);
+    point(&mut gl, 0.5);
+    gl.begin(Primitive::LineStrip).unwrap();
+    gl.vertex(-0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.5, 0.5, 0.0, 2.0);
+    gl.end().unwrap();
+    let (n, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let attrs = [1.0, 0.5, 0.0, 1.0, 0.25, 0.5, 0.0, 2.0];
+    let mut want = vec![GL_PASS_THROUGH_TOKEN as f32, 7.5, GL_POINT_TOKEN as f32];
+    want.extend([32.0, 24.0, 0.75, 1.0]);
+    want.extend(attrs);
+    let line = |want: &mut Vec<f32>, a: [f32; 4], b: [f32; 4]| {
+        want.push(GL_LINE_TOKEN as f32);
+        want.extend(a);
+        want.extend(attrs);
+        want.extend(b);
+        want.extend(attrs);
+    };
+    line(&mut want, [16.0, 12.0, 0.5, 1.0], [48.0, 12.0, 0.5, 1.0]);
+    line(&mut want, [48.0, 12.0, 0.5, 1.0], [40.0, 30.0, 0.5, 2.0]);
+    assert_eq!(v, want);
+    assert_eq!(n as usize, want.len());
+}
+
+#[test]
+fn feedback_of_clipped_and_culled_polygons() {
+    let mut gl = ctx(64, 48);
+    gl.feedback_buffer(1000, FeedbackType::D2, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.enable(Cap::CullFace).unwrap();
+    // A quad half outside on the left: the part inside, as triangles.
+    gl.begin(Primitive::Quads).unwrap();
+    gl.vertex(-2.0, -0.5, 0.0, 1.0);
+    gl.vertex(0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.5, 0.5, 0.0, 1.0);
+    gl.vertex(-2.0, 0.5, 0.0, 1.0);
+    gl.end().unwrap();
+    gl.pass_through(1.0).unwrap();
+    // Clockwise: culled, nothing fed back.
+    gl.begin(Primitive::Triangles).unwrap();
+    gl.vertex(-0.5, -0.5, 0.0, 1.0);
+    gl.vertex(0.0, 0.5, 0.0, 1.0);
+    gl.vertex(0.5, -0.5, 0.0, 1.0);
+    gl.end().unwrap();
+    let (_, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let pt = GL_PASS_THROUGH_TOKEN as f32;
+    let end = v.iter().position(|&x| x == pt).expect("the pass-through marker");
+    assert_eq!(&v[end..], &[pt, 1.0], "the culled triangle is not fed back");
+    // Every polygon is a triangle inside the window, covering x ∈ [0, 48].
+    let mut i = 0;
+    let mut xs = Vec::new();
+    while i < end {
+        assert_eq!(v[i], GL_POLYGON_TOKEN as f32);
+        assert_eq!(v[i + 1], 3.0);
+        for k in 0..3 {
+            let (x, y) = (v[i + 2 + 2 * k], v[i + 3 + 2 * k]);
+            assert!((0.0..=48.0).contains(&x) && (12.0..=36.0).contains(&y), "({x}, {y})");
+            xs.push(x);
+        }
+        i += 8;
+    }
+    assert!(xs.contains(&0.0) && xs.contains(&48.0));
+}
+
+#[test]
+fn feedback_overflow_and_types() {
+    let mut gl = ctx(16, 16);
+    gl.feedback_buffer(3, FeedbackType::D2, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.pass_through(1.0).unwrap();
+    gl.pass_through(2.0).unwrap();
+    let (n, v) = feedback_values(gl.render_mode(RenderMode::Feedback).unwrap());
+    assert_eq!((n, v), (-1, vec![GL_PASS_THROUGH_TOKEN as f32, 1.0, GL_PASS_THROUGH_TOKEN as f32]));
+    // Exactly full is no overflow.
+    gl.render_mode(RenderMode::Render).unwrap();
+    gl.feedback_buffer(3, FeedbackType::D2, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    point(&mut gl, 0.0);
+    let (n, _) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    assert_eq!(n, 3);
+    // Values per vertex of each type (table 5.2).
+    for (ty, per) in [
+        (FeedbackType::D2, 2),
+        (FeedbackType::D3, 3),
+        (FeedbackType::D3Color, 7),
+        (FeedbackType::D3ColorTexture, 11),
+        (FeedbackType::D4ColorTexture, 12),
+    ] {
+        gl.feedback_buffer(100, ty, 1).unwrap();
+        gl.render_mode(RenderMode::Feedback).unwrap();
+        point(&mut gl, 0.0);
+        let (n, _) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+        assert_eq!(n, 1 + per, "{ty:?}");
+    }
+    // glPassThrough outside feedback mode does nothing.
+    gl.select_buffer(4, 1).unwrap();
+    gl.render_mode(RenderMode::Select).unwrap();
+    gl.pass_through(3.0).unwrap();
+    assert_eq!(gl.render_mode(RenderMode::Render).unwrap().count, 0);
+}
+
+#[test]
+fn nothing_is_rasterized_in_select_or_feedback_mode() {
+    let mut gl = ctx(16, 16);
+    gl.select_buffer(16, 1).unwrap();
+    gl.feedback_buffer(256, FeedbackType::D3, 1).unwrap();
+    for mode in [RenderMode::Select, RenderMode::Feedback] {
+        gl.render_mode(mode).unwrap();
+        gl.color(1.0, 1.0, 1.0, 1.0);
+        gl.rect(-1.0, -1.0, 1.0, 1.0).unwrap();
+        let r = gl.render_mode(RenderMode::Render).unwrap();
+        assert!(r.count > 0, "{mode:?} saw the rectangle");
+        let img = gl.read_image();
+        assert!(img.pixels().all(|p| p.0 == [0, 0, 0, 0]), "{mode:?} drew");
+    }
+    gl.rect(-1.0, -1.0, 1.0, 1.0).unwrap();
+    assert_eq!(gl.read_image().get_pixel(8, 8).0, [255, 255, 255, 255]);
+}
