@@ -124,7 +124,9 @@ impl ModeSink<'_> {
                 // The primary colour and unit 0's coordinates (§5.3); assembly
                 // always carries unit 0 in feedback mode.
                 let color = &a[slot::COLOR..slot::COLOR + 4];
-                let tex = a.get(slot::TEX..slot::TEX + 4).unwrap_or(&[0.0, 0.0, 0.0, 1.0]);
+                let tex = a
+                    .get(slot::TEX..slot::TEX + 4)
+                    .unwrap_or(&[0.0, 0.0, 0.0, 1.0]);
                 let win = [w.x, self.fb_h - w.y, w.z, 1.0 / w.oow];
                 self.modes.feedback.vertex(win, color, tex);
             }

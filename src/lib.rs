@@ -24,14 +24,14 @@ mod state;
 mod texture;
 mod tnl;
 
+pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};
-pub use texture::object::TexTarget;
-pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use select::MAX_NAME_STACK_DEPTH;
+pub use texture::object::TexTarget;
 
 pub use pixel::transfer::{
     is_color_map as pixel_map_is_color, map_index as pixel_map_index, MAX_MAP as MAX_PIXEL_MAP,

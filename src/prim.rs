@@ -162,8 +162,7 @@ impl<'a> Assembler<'a> {
         // the 1–3 diagonal; unclipped batches go to llvmpipe's own quad
         // split along 0–2. The diagonal changes colours, so follow it.
         // Mesa's selection and feedback always take the clipping pipeline.
-        let any_outside =
-            self.sink.is_some() || self.codes.iter().any(|&c| c & OUT_VIEW != 0);
+        let any_outside = self.sink.is_some() || self.codes.iter().any(|&c| c & OUT_VIEW != 0);
         match mode {
             Primitive::Points => {
                 for i in 0..n {

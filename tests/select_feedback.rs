@@ -53,7 +53,13 @@ fn enums_decode_exactly_the_spec_values() {
     for m in [GL_RENDER, GL_SELECT, GL_FEEDBACK] {
         assert_eq!(RenderMode::try_from(m).unwrap().gl(), m);
     }
-    for t in [GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE] {
+    for t in [
+        GL_2D,
+        GL_3D,
+        GL_3D_COLOR,
+        GL_3D_COLOR_TEXTURE,
+        GL_4D_COLOR_TEXTURE,
+    ] {
         assert_eq!(FeedbackType::try_from(t).unwrap().gl(), t);
     }
     for bad in [0, GL_RENDER + 3, GL_RGB, GL_4D_COLOR_TEXTURE + 1] {
@@ -80,14 +86,23 @@ fn render_mode_errors() {
     let mut gl = ctx(16, 16);
     let before = mode_state(&gl);
     // Before glSelectBuffer / glFeedbackBuffer.
-    assert_eq!(gl.render_mode(RenderMode::Select), Err(Error::InvalidOperation));
-    assert_eq!(gl.render_mode(RenderMode::Feedback), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.render_mode(RenderMode::Select),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.render_mode(RenderMode::Feedback),
+        Err(Error::InvalidOperation)
+    );
     assert_eq!(mode_state(&gl), before);
     gl.select_buffer(8, 1).unwrap();
     gl.feedback_buffer(8, FeedbackType::D3, 2).unwrap();
     // Inside glBegin/glEnd.
     gl.begin(Primitive::Points).unwrap();
-    assert_eq!(gl.render_mode(RenderMode::Select), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.render_mode(RenderMode::Select),
+        Err(Error::InvalidOperation)
+    );
     gl.end().unwrap();
     assert_eq!(gl.current_render_mode(), RenderMode::Render);
     // A size-0 buffer is a call of glSelectBuffer (§5.2).
@@ -106,29 +121,51 @@ fn select_buffer_errors() {
     assert_eq!(geti(&gl, GL_SELECTION_BUFFER_SIZE), 0);
     gl.select_buffer(4, 0x1000).unwrap();
     assert_eq!(geti(&gl, GL_SELECTION_BUFFER_SIZE), 4);
-    assert_eq!(gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER), Some(0x1000));
+    assert_eq!(
+        gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER),
+        Some(0x1000)
+    );
     gl.render_mode(RenderMode::Select).unwrap();
     let before = mode_state(&gl);
     assert_eq!(gl.select_buffer(8, 0x2000), Err(Error::InvalidOperation));
     assert_eq!(mode_state(&gl), before);
-    assert_eq!(gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER), Some(0x1000));
+    assert_eq!(
+        gl.render_mode_pointer(GL_SELECTION_BUFFER_POINTER),
+        Some(0x1000)
+    );
 }
 
 #[test]
 fn feedback_buffer_errors() {
     let mut gl = ctx(16, 16);
-    assert_eq!(gl.feedback_buffer(-1, FeedbackType::D2, 1), Err(Error::InvalidValue));
+    assert_eq!(
+        gl.feedback_buffer(-1, FeedbackType::D2, 1),
+        Err(Error::InvalidValue)
+    );
     gl.begin(Primitive::Points).unwrap();
-    assert_eq!(gl.feedback_buffer(4, FeedbackType::D3, 1), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.feedback_buffer(4, FeedbackType::D3, 1),
+        Err(Error::InvalidOperation)
+    );
     gl.end().unwrap();
     assert_eq!(geti(&gl, GL_FEEDBACK_BUFFER_SIZE), 0);
-    gl.feedback_buffer(4, FeedbackType::D3ColorTexture, 0x10).unwrap();
-    assert_eq!(geti(&gl, GL_FEEDBACK_BUFFER_TYPE), GL_3D_COLOR_TEXTURE as i32);
+    gl.feedback_buffer(4, FeedbackType::D3ColorTexture, 0x10)
+        .unwrap();
+    assert_eq!(
+        geti(&gl, GL_FEEDBACK_BUFFER_TYPE),
+        GL_3D_COLOR_TEXTURE as i32
+    );
     gl.render_mode(RenderMode::Feedback).unwrap();
     let before = mode_state(&gl);
-    assert_eq!(gl.feedback_buffer(8, FeedbackType::D2, 0x20), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.feedback_buffer(8, FeedbackType::D2, 0x20),
+        Err(Error::InvalidOperation)
+    );
     assert_eq!(mode_state(&gl), before);
-    assert_eq!(gl.render_mode_pointer(GL_FEEDBACK_BUFFER_POINTER), Some(0x10));
+    assert_eq!(
+        gl.render_mode_pointer(GL_FEEDBACK_BUFFER_POINTER),
+        Some(0x10)
+    );
 }
 
 #[test]
@@ -201,10 +238,23 @@ fn hit_records() {
     assert_eq!(
         v,
         vec![
-            0, 3221225471, 3221225471, // round(0.75 · (2³² − 1))
-            1, 1073741824, u32::MAX, 3, //
-            2, 0, half, 3, 5, //
-            2, half, half, 3, 7,
+            0,
+            3221225471,
+            3221225471, // round(0.75 · (2³² − 1))
+            1,
+            1073741824,
+            u32::MAX,
+            3, //
+            2,
+            0,
+            half,
+            3,
+            5, //
+            2,
+            half,
+            half,
+            3,
+            7,
         ]
     );
 }
@@ -228,7 +278,8 @@ fn selection_overflow() {
 #[test]
 fn feedback_tokens_and_vertices() {
     let mut gl = ctx(64, 48);
-    gl.feedback_buffer(1000, FeedbackType::D4ColorTexture, 1).unwrap();
+    gl.feedback_buffer(1000, FeedbackType::D4ColorTexture, 1)
+        .unwrap();
     gl.render_mode(RenderMode::Feedback).unwrap();
     gl.pass_through(7.5).unwrap();
     gl.color(2.0, 0.5, -1.0, 1.0); // clamped
@@ -279,7 +330,10 @@ fn feedback_of_clipped_and_culled_polygons() {
     gl.end().unwrap();
     let (_, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
     let pt = GL_PASS_THROUGH_TOKEN as f32;
-    let end = v.iter().position(|&x| x == pt).expect("the pass-through marker");
+    let end = v
+        .iter()
+        .position(|&x| x == pt)
+        .expect("the pass-through marker");
     assert_eq!(&v[end..], &[pt, 1.0], "the culled triangle is not fed back");
     // Every polygon is a triangle inside the window, covering x ∈ [0, 48].
     let mut i = 0;
@@ -289,7 +343,10 @@ fn feedback_of_clipped_and_culled_polygons() {
         assert_eq!(v[i + 1], 3.0);
         for k in 0..3 {
             let (x, y) = (v[i + 2 + 2 * k], v[i + 3 + 2 * k]);
-            assert!((0.0..=48.0).contains(&x) && (12.0..=36.0).contains(&y), "({x}, {y})");
+            assert!(
+                (0.0..=48.0).contains(&x) && (12.0..=36.0).contains(&y),
+                "({x}, {y})"
+            );
             xs.push(x);
         }
         i += 8;
@@ -305,7 +362,17 @@ fn feedback_overflow_and_types() {
     gl.pass_through(1.0).unwrap();
     gl.pass_through(2.0).unwrap();
     let (n, v) = feedback_values(gl.render_mode(RenderMode::Feedback).unwrap());
-    assert_eq!((n, v), (-1, vec![GL_PASS_THROUGH_TOKEN as f32, 1.0, GL_PASS_THROUGH_TOKEN as f32]));
+    assert_eq!(
+        (n, v),
+        (
+            -1,
+            vec![
+                GL_PASS_THROUGH_TOKEN as f32,
+                1.0,
+                GL_PASS_THROUGH_TOKEN as f32
+            ]
+        )
+    );
     // Exactly full is no overflow.
     gl.render_mode(RenderMode::Render).unwrap();
     gl.feedback_buffer(3, FeedbackType::D2, 1).unwrap();

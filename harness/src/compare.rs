@@ -327,7 +327,9 @@ fn run_capturing(
     let f = std::fs::File::create(log).map_err(|e| format!("creating {}: {e}", log.display()))?;
     let f2 = f.try_clone().map_err(|e| e.to_string())?;
     let out = match stdout {
-        Some(p) => std::fs::File::create(p).map_err(|e| format!("creating {}: {e}", p.display()))?,
+        Some(p) => {
+            std::fs::File::create(p).map_err(|e| format!("creating {}: {e}", p.display()))?
+        }
         None => f2.try_clone().map_err(|e| e.to_string())?,
     };
     cmd.stdin(Stdio::null()).stdout(out).stderr(f2);
@@ -546,4 +548,3 @@ pub fn text_difference(expected: &str, actual: &str) -> Option<String> {
         a.len()
     ))
 }
-
