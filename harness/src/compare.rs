@@ -386,6 +386,26 @@ pub fn resolved_libosmesa(mut cmd: Command) -> Option<String> {
         .map(|r| r.split(" (").next().unwrap_or("").trim().to_string())
 }
 
+/// Where two program outputs first differ, for a report line: None when
+/// they are identical.
+pub fn text_difference(expected: &str, actual: &str) -> Option<String> {
+    if expected == actual {
+        return None;
+    }
+    let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+    let n = e.len().max(a.len());
+    let i = (0..n).find(|&i| e.get(i) != a.get(i)).unwrap_or(n);
+    let show = |l: Option<&&str>| l.map_or("(no line)".to_string(), |l| format!("{l:?}"));
+    Some(format!(
+        "printed output differs at line {}: expected {}, got {} ({} vs {} lines)",
+        i + 1,
+        show(e.get(i)),
+        show(a.get(i)),
+        e.len(),
+        a.len()
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -527,24 +547,16 @@ mod tests {
         let p = side_by_side(&a, None);
         assert_eq!(p.get_pixel(2 * 6 + 1, 1).0, [255, 0, 255]);
     }
-}
 
-/// Where two program outputs first differ, for a report line: None when
-/// they are identical.
-pub fn text_difference(expected: &str, actual: &str) -> Option<String> {
-    if expected == actual {
-        return None;
+    #[test]
+    fn text_difference_names_the_first_differing_line() {
+        assert_eq!(text_difference("a\nb\n", "a\nb\n"), None);
+        let d = text_difference("a\nb\n", "a\nc\n").unwrap();
+        assert!(
+            d.contains("line 2") && d.contains("\"b\"") && d.contains("\"c\""),
+            "{d}"
+        );
+        let d = text_difference("a\n", "a\nextra\n").unwrap();
+        assert!(d.contains("line 2") && d.contains("(no line)"), "{d}");
     }
-    let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
-    let n = e.len().max(a.len());
-    let i = (0..n).find(|&i| e.get(i) != a.get(i)).unwrap_or(n);
-    let show = |l: Option<&&str>| l.map_or("(no line)".to_string(), |l| format!("{l:?}"));
-    Some(format!(
-        "printed output differs at line {}: expected {}, got {} ({} vs {} lines)",
-        i + 1,
-        show(e.get(i)),
-        show(a.get(i)),
-        e.len(),
-        a.len()
-    ))
 }
