@@ -333,6 +333,10 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenLists");
     CHECK(glIsList(1) == GL_FALSE, "unimplemented glIsList returns FALSE");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glIsList");
+    /* Implemented now (harness/c-tests/select.c has the rest): selection
+       mode before glSelectBuffer is an error, and glRenderMode returns 0. */
+    CHECK(glRenderMode(GL_SELECT) == 0, "glRenderMode(GL_SELECT) before glSelectBuffer returns 0");
+    EXPECT_ERR(GL_INVALID_OPERATION, "glRenderMode(GL_SELECT) before glSelectBuffer");
     (void)names;
 }
 
