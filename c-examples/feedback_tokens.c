@@ -6,13 +6,15 @@
  * the five feedback types, glPassThrough markers between the groups, and the
  * feedback array is printed token by token with a fixed format.  A buffer
  * too small for the values shows the overflow (-1).  Then the same set is
- * rendered normally for the image. */
+ * rendered normally for the image; a perspective part in a viewport of its
+ * own shows clip w. */
 #include "common.h"
 
 #define W 256
-#define H 192
+#define H 256
+#define H2 192 /* the orthographic part; the perspective part is above */
 
-static GLfloat buf[8192];
+static GLfloat buf[16384];
 
 static void group(float marker)
 {
@@ -23,9 +25,10 @@ static void scene(void)
 {
     GLubyte tex[4 * 4] = {255, 255, 255, 255, 40, 40, 200, 255, 40, 40, 200, 255, 255, 255, 255, 255};
 
+    glViewport(0, 0, W, H2);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    glOrtho(0, W, 0, H, -10, 10);
+    glOrtho(0, W, 0, H2, -10, 10);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
 
@@ -113,8 +116,7 @@ static void scene(void)
     glRectf(64, 72, 96, 104);
 
     group(5); /* clipped: a polygon across the left edge, a triangle across
-                 the near plane (z = 10 in eye space is z = -10 ... here the
-                 ortho volume is -10..10) */
+                 the near plane (eye z = 15 is nearer than glOrtho's -10) */
     glColor3f(0.25f, 0.75f, 1);
     glBegin(GL_POLYGON);
     glVertex2f(-24, 8);
@@ -190,7 +192,36 @@ static void scene(void)
         glEnd();
         glDisable(GL_LIGHTING);
     }
-    glPassThrough(9);
+
+    group(9); /* perspective: clip w in the 4D type, a triangle through the
+                 near plane, a receding quad strip, in a viewport above */
+    glViewport(0, H2, W, H - H2);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -0.25, 0.25, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.3f, -0.2f, -3);
+    glRotatef(30, 0, 1, 0);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0.25f, 0.25f);
+    glTexCoord2f(0, 0);
+    glVertex3f(-1, -1, 0);
+    glColor3f(0.25f, 1, 0.25f);
+    glTexCoord2f(1, 0);
+    glVertex3f(1, -1, 2.8f);
+    glColor3f(0.25f, 0.25f, 1);
+    glTexCoord2f(0, 1);
+    glVertex3f(0, 0.5f, -1);
+    glEnd();
+    glColor3f(0.6f, 0.6f, 0.2f);
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i < 4; i++) {
+        glVertex3f(-2 + 1.5f * i, 0.6f, -1 - 1.5f * i);
+        glVertex3f(-2 + 1.5f * i, 1.0f, -1 - 1.5f * i);
+    }
+    glEnd();
+    glPassThrough(10);
 }
 
 static int values_per_vertex(GLenum type)
@@ -257,7 +288,7 @@ int main(int argc, char **argv)
     GLint v;
 
     for (int t = 0; t < 5; t++) {
-        glFeedbackBuffer(8192, types[t], buf);
+        glFeedbackBuffer(16384, types[t], buf);
         glGetIntegerv(GL_FEEDBACK_BUFFER_TYPE, &v);
         bad |= v != (GLint)types[t];
         if (glRenderMode(GL_FEEDBACK) != 0)
