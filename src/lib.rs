@@ -8,6 +8,7 @@ pub mod gl;
 
 mod api;
 mod context;
+mod dlist;
 mod enums;
 mod error;
 mod feedback;
@@ -27,7 +28,8 @@ mod tnl;
 pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
-pub use context::{Context, ContextBuilder, TextureNamespace};
+pub use context::{Context, ContextBuilder, ShareGroup};
+pub use dlist::ListMode;
 pub use enums::*;
 pub use error::{Error, GlResult};
 pub use select::MAX_NAME_STACK_DEPTH;

@@ -418,3 +418,29 @@ fn nothing_is_rasterized_in_select_or_feedback_mode() {
     gl.rect(-1.0, -1.0, 1.0, 1.0).unwrap();
     assert_eq!(gl.read_image().get_pixel(8, 8).0, [255, 255, 255, 255]);
 }
+
+#[test]
+fn name_stack_and_pass_through_are_compiled_render_mode_is_not() {
+    let mut gl = ctx(16, 16);
+    gl.select_buffer(32, 1).unwrap();
+    gl.feedback_buffer(32, FeedbackType::D2, 2).unwrap();
+    gl.new_list(1, ListMode::Compile).unwrap();
+    gl.init_names().unwrap();
+    gl.push_name(8).unwrap();
+    gl.load_name(9).unwrap();
+    point(&mut gl, 0.0);
+    gl.pop_name().unwrap();
+    gl.pass_through(4.0).unwrap();
+    // Executed immediately, not compiled (§5.4).
+    gl.render_mode(RenderMode::Select).unwrap();
+    gl.end_list().unwrap();
+    assert_eq!(gl.current_render_mode(), RenderMode::Select);
+    assert_eq!(gl.name_stack(), &[] as &[u32], "compiling did not execute");
+    gl.call_list(1).unwrap();
+    let (n, v) = select_values(gl.render_mode(RenderMode::Feedback).unwrap());
+    assert_eq!((n, v), (1, vec![1, 2147483648, 2147483648, 9]));
+    gl.call_list(1).unwrap();
+    let (n, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let pt = GL_PASS_THROUGH_TOKEN as f32;
+    assert_eq!((n, v), (5, vec![GL_POINT_TOKEN as f32, 8.0, 8.0, pt, 4.0]));
+}

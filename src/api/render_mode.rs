@@ -1,7 +1,12 @@
 //! glRenderMode, selection (GL 1.5 §5.2) and feedback (§5.3) commands:
 //! glSelectBuffer, the name stack, glFeedbackBuffer, glPassThrough.
+//!
+//! The name stack commands and glPassThrough are compiled into display
+//! lists; glRenderMode, glSelectBuffer and glFeedbackBuffer are executed
+//! immediately (GL 1.5 §5.4).
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::{FeedbackType, RenderMode};
 use crate::error::{Error, GlResult};
 use crate::gl::*;
@@ -104,6 +109,7 @@ impl Context {
 
     /// glInitNames: empties the name stack.
     pub fn init_names(&mut self) -> GlResult {
+        compile!(self, |c| c.init_names());
         if self.selecting()? {
             self.modes.select.init_names();
         }
@@ -112,6 +118,7 @@ impl Context {
 
     /// glLoadName: replaces the top name. GL_INVALID_OPERATION on an empty stack.
     pub fn load_name(&mut self, name: u32) -> GlResult {
+        compile!(self, |c| c.load_name(name));
         if self.selecting()? {
             if self.modes.select.depth() == 0 {
                 return Err(Error::InvalidOperation);
@@ -123,6 +130,7 @@ impl Context {
 
     /// glPushName. GL_STACK_OVERFLOW on a full stack.
     pub fn push_name(&mut self, name: u32) -> GlResult {
+        compile!(self, |c| c.push_name(name));
         if self.selecting()? {
             if self.modes.select.depth() >= MAX_NAME_STACK_DEPTH {
                 return Err(Error::StackOverflow);
@@ -134,6 +142,7 @@ impl Context {
 
     /// glPopName. GL_STACK_UNDERFLOW on an empty stack.
     pub fn pop_name(&mut self) -> GlResult {
+        compile!(self, |c| c.pop_name());
         if self.selecting()? {
             if self.modes.select.depth() == 0 {
                 return Err(Error::StackUnderflow);
@@ -151,6 +160,7 @@ impl Context {
     /// glPassThrough: a marker in the feedback array; ignored in the other
     /// modes, illegal inside glBegin/glEnd.
     pub fn pass_through(&mut self, token: f32) -> GlResult {
+        compile!(self, |c| c.pass_through(token));
         self.outside_begin_end()?;
         if self.modes.mode == RenderMode::Feedback {
             self.modes.feedback.token(GL_PASS_THROUGH_TOKEN as f32);
