@@ -148,6 +148,13 @@ pub const PNAMES: &[u32] = &[
     GL_POLYGON_OFFSET_FILL,
     GL_POLYGON_OFFSET_FACTOR,
     GL_POLYGON_OFFSET_UNITS,
+    // Selection and feedback (tables 6.31, 6.32).
+    GL_RENDER_MODE,
+    GL_NAME_STACK_DEPTH,
+    GL_MAX_NAME_STACK_DEPTH,
+    GL_SELECTION_BUFFER_SIZE,
+    GL_FEEDBACK_BUFFER_SIZE,
+    GL_FEEDBACK_BUFFER_TYPE,
 ];
 
 /// All queryable state, plus the open-primitive flag. Must be taken
