@@ -11,6 +11,7 @@ mod context;
 mod dlist;
 mod enums;
 mod error;
+mod feedback;
 mod framebuffer;
 mod light;
 mod math;
@@ -19,16 +20,19 @@ mod math;
 mod pixel;
 mod prim;
 mod raster;
+mod select;
 mod state;
 mod texture;
 mod tnl;
 
+pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, ShareGroup};
 pub use dlist::ListMode;
 pub use enums::*;
 pub use error::{Error, GlResult};
+pub use select::MAX_NAME_STACK_DEPTH;
 pub use texture::object::TexTarget;
 
 pub use pixel::transfer::{

@@ -12,6 +12,7 @@ mod lists;
 mod missing;
 mod multitex;
 mod osmesa;
+mod select;
 mod teximage;
 mod texture;
 mod types;

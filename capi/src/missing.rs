@@ -182,11 +182,6 @@ pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
     crate::boundary::missing();
 }
@@ -203,11 +198,6 @@ pub extern "C" fn glGetMapfv(_target: GLenum, _query: GLenum, _v: *mut GLfloat) 
 
 #[no_mangle]
 pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
     crate::boundary::missing();
 }
 
@@ -277,11 +267,6 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glInitNames() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
@@ -293,11 +278,6 @@ pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -397,11 +377,6 @@ pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *co
 }
 
 #[no_mangle]
-pub extern "C" fn glPassThrough(_token: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
     crate::boundary::missing();
 }
@@ -413,16 +388,6 @@ pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -548,17 +513,6 @@ pub extern "C" fn glRasterPos4sv(_v: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(_src: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRenderMode(_mode: GLenum) -> GLint {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
     crate::boundary::missing();
 }
 

@@ -337,8 +337,10 @@ static void expect_missing(void)
         glGenLists(-1);
         EXPECT_ERR(GL_INVALID_VALUE, "glGenLists(-1)");
     }
-    CHECK(glRenderMode(GL_SELECT) == 0, "unimplemented glRenderMode returns 0");
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glRenderMode");
+    /* Implemented now (harness/c-tests/select.c has the rest): selection
+       mode before glSelectBuffer is an error, and glRenderMode returns 0. */
+    CHECK(glRenderMode(GL_SELECT) == 0, "glRenderMode(GL_SELECT) before glSelectBuffer returns 0");
+    EXPECT_ERR(GL_INVALID_OPERATION, "glRenderMode(GL_SELECT) before glSelectBuffer");
     (void)names;
 }
 

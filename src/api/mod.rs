@@ -9,6 +9,7 @@ mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;
+pub(crate) mod render_mode;
 mod teximage;
 mod texture;
 
