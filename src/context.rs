@@ -120,6 +120,8 @@ impl ContextBuilder {
             tex_capture: 0,
             fog_capture: false,
             fog_verts: Vec::new(),
+            edge_flag_capture: false,
+            edge_flag_verts: Vec::new(),
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
             clip_verts_untextured: Vec::new(),
@@ -178,6 +180,10 @@ pub struct Context {
     /// Fog coordinates recorded per vertex (fog from GL_FOG_COORD).
     pub(crate) fog_capture: bool,
     pub(crate) fog_verts: Vec<f32>,
+    /// Edge flags recorded per vertex (§2.6.2), parallel to `verts`, while
+    /// a polygon mode is LINE or POINT (they matter nowhere else).
+    pub(crate) edge_flag_capture: bool,
+    pub(crate) edge_flag_verts: Vec<bool>,
     pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
     clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
@@ -382,6 +388,9 @@ impl Context {
             )),
             fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
+            stipple: self.st.polygon.stipple.enabled.then(|| {
+                crate::raster::stipple::StippleMask::new(&self.st.polygon.stipple, self.fb.height)
+            }),
         }
     }
 
@@ -439,6 +448,10 @@ impl Context {
     ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
+        let unfilled = p.mode != [crate::enums::PolygonMode::Fill; 2];
+        // llvmpipe hands unfilled and stippled polygons to Mesa's draw
+        // pipeline, which then also applies the polygon offset.
+        let pipeline = unfilled || p.stipple.enabled;
         let ps = PrimState {
             viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
             depth_range: [v.near as f32, v.far as f32],
@@ -451,7 +464,15 @@ impl Context {
             },
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
-            offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
+            offset: (p.offset[0] && !pipeline).then_some((p.offset_factor, p.offset_units)),
+            poly_mode: p.mode,
+            pipeline,
+            pipe_offset: (p.offset_factor, p.offset_units, p.offset),
+            user_clip: self
+                .st
+                .transform
+                .clip
+                .clip_space(self.st.transform.projection.top()),
             point_size: self.st.raster.point_size,
             frag: self.frag_state(),
         };
@@ -459,6 +480,9 @@ impl Context {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
+            }
+            if unfilled && self.edge_flag_capture && self.edge_flag_verts.len() >= cv.len() {
+                asm = asm.with_edge_flags(&self.edge_flag_verts);
             }
             asm.run(mode, cv);
         }

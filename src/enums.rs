@@ -66,6 +66,11 @@ gl_enum!(
 );
 
 gl_enum!(
+    /// glPolygonMode rasterization modes (GL 1.5 §3.5.4).
+    PolygonMode { Point = GL_POINT, Line = GL_LINE, Fill = GL_FILL }
+);
+
+gl_enum!(
     /// glFrontFace.
     FrontFace { Cw = GL_CW, Ccw = GL_CCW }
 );
@@ -159,6 +164,10 @@ pub enum Cap {
     /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
     PolygonOffset(u8),
     StencilTest,
+    /// GL_CLIP_PLANEi, i < GL_MAX_CLIP_PLANES.
+    ClipPlane(u8),
+    PolygonStipple,
+    PolygonSmooth,
 }
 
 impl TryFrom<u32> for Cap {
@@ -190,6 +199,13 @@ impl TryFrom<u32> for Cap {
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
             GL_TEXTURE_GEN_Q => Cap::TexGen(3),
+            _ if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + crate::clip_planes::MAX_CLIP_PLANES as u32)
+                .contains(&v) =>
+            {
+                Cap::ClipPlane((v - GL_CLIP_PLANE0) as u8)
+            }
+            GL_POLYGON_STIPPLE => Cap::PolygonStipple,
+            GL_POLYGON_SMOOTH => Cap::PolygonSmooth,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -222,6 +238,9 @@ impl Cap {
                 GL_POLYGON_OFFSET_LINE,
                 GL_POLYGON_OFFSET_POINT,
             ][i as usize % 3],
+            Cap::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
+            Cap::PolygonStipple => GL_POLYGON_STIPPLE,
+            Cap::PolygonSmooth => GL_POLYGON_SMOOTH,
         }
     }
 
@@ -231,7 +250,6 @@ impl Cap {
         matches!(
             v,
             GL_AUTO_NORMAL
-                | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_SUM
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
@@ -239,8 +257,6 @@ impl Cap {
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
                 | GL_MULTISAMPLE
                 | GL_POINT_SMOOTH
-                | GL_POLYGON_SMOOTH
-                | GL_POLYGON_STIPPLE
                 | GL_SAMPLE_ALPHA_TO_COVERAGE
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE

@@ -7,6 +7,7 @@
 pub mod gl;
 
 mod api;
+mod clip_planes;
 mod context;
 mod enums;
 mod error;

@@ -9,7 +9,8 @@
 //! quads (0,1,2) (0,2,3) — or (0,1,3) (1,2,3) in a batch that needs clipping —, quad strips (i+2, i, i+3) (i, i+1, i+3), polygons
 //! (i+1, i+2, 0).
 
-use crate::enums::{Face, FrontFace, Primitive};
+use crate::clip_planes::{dot4, UserClip};
+use crate::enums::{Face, FrontFace, PolygonMode, Primitive};
 use crate::light::LitColor;
 use crate::math::Mat4;
 use crate::raster::fragment::FragState;
@@ -30,14 +31,33 @@ pub struct PrimState {
     pub flat: bool,
     /// glPointSize.
     pub point_size: f32,
-    /// Polygon offset (factor, units) for filled polygons, when enabled.
+    /// Polygon offset (factor, units) for filled polygons, when enabled
+    /// and applied by setup (outside the draw pipeline).
     pub offset: Option<(f32, f32)>,
     pub frag: FragState,
+    /// glPolygonMode of front and back faces (§3.5.4).
+    pub poly_mode: [PolygonMode; 2],
+    /// Triangles take the stages of Mesa's draw pipeline (unfilled polygons
+    /// or the polygon stipple on: see `prim_unfilled.rs`).
+    pub pipeline: bool,
+    /// In the pipeline: offset factor, units and the FILL/LINE/POINT enables.
+    pub pipe_offset: (f32, f32, [bool; 3]),
+    /// The enabled user clip planes in clip coordinates (§2.12).
+    pub user_clip: UserClip,
 }
+
+#[path = "prim_unfilled.rs"]
+mod unfilled;
+
+/// Edge k of a triangle (from its vertex k to vertex k+1 mod 3) is a
+/// boundary edge of the primitive it came from (Mesa's DRAW_PIPE_EDGE_FLAG_k).
+const E0: u8 = 1;
+const E1: u8 = 2;
+const E2: u8 = 4;
+const E_ALL: u8 = 7;
 
 // Clip-mask bit k is plane k of Mesa's draw module, in the order its
 // clipper visits them: right, left, top, bottom, near, far.
-const OUT_VIEW: u8 = 63;
 
 /// Plane `k` as (axis, sign): distance = sign·coord[axis] + w.
 const PLANES: [(usize, f32); 6] = [
@@ -55,13 +75,21 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
     sign * c[axis] + c[3]
 }
 
-fn outcode(c: &[f32; 4]) -> u8 {
+/// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
+/// plane (Mesa's clip-mask layout).
+fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     let mut o = 0;
     for k in 0..6 {
         // NaN distances count as outside.
         let d = plane_dist(k, c);
         if d.is_nan() || d < 0.0 {
             o |= 1 << k;
+        }
+    }
+    for (i, p) in user.planes[..user.count].iter().enumerate() {
+        let d = dot4(p, c);
+        if d.is_nan() || d < 0.0 {
+            o |= 1 << (6 + i);
         }
     }
     o
@@ -90,9 +118,11 @@ pub struct Assembler<'a> {
     pub scene: &'a mut Scene,
     pub state: u32,
     win: Vec<WinVert>,
-    codes: Vec<u8>,
+    codes: Vec<u16>,
     /// Back-face colours of two-sided lighting, per vertex.
     back: Option<&'a [LitColor]>,
+    /// glEdgeFlag of each vertex (None: all true).
+    edge_flags: Option<&'a [bool]>,
 }
 
 impl<'a> Assembler<'a> {
@@ -105,6 +135,23 @@ impl<'a> Assembler<'a> {
             win: Vec::new(),
             codes: Vec::new(),
             back: None,
+            edge_flags: None,
+        }
+    }
+
+    /// The edge flag of each vertex (§2.6.2), for polygon modes LINE and POINT.
+    pub fn with_edge_flags(mut self, flags: &'a [bool]) -> Self {
+        self.edge_flags = Some(flags);
+        self
+    }
+
+    /// Distance of clip-space `c` to clip-mask plane `k`.
+    #[inline]
+    fn dist(&self, k: usize, c: &[f32; 4]) -> f32 {
+        if k < 6 {
+            plane_dist(k, c)
+        } else {
+            dot4(&self.ps.user_clip.planes[k - 6], c)
         }
     }
 
@@ -116,7 +163,8 @@ impl<'a> Assembler<'a> {
 
     pub fn run<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
         self.codes.clear();
-        self.codes.extend(v.iter().map(|c| outcode(&c.clip)));
+        let user = &self.ps.user_clip;
+        self.codes.extend(v.iter().map(|c| outcode(&c.clip, user)));
         self.win.clear();
         let ps = self.ps;
         self.win.extend(v.iter().zip(&self.codes).map(|(c, &o)| {
@@ -136,7 +184,8 @@ impl<'a> Assembler<'a> {
         // volume through its clipping pipeline, which splits quads along
         // the 1–3 diagonal; unclipped batches go to llvmpipe's own quad
         // split along 0–2. The diagonal changes colours, so follow it.
-        let any_outside = self.codes.iter().any(|&c| c & OUT_VIEW != 0);
+        // Mesa's pipeline (unfilled polygons, stipple) splits them the same way.
+        let any_outside = self.ps.pipeline || self.codes.iter().any(|&c| c != 0);
         match mode {
             Primitive::Points => {
                 for i in 0..n {
@@ -160,46 +209,59 @@ impl<'a> Assembler<'a> {
             }
             Primitive::Triangles => {
                 for i in (0..n / 3 * 3).step_by(3) {
-                    self.tri(v, [i, i + 1, i + 2], i + 2);
+                    self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
                 }
             }
             Primitive::TriangleStrip => {
                 for i in 0..n.saturating_sub(2) {
+                    // Strips and fans draw every edge (§2.6.2: edge flags
+                    // apply to polygons, triangles and quads only).
                     if i & 1 == 1 {
-                        self.tri(v, [i + 1, i, i + 2], i + 2);
+                        self.tri(v, [i + 1, i, i + 2], i + 2, E_ALL);
                     } else {
-                        self.tri(v, [i, i + 1, i + 2], i + 2);
+                        self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
                     }
                 }
             }
             Primitive::TriangleFan => {
                 for i in 0..n.saturating_sub(2) {
-                    self.tri(v, [0, i + 1, i + 2], i + 2);
+                    self.tri(v, [0, i + 1, i + 2], i + 2, E_ALL);
                 }
             }
             Primitive::Quads => {
                 for i in (0..n / 4 * 4).step_by(4) {
+                    // The diagonal is not an edge of the quad.
                     if any_outside {
-                        self.tri(v, [i, i + 1, i + 3], i + 3);
-                        self.tri(v, [i + 1, i + 2, i + 3], i + 3);
+                        self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E2);
+                        self.tri(v, [i + 1, i + 2, i + 3], i + 3, E0 | E1);
                     } else {
-                        self.tri(v, [i, i + 1, i + 2], i + 3);
-                        self.tri(v, [i, i + 2, i + 3], i + 3);
+                        self.tri(v, [i, i + 1, i + 2], i + 3, E0 | E1);
+                        self.tri(v, [i, i + 2, i + 3], i + 3, E1 | E2);
                     }
                 }
             }
             Primitive::QuadStrip => {
                 let mut i = 0;
                 while i + 3 < n {
-                    self.tri(v, [i + 2, i, i + 3], i + 3);
-                    self.tri(v, [i, i + 1, i + 3], i + 3);
+                    self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2);
+                    self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E1);
                     i += 2;
                 }
             }
             Primitive::Polygon => {
                 // GL 1.5 §2.14.7: the first vertex provokes a polygon.
+                // Edges of the fan's interior diagonals are not drawn:
+                // (i+1 → i+2) always is, (i+2 → 0) on the last, (0 → i+1)
+                // on the first triangle.
                 for i in 0..n.saturating_sub(2) {
-                    self.tri(v, [i + 1, i + 2, 0], 0);
+                    let mut e = E0;
+                    if i == 0 {
+                        e |= E2;
+                    }
+                    if i + 3 == n {
+                        e |= E1;
+                    }
+                    self.tri(v, [i + 1, i + 2, 0], 0, e);
                 }
             }
         }
@@ -218,14 +280,14 @@ impl<'a> Assembler<'a> {
         if self.codes[i] != 0 {
             return;
         }
-        if let Some(p) = setup::setup_point(
-            &self.win[i],
-            &v[i].v,
-            self.ps.point_size,
-            self.ps.clip,
-            self.ps.fb_h,
-            self.state,
-        ) {
+        let w = self.win[i];
+        self.emit_point(&w, &v[i].v);
+    }
+
+    /// Sets up and bins a point at a window-space vertex.
+    fn emit_point(&mut self, w: &WinVert, attrs: &[f32]) {
+        let (size, clip, fb_h) = (self.ps.point_size, self.ps.clip, self.ps.fb_h);
+        if let Some(p) = setup::setup_point(w, attrs, size, clip, fb_h, self.state) {
             self.scene.add_point(p);
         }
     }
@@ -248,8 +310,8 @@ impl<'a> Assembler<'a> {
             while mask != 0 {
                 let k = mask.trailing_zeros() as usize;
                 mask &= mask - 1;
-                let d0 = plane_dist(k, &p.clip);
-                let d1 = plane_dist(k, &q.clip);
+                let d0 = self.dist(k, &p.clip);
+                let d1 = self.dist(k, &q.clip);
                 if d0.is_nan() || d1.is_nan() {
                     return;
                 }
@@ -279,18 +341,13 @@ impl<'a> Assembler<'a> {
             };
             (ea, eb)
         };
+        self.emit_line(&wa, &wb, [&pa, &pb], flat.as_ref().map(|f| &f[..]));
+    }
+
+    /// Sets up and bins a line between window-space vertices.
+    fn emit_line(&mut self, wa: &WinVert, wb: &WinVert, attrs: [&[f32]; 2], flat: Option<&[f32]>) {
         let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
-        let attrs: [&[f32]; 2] = [&pa, &pb];
-        if let Some(l) = setup::setup_line(
-            &wa,
-            &wb,
-            attrs,
-            flat.as_ref().map(|f| &f[..]),
-            sum,
-            clip,
-            fb_h,
-            self.state,
-        ) {
+        if let Some(l) = setup::setup_line(wa, wb, attrs, flat, sum, clip, fb_h, self.state) {
             self.scene.add_line(l);
         }
     }
@@ -336,12 +393,23 @@ impl<'a> Assembler<'a> {
         ccw != (self.ps.front_face == FrontFace::Ccw)
     }
 
-    fn tri<const N: usize>(&mut self, v: &[ClipVert<N>], idx: [usize; 3], pv: usize) {
+    fn tri<const N: usize>(
+        &mut self,
+        v: &[ClipVert<N>],
+        idx: [usize; 3],
+        pv: usize,
+        flags: u8,
+    ) {
         let c = idx.map(|i| self.codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return;
         }
         let mask = c[0] | c[1] | c[2];
+        // Edge k is drawn in LINE/POINT mode when it is a boundary edge and
+        // its first vertex's edge flag is set (Mesa's unfilled stage).
+        let edges: [bool; 3] = std::array::from_fn(|k| {
+            flags & (1 << k) != 0 && self.edge_flags.is_none_or(|f| f[idx[k]])
+        });
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
                 // Re-run this triangle with the back colours in place.
@@ -351,46 +419,56 @@ impl<'a> Assembler<'a> {
                 });
                 let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
                 let flat = self.ps.flat.then(|| bv[pvk].v);
+                let win = idx.map(|i| self.win[i]);
                 if mask == 0 {
-                    let w = idx.map(|i| self.win[i]);
-                    self.emit_tri(
-                        &w,
+                    self.post_clip_tri(
+                        &win,
                         [&bv[0].v, &bv[1].v, &bv[2].v],
                         flat.as_ref().map(|f| &f[..]),
+                        edges,
                     );
                 } else {
-                    let win = idx.map(|i| self.win[i]);
-                    self.clip_tri(&bv, &win, mask, flat.as_ref());
+                    self.clip_tri(&bv, &win, mask, flat.as_ref(), edges);
                 }
                 return;
             }
         }
         let flat = self.flat_color(v, pv);
+        let win = idx.map(|i| self.win[i]);
         if mask == 0 {
-            let w = idx.map(|i| self.win[i]);
-            self.emit_tri(&w, idx.map(|i| &v[i].v[..]), flat.as_ref().map(|f| &f[..]));
+            self.post_clip_tri(
+                &win,
+                idx.map(|i| &v[i].v[..]),
+                flat.as_ref().map(|f| &f[..]),
+                edges,
+            );
             return;
         }
         let cv = idx.map(|i| v[i]);
-        let win = idx.map(|i| self.win[i]);
-        self.clip_tri(&cv, &win, mask, flat.as_ref());
+        self.clip_tri(&cv, &win, mask, flat.as_ref(), edges);
     }
 
     /// Clips triangle `v` (window coordinates `win` where a vertex is
     /// inside) against the planes in `mask`, then emits the pieces.
+    /// `edges[k]`: the edge from vertex k is drawn in LINE/POINT mode.
     fn clip_tri<const N: usize>(
         &mut self,
         v: &[ClipVert<N>; 3],
         win: &[WinVert; 3],
-        mut mask: u8,
+        mut mask: u16,
         flat: Option<&[f32; N]>,
+        edges: [bool; 3],
     ) {
         // Sutherland–Hodgman against each plane a vertex is out of, in
         // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
         // new vertices interpolate from the vertex nearer the plane, and
-        // original vertices keep their window coordinates.
-        let mut poly: Vec<(ClipVert<N>, Option<WinVert>)> =
-            (0..3).map(|i| (v[i], Some(win[i]))).collect();
+        // original vertices keep their window coordinates. Each vertex
+        // carries whether the edge starting at it is drawn: an edge cut
+        // by a view-volume plane is not, one along a user plane is (Mesa
+        // copies NVIDIA there); a vertex coming back in continues the
+        // edge it lies on.
+        let mut poly: Vec<(ClipVert<N>, Option<WinVert>, bool)> =
+            (0..3).map(|i| (v[i], Some(win[i]), edges[i])).collect();
         let mut out = Vec::with_capacity(8);
         while mask != 0 && poly.len() >= 3 {
             let k = mask.trailing_zeros() as usize;
@@ -398,13 +476,13 @@ impl<'a> Assembler<'a> {
             out.clear();
             let n = poly.len();
             let mut prev = poly[0];
-            let mut dp_prev = plane_dist(k, &prev.0.clip);
+            let mut dp_prev = self.dist(k, &prev.0.clip);
             if dp_prev.is_nan() {
                 return;
             }
             for i in 1..=n {
                 let cur = poly[i % n];
-                let dp = plane_dist(k, &cur.0.clip);
+                let dp = self.dist(k, &cur.0.clip);
                 if dp.is_nan() {
                     return;
                 }
@@ -413,20 +491,21 @@ impl<'a> Assembler<'a> {
                 }
                 if (dp < 0.0) != (dp_prev < 0.0) {
                     let denom = dp - dp_prev;
-                    let nv = if dp < 0.0 {
+                    let (nv, edge) = if dp < 0.0 {
                         // Going out.
-                        if -dp < dp_prev {
+                        let nv = if -dp < dp_prev {
                             interp(dp / denom, &cur.0, &prev.0)
                         } else {
                             interp(-dp_prev / denom, &prev.0, &cur.0)
-                        }
+                        };
+                        (nv, k >= 6)
                     } else if -dp_prev < dp {
                         // Coming back in.
-                        interp(-dp_prev / denom, &prev.0, &cur.0)
+                        (interp(-dp_prev / denom, &prev.0, &cur.0), prev.2)
                     } else {
-                        interp(dp / denom, &cur.0, &prev.0)
+                        (interp(dp / denom, &cur.0, &prev.0), prev.2)
                     };
-                    out.push((nv, None));
+                    out.push((nv, None, edge));
                 }
                 prev = cur;
                 dp_prev = dp;
@@ -438,13 +517,32 @@ impl<'a> Assembler<'a> {
         }
         let w: Vec<WinVert> = poly
             .iter()
-            .map(|(c, w)| w.unwrap_or_else(|| self.clip_window(c)))
+            .map(|(c, w, _)| w.unwrap_or_else(|| self.clip_window(c)))
             .collect();
         // Mesa emits the clipped polygon as (i−1, i, 0) so the provoking
-        // vertex stays last.
-        for i in 2..w.len() {
+        // vertex stays last; of its edges, (i−1 → i) belongs to every
+        // triangle, (0 → 1) to the first and (n−1 → 0) to the last.
+        let n = poly.len();
+        for i in 2..n {
             let a: [&[f32]; 3] = [&poly[i - 1].0.v, &poly[i].0.v, &poly[0].0.v];
-            self.emit_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]));
+            let e = [poly[i - 1].2, i == n - 1 && poly[i].2, i == 2 && poly[0].2];
+            self.post_clip_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]), e);
+        }
+    }
+
+    /// A triangle past clipping: through the pipeline stages when they are
+    /// on, else straight to setup.
+    fn post_clip_tri(
+        &mut self,
+        w: &[WinVert; 3],
+        a: [&[f32]; 3],
+        flat: Option<&[f32]>,
+        edges: [bool; 3],
+    ) {
+        if self.ps.pipeline {
+            self.pipeline_tri(w, a, flat, edges);
+        } else {
+            self.emit_tri(w, a, flat);
         }
     }
 

@@ -75,6 +75,8 @@ pub struct Transform {
     /// One texture matrix stack per unit (the active unit's is current:
     /// `State::texture.active`).
     pub texture: Vec<MatrixStack>,
+    /// User clip planes (§2.12).
+    pub clip: crate::clip_planes::ClipPlanes,
 }
 
 impl Default for Transform {
@@ -86,6 +88,7 @@ impl Default for Transform {
             texture: (0..MAX_TEXTURE_UNITS)
                 .map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH))
                 .collect(),
+            clip: Default::default(),
         }
     }
 }
@@ -135,6 +138,12 @@ pub struct Polygon {
     pub offset_factor: f32,
     pub offset_units: f32,
     pub offset: [bool; 3],
+    /// glPolygonMode of front and back faces (§3.5.4).
+    pub mode: [PolygonMode; 2],
+    /// GL_POLYGON_SMOOTH (state only: llvmpipe draws such polygons aliased).
+    pub smooth: bool,
+    /// GL_POLYGON_STIPPLE and the pattern (table 6.13, polygon stipple).
+    pub stipple: crate::raster::stipple::Stipple,
 }
 
 impl Default for Polygon {
@@ -146,6 +155,9 @@ impl Default for Polygon {
             offset_factor: 0.0,
             offset_units: 0.0,
             offset: [false; 3],
+            mode: [PolygonMode::Fill; 2],
+            smooth: false,
+            stipple: Default::default(),
         }
     }
 }

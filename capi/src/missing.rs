@@ -50,11 +50,6 @@ pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _
 }
 
 #[no_mangle]
-pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glColorPointer(
     _size: GLint,
     _type: GLenum,
@@ -117,17 +112,7 @@ pub extern "C" fn glDrawPixels(
 }
 
 #[no_mangle]
-pub extern "C" fn glEdgeFlag(_flag: GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(_stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
     crate::boundary::missing();
 }
 
@@ -213,11 +198,6 @@ pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetMapdv(_target: GLenum, _query: GLenum, _v: *mut GLdouble) {
     crate::boundary::missing();
 }
@@ -234,11 +214,6 @@ pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
 
 #[no_mangle]
 pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
     crate::boundary::missing();
 }
 
@@ -445,16 +420,6 @@ pub extern "C" fn glPassThrough(_token: GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
     crate::boundary::missing();
 }
 

@@ -18,6 +18,8 @@ impl Context {
         self.tex_capture = self.textured_units();
         self.fog_capture = self.st.fog.enabled && self.st.fog.coord_src;
         self.fog_verts.clear();
+        self.edge_flag_capture = self.st.polygon.mode != [crate::enums::PolygonMode::Fill; 2];
+        self.edge_flag_verts.clear();
         for t in &mut self.tex_verts {
             t.clear();
         }
@@ -51,6 +53,9 @@ impl Context {
             if self.fog_capture {
                 self.fog_verts.push(self.st.current.fog_coord);
             }
+            if self.edge_flag_capture {
+                self.edge_flag_verts.push(self.st.current.edge_flag);
+            }
             let mut m = self.tex_capture;
             while m != 0 {
                 let u = m.trailing_zeros() as usize;
@@ -58,6 +63,11 @@ impl Context {
                 self.tex_verts[u].push(self.st.current.texcoord[u]);
             }
         }
+    }
+
+    /// glEdgeFlag: the current edge flag (GL 1.5 §2.6.2), legal anywhere.
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.st.current.edge_flag = flag;
     }
 
     /// glColor4f: the current colour (GL 1.5 §2.7).

@@ -128,6 +128,8 @@ impl Context {
             GL_CULL_FACE_MODE => (Enum, vec![e(st.polygon.cull_face.gl())]),
             GL_FRONT_FACE => (Enum, vec![e(st.polygon.front_face.gl())]),
             GL_SHADE_MODEL => (Enum, vec![e(st.polygon.shade_model.gl())]),
+            GL_POLYGON_MODE => (Enum, st.polygon.mode.iter().map(|m| e(m.gl())).collect()),
+            GL_MAX_CLIP_PLANES => (Int, vec![crate::clip_planes::MAX_CLIP_PLANES as f64]),
             GL_LIGHT_MODEL_AMBIENT => (Normalized, f4(st.light.model_ambient)),
             GL_LIGHT_MODEL_LOCAL_VIEWER => (Bool, vec![b(st.light.local_viewer)]),
             GL_LIGHT_MODEL_TWO_SIDE => (Bool, vec![b(st.light.two_side)]),

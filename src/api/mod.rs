@@ -7,6 +7,7 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod polygon;
 mod raster_state;
 mod teximage;
 mod texture;

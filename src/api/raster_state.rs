@@ -50,6 +50,12 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
             Cap::StencilTest => self.st.stencil.enabled = on,
+            Cap::ClipPlane(i) => {
+                let c = &mut self.st.transform.clip;
+                c.enabled = (c.enabled & !(1 << i)) | ((on as u8) << i);
+            }
+            Cap::PolygonStipple => self.st.polygon.stipple.enabled = on,
+            Cap::PolygonSmooth => self.st.polygon.smooth = on,
         }
         Ok(())
     }
@@ -93,6 +99,9 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
             Cap::StencilTest => self.st.stencil.enabled,
+            Cap::ClipPlane(i) => self.st.transform.clip.enabled & (1 << i) != 0,
+            Cap::PolygonStipple => self.st.polygon.stipple.enabled,
+            Cap::PolygonSmooth => self.st.polygon.smooth,
         }
     }
 

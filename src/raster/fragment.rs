@@ -30,6 +30,8 @@ pub struct FragState {
     /// The alpha test (§4.1.4): function and reference, when enabled;
     /// the reference already converted to 8 bits.
     pub alpha_test: Option<(CompareFunc, u8)>,
+    /// The polygon stipple (§3.5.2), when enabled: filled triangles only.
+    pub stipple: Option<super::stipple::StippleMask>,
 }
 
 /// Fog equations (§3.10).

@@ -6,6 +6,7 @@
 
 pub mod fragment;
 pub mod setup;
+pub mod stipple;
 pub mod textured;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -367,6 +368,9 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                 if ((v0 + e0.a * l64) | (v1 + e1.a * l64) | (v2 + e2.a * l64)) >= 0 {
                     mask |= 1 << l;
                 }
+            }
+            if let Some(s) = &st.stipple {
+                mask &= s.bits(x, y);
             }
             let step = BLOCK as i64;
             v0 += e0.a * step;

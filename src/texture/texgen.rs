@@ -273,7 +273,7 @@ fn sphere_factor(r: [f32; 3], rz1: f32) -> f32 {
 
 /// The eye plane p · M⁻¹ (§2.11.4), summed like Mesa's
 /// `_mesa_transform_vector`; singular M: p unchanged.
-fn eye_plane(p: [f32; 4], m: &Mat4) -> [f32; 4] {
+pub(crate) fn eye_plane(p: [f32; 4], m: &Mat4) -> [f32; 4] {
     match inverse(m) {
         Some(inv) => std::array::from_fn(|j| {
             ((p[0] * inv.at(0, j) + p[1] * inv.at(1, j)) + p[2] * inv.at(2, j))
