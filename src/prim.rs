@@ -393,13 +393,7 @@ impl<'a> Assembler<'a> {
         ccw != (self.ps.front_face == FrontFace::Ccw)
     }
 
-    fn tri<const N: usize>(
-        &mut self,
-        v: &[ClipVert<N>],
-        idx: [usize; 3],
-        pv: usize,
-        flags: u8,
-    ) {
+    fn tri<const N: usize>(&mut self, v: &[ClipVert<N>], idx: [usize; 3], pv: usize, flags: u8) {
         let c = idx.map(|i| self.codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return;

@@ -215,17 +215,22 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_POLYGON_OFFSET_FILL, Cap::PolygonOffset(0)),
         (GL_POLYGON_OFFSET_POINT, Cap::PolygonOffset(2)),
         (GL_STENCIL_TEST, Cap::StencilTest),
+        (GL_CLIP_PLANE0, Cap::ClipPlane(0)),
+        (GL_CLIP_PLANE0 + 7, Cap::ClipPlane(7)),
+        (GL_POLYGON_STIPPLE, Cap::PolygonStipple),
+        (GL_POLYGON_SMOOTH, Cap::PolygonSmooth),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [GL_CLIP_PLANE0, GL_CLIP_PLANE5, GL_LINE_STIPPLE] {
+    for v in [GL_AUTO_NORMAL, GL_LINE_STIPPLE] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
     // Not capabilities at all (refpage glEnable: GL_INVALID_ENUM).
-    for v in [GL_LIGHT7 + 1, GL_CLIP_PLANE5 + 1, GL_DEPTH_FUNC, GL_RGBA, 0] {
+    // GL_MAX_CLIP_PLANES is 8 (as in Mesa).
+    for v in [GL_LIGHT7 + 1, GL_CLIP_PLANE0 + 8, GL_DEPTH_FUNC, GL_RGBA, 0] {
         assert!(!Cap::is_known_unimplemented(v), "{v:#x}");
         decodes_as_invalid_enum::<Cap>(v);
     }
@@ -414,7 +419,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_CLIP_PLANE2] {
+    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_AUTO_NORMAL] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

@@ -315,16 +315,8 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
-    glPolygonMode(GL_FRONT, GL_POINT);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
-    glClipPlane(GL_CLIP_PLANE0, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glClipPlane");
     glLineWidth(-1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
-    glPolygonStipple(NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);
@@ -493,6 +485,17 @@ static void section_errors(void)
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
+    glEnable(GL_CLIP_PLANE0 + 8);
+    EXPECT_ERR(GL_INVALID_ENUM, "glEnable(GL_CLIP_PLANE0 + 8) (GL_MAX_CLIP_PLANES is 8)");
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FRONT);
+    EXPECT_ERR(GL_INVALID_ENUM, "glPolygonMode(bad mode)");
+    glPolygonMode(GL_FRONT_FACE, GL_LINE);
+    EXPECT_ERR(GL_INVALID_ENUM, "glPolygonMode(bad face)");
+    {
+        GLdouble eq[4];
+        glGetClipPlane(GL_LIGHT0, eq);
+        EXPECT_ERR(GL_INVALID_ENUM, "glGetClipPlane(bad plane)");
+    }
 
     /* Bad values (GL_INVALID_VALUE). */
 #define VALUE_ERR(call, what)                  \

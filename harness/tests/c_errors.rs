@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    polygon: PathBuf,
+    polygon_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,6 +86,25 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let polygon = out.join("polygon");
+        compile_c(
+            &src.join("polygon.c"),
+            &polygon,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let polygon_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("polygon-mesa");
+            compile_c(
+                &src.join("polygon.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
             threads,
@@ -91,6 +112,8 @@ fn built() -> &'static Built {
             lighting_mesa,
             texture,
             texture_mesa,
+            polygon,
+            polygon_mesa,
             out,
         }
     })
@@ -200,6 +223,24 @@ fn texture_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 70);
         }
         None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
+    }
+}
+
+#[test]
+fn polygon_and_clip_plane_errors_and_queries() {
+    let out = run(&built().polygon, &[], 46);
+    assert!(out.contains("ok glEdgeFlag(2) is true"));
+    assert!(out.contains("ok the plane is stored times the inverse modelview"));
+}
+
+/// The polygon expectations hold on Mesa too (minus the marked one).
+#[test]
+fn polygon_expectations_hold_on_mesa() {
+    match &built().polygon_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 45);
+        }
+        None => eprintln!("system libOSMesa not installed: polygon checks not run on Mesa"),
     }
 }
 

@@ -51,9 +51,27 @@ impl Context {
     /// LSB_FIRST). A buffer shorter than that is GL_INVALID_OPERATION.
     pub fn polygon_stipple(&mut self, pattern: &[u8]) -> GlResult {
         self.outside_begin_end()?;
+        let rows = self.unpack_polygon_stipple(pattern)?;
+        self.polygon_stipple_rows(rows)
+    }
+
+    /// The pattern of glPolygonStipple unpacked under the current unpack
+    /// parameters: row y (0 = bottom), bit x = column x. A display list
+    /// unpacks when it compiles the command (§5.4) and replays
+    /// [`Context::polygon_stipple_rows`].
+    pub fn unpack_polygon_stipple(&self, pattern: &[u8]) -> GlResult<[u32; 32]> {
         let mut bits = Vec::with_capacity(1024);
         unpack::unpack_index(&self.st.unpack, &stipple_image(), pattern, &mut bits)?;
-        self.st.polygon.stipple.set_bits(&bits);
+        let mut s = crate::raster::stipple::Stipple::default();
+        s.set_bits(&bits);
+        Ok(s.rows)
+    }
+
+    /// glPolygonStipple with the pattern already unpacked (see
+    /// [`Context::unpack_polygon_stipple`]).
+    pub fn polygon_stipple_rows(&mut self, rows: [u32; 32]) -> GlResult {
+        self.outside_begin_end()?;
+        self.st.polygon.stipple.rows = rows;
         Ok(())
     }
 

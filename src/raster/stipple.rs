@@ -33,7 +33,9 @@ impl Stipple {
 
     /// The 1024 bits of the pattern in [`Stipple::set_bits`] order.
     pub fn bits(&self) -> Vec<u32> {
-        (0..1024).map(|i| (self.rows[i / 32] >> (i % 32)) & 1).collect()
+        (0..1024)
+            .map(|i| (self.rows[i / 32] >> (i % 32)) & 1)
+            .collect()
     }
 }
 

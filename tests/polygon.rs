@@ -1,0 +1,316 @@
+//! glPolygonMode and edge flags, the polygon stipple and user clip planes
+//! through the Rust API: errors leave state unchanged, and the pixels are
+//! the ones GL 1.5 §3.5 and §2.12 say.
+
+mod common;
+
+use common::{assert_same_state, ctx, px, snapshot, window_coords};
+use softgl::gl::*;
+use softgl::*;
+
+const WHITE: [u8; 4] = [255; 4];
+
+fn lit(gl: &mut Context, x: u32, y: u32) -> bool {
+    px(&gl.read_image(), x, y) != [0, 0, 0, 0]
+}
+
+fn count(gl: &mut Context) -> usize {
+    let img = gl.read_image();
+    img.pixels().filter(|p| p.0 != [0, 0, 0, 0]).count()
+}
+
+fn quad(gl: &mut Context, mode: Primitive, v: &[(f32, f32)]) {
+    gl.begin(mode).unwrap();
+    for &(x, y) in v {
+        gl.vertex(x, y, 0.0, 1.0);
+    }
+    gl.end().unwrap();
+}
+
+#[test]
+fn polygon_mode_errors_change_nothing() {
+    let mut gl = ctx(8, 8);
+    let before = snapshot(&gl);
+    assert_eq!(Face::try_from(GL_LEFT), Err(Error::InvalidEnum));
+    assert_eq!(PolygonMode::try_from(GL_FILL + 1), Err(Error::InvalidEnum));
+    gl.begin(Primitive::Triangles).unwrap();
+    assert_eq!(
+        gl.polygon_mode(Face::Front, PolygonMode::Line),
+        Err(Error::InvalidOperation)
+    );
+    gl.end().unwrap();
+    assert_same_state(&before, &snapshot(&gl), "glPolygonMode inside begin/end");
+    gl.polygon_mode(Face::Back, PolygonMode::Point).unwrap();
+    assert_eq!(
+        gl.get_integers(GL_POLYGON_MODE),
+        Ok(vec![GL_FILL as i32, GL_POINT as i32])
+    );
+}
+
+#[test]
+fn line_mode_draws_the_boundary_of_quads_and_polygons_only() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    let sq = [(4.5, 4.5), (26.5, 4.5), (26.5, 26.5), (4.5, 26.5)];
+    for mode in [Primitive::Quads, Primitive::Polygon] {
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        quad(&mut gl, mode, &sq);
+        // The outline: the four sides, no diagonal.
+        assert!(lit(&mut gl, 15, 4) && lit(&mut gl, 26, 15), "{mode:?}");
+        assert!(lit(&mut gl, 15, 26) && lit(&mut gl, 4, 15), "{mode:?}");
+        assert!(!lit(&mut gl, 15, 15) && !lit(&mut gl, 16, 16), "{mode:?}");
+        assert_eq!(count(&mut gl), 4 * 22, "{mode:?}");
+    }
+    // A triangle fan draws its inner spokes (§2.6.2: edge flags apply to
+    // independent triangles, quads and polygons).
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    quad(&mut gl, Primitive::TriangleFan, &sq);
+    assert!(lit(&mut gl, 15, 15));
+}
+
+#[test]
+fn edge_flags_hide_the_edge_from_their_vertex() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    gl.begin(Primitive::Triangles).unwrap();
+    gl.edge_flag(true);
+    gl.vertex(4.5, 4.5, 0.0, 1.0);
+    gl.edge_flag(false);
+    gl.vertex(26.5, 4.5, 0.0, 1.0); // hides 26,4 → 4,26
+    gl.edge_flag(true);
+    gl.vertex(4.5, 26.5, 0.0, 1.0);
+    gl.end().unwrap();
+    assert!(lit(&mut gl, 15, 4), "bottom edge");
+    assert!(lit(&mut gl, 4, 15), "left edge");
+    assert!(
+        !lit(&mut gl, 15, 15) && !lit(&mut gl, 16, 15),
+        "hypotenuse hidden"
+    );
+    assert_eq!(gl.get_booleans(GL_EDGE_FLAG), Ok(vec![true]));
+    // In POINT mode the same flag removes the vertex.
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Point)
+        .unwrap();
+    gl.begin(Primitive::Triangles).unwrap();
+    gl.vertex(4.5, 4.5, 0.0, 1.0);
+    gl.edge_flag(false);
+    gl.vertex(26.5, 4.5, 0.0, 1.0);
+    gl.edge_flag(true);
+    gl.vertex(4.5, 26.5, 0.0, 1.0);
+    gl.end().unwrap();
+    assert!(lit(&mut gl, 4, 4) && lit(&mut gl, 4, 26) && !lit(&mut gl, 26, 4));
+    assert_eq!(count(&mut gl), 2);
+}
+
+#[test]
+fn front_and_back_modes_follow_the_facing() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    gl.polygon_mode(Face::Front, PolygonMode::Fill).unwrap();
+    gl.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
+    let ccw = [(4.5, 4.5), (26.5, 4.5), (26.5, 26.5), (4.5, 26.5)];
+    quad(&mut gl, Primitive::Quads, &ccw);
+    assert!(lit(&mut gl, 15, 15), "front face filled");
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    let cw = [ccw[0], ccw[3], ccw[2], ccw[1]];
+    quad(&mut gl, Primitive::Quads, &cw);
+    assert!(
+        !lit(&mut gl, 15, 15) && lit(&mut gl, 15, 4),
+        "back face outlined"
+    );
+    // Culling decides before the mode: culled back faces draw nothing.
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.enable(Cap::CullFace).unwrap();
+    quad(&mut gl, Primitive::Quads, &cw);
+    assert_eq!(count(&mut gl), 0);
+}
+
+#[test]
+fn polygon_offset_line_moves_outlines_only_when_enabled() {
+    let mut gl = ctx(16, 16);
+    window_coords(&mut gl);
+    gl.enable(Cap::DepthTest).unwrap();
+    gl.depth_func(CompareFunc::Always).unwrap();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    gl.polygon_offset(0.0, 8.0).unwrap();
+    let sq = [(2.5, 2.5), (12.5, 2.5), (12.5, 12.5), (2.5, 12.5)];
+    let depth_at = |gl: &mut Context| {
+        let mut d = [0u8; 4];
+        gl.read_pixels(
+            6,
+            2,
+            1,
+            1,
+            PixelFormat::DepthComponent,
+            PixelType::UnsignedInt,
+            &mut d,
+        )
+        .unwrap();
+        u32::from_ne_bytes(d) >> 8
+    };
+    quad(&mut gl, Primitive::Quads, &sq);
+    let plain = depth_at(&mut gl);
+    assert_eq!(plain, 8_388_608);
+    // GL_POLYGON_OFFSET_FILL does not apply to LINE mode.
+    gl.enable(Cap::PolygonOffset(0)).unwrap();
+    quad(&mut gl, Primitive::Quads, &sq);
+    assert_eq!(depth_at(&mut gl), plain);
+    gl.enable(Cap::PolygonOffset(1)).unwrap();
+    quad(&mut gl, Primitive::Quads, &sq);
+    // 8 units of 2 LSB each (llvmpipe, FINDINGS §3.5): 0.5 + 16/(2^24 − 1)
+    // in float, quantized — 8388623 on Mesa too.
+    assert_eq!(depth_at(&mut gl), 8_388_623);
+}
+
+#[test]
+fn stipple_masks_filled_polygons_in_window_coordinates() {
+    let mut gl = ctx(64, 64);
+    window_coords(&mut gl);
+    // Only column 3 of row 5.
+    let mut pat = [0u8; 128];
+    pat[5 * 4] = 0x10;
+    gl.polygon_stipple(&pat).unwrap();
+    gl.enable(Cap::PolygonStipple).unwrap();
+    gl.rect(0.0, 0.0, 64.0, 64.0).unwrap();
+    let img = gl.read_image();
+    for (x, y) in [(3, 5), (35, 5), (3, 37), (35, 37)] {
+        assert_eq!(px(&img, x, y), WHITE, "({x}, {y})");
+    }
+    assert_eq!(count(&mut gl), 4);
+    // Lines are not stippled.
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    quad(&mut gl, Primitive::Lines, &[(0.5, 10.5), (40.5, 10.5)]);
+    assert_eq!(count(&mut gl), 40);
+    // Disabled: no mask.
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.disable(Cap::PolygonStipple).unwrap();
+    gl.rect(0.0, 0.0, 64.0, 64.0).unwrap();
+    assert_eq!(count(&mut gl), 64 * 64);
+}
+
+#[test]
+fn stipple_unpack_and_pack_follow_the_pixel_store() {
+    let mut gl = ctx(4, 4);
+    let mut pat = [0u8; 128];
+    for (i, b) in pat.iter_mut().enumerate() {
+        *b = (i * 29 + 7) as u8;
+    }
+    // Too short a buffer: refused, pattern unchanged.
+    let before = snapshot(&gl);
+    assert_eq!(
+        gl.polygon_stipple(&pat[..127]),
+        Err(Error::InvalidOperation)
+    );
+    assert_same_state(&before, &snapshot(&gl), "short glPolygonStipple");
+    let mut out = [0u8; 128];
+    gl.get_polygon_stipple(&mut out).unwrap();
+    assert_eq!(out, [0xff; 128], "the initial pattern is all ones");
+    assert_eq!(
+        gl.get_polygon_stipple(&mut [0u8; 127]),
+        Err(Error::InvalidOperation)
+    );
+    // LSB_FIRST on unpack reverses each byte's bits.
+    gl.pixel_store(GL_UNPACK_LSB_FIRST, 1.0).unwrap();
+    gl.polygon_stipple(&pat).unwrap();
+    gl.pixel_store(GL_UNPACK_LSB_FIRST, 0.0).unwrap();
+    gl.get_polygon_stipple(&mut out).unwrap();
+    let rev: Vec<u8> = pat.iter().map(|b| b.reverse_bits()).collect();
+    assert_eq!(out.to_vec(), rev);
+    // SKIP_PIXELS 4 shifts each row by half a byte.
+    gl.pixel_store(GL_UNPACK_SKIP_PIXELS, 4.0).unwrap();
+    gl.pixel_store(GL_UNPACK_ALIGNMENT, 1.0).unwrap();
+    assert_eq!(gl.polygon_stipple_bytes(false), 32 * 4 + 1);
+    let mut src = vec![0u8; 32 * 5];
+    gl.pixel_store(GL_UNPACK_ROW_LENGTH, 40.0).unwrap();
+    for y in 0..32 {
+        for k in 0..4 {
+            let b = pat[y * 4 + k];
+            src[y * 5 + k] |= b >> 4;
+            src[y * 5 + k + 1] |= b << 4;
+        }
+    }
+    gl.polygon_stipple(&src).unwrap();
+    gl.get_polygon_stipple(&mut out).unwrap();
+    assert_eq!(out, pat);
+}
+
+#[test]
+fn clip_plane_errors_and_queries() {
+    let mut gl = ctx(8, 8);
+    let before = snapshot(&gl);
+    assert_eq!(
+        gl.clip_plane(GL_CLIP_PLANE0 + 8, [1.0; 4]),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        gl.get_clip_plane(GL_CLIP_PLANE0 - 1),
+        Err(Error::InvalidEnum)
+    );
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(
+        gl.clip_plane(GL_CLIP_PLANE0, [1.0; 4]),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.get_clip_plane(GL_CLIP_PLANE0),
+        Err(Error::InvalidOperation)
+    );
+    gl.end().unwrap();
+    assert_same_state(&before, &snapshot(&gl), "failed glClipPlane");
+    assert_eq!(gl.get_clip_plane(GL_CLIP_PLANE0 + 7), Ok([0.0; 4]));
+    assert_eq!(gl.get_integers(GL_MAX_CLIP_PLANES), Ok(vec![8]));
+    // Stored in eye coordinates: under a scale by 2 in x, x ≥ 1 is x_eye ≥ 2.
+    gl.scale(2.0, 1.0, 1.0).unwrap();
+    gl.clip_plane(GL_CLIP_PLANE0 + 3, [1.0, 0.0, 0.0, -1.0])
+        .unwrap();
+    assert_eq!(
+        gl.get_clip_plane(GL_CLIP_PLANE0 + 3),
+        Ok([0.5, 0.0, 0.0, -1.0])
+    );
+    gl.enable(Cap::ClipPlane(3)).unwrap();
+    assert!(gl.is_enabled(Cap::ClipPlane(3)));
+    assert!(gl.eye_point_inside_clip_planes([2.5, 0.0, 0.0, 1.0]));
+    assert!(!gl.eye_point_inside_clip_planes([1.5, 0.0, 0.0, 1.0]));
+    gl.disable(Cap::ClipPlane(3)).unwrap();
+    assert!(gl.eye_point_inside_clip_planes([1.5, 0.0, 0.0, 1.0]));
+}
+
+#[test]
+fn user_planes_clip_points_lines_and_polygons() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    // Keep x ≤ 16 (window x under the identity modelview and ortho).
+    gl.clip_plane(GL_CLIP_PLANE0 + 2, [-1.0, 0.0, 0.0, 16.0])
+        .unwrap();
+    gl.enable(Cap::ClipPlane(2)).unwrap();
+    gl.rect(0.0, 0.0, 32.0, 32.0).unwrap();
+    assert_eq!(count(&mut gl), 16 * 32);
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    quad(&mut gl, Primitive::Lines, &[(0.5, 3.5), (31.5, 3.5)]);
+    assert!(lit(&mut gl, 15, 3) && !lit(&mut gl, 16, 3));
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    quad(&mut gl, Primitive::Points, &[(10.5, 10.5), (20.5, 10.5)]);
+    assert!(lit(&mut gl, 10, 10) && !lit(&mut gl, 20, 10));
+    // The edge along a user plane is drawn in LINE mode.
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    quad(
+        &mut gl,
+        Primitive::Quads,
+        &[(4.5, 4.5), (28.5, 4.5), (28.5, 28.5), (4.5, 28.5)],
+    );
+    assert!(lit(&mut gl, 15, 16), "new edge at x = 16");
+    // Disabled again: nothing is clipped.
+    gl.disable(Cap::ClipPlane(2)).unwrap();
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Fill)
+        .unwrap();
+    gl.rect(0.0, 0.0, 32.0, 32.0).unwrap();
+    assert_eq!(count(&mut gl), 32 * 32);
+}
