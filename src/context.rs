@@ -448,7 +448,19 @@ impl Context {
     ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
-        let unfilled = p.mode != [crate::enums::PolygonMode::Fill; 2];
+        // Mesa's state tracker gives a culled face the other face's mode,
+        // so culling one face of two modes avoids the draw pipeline.
+        let mut poly_mode = p.mode;
+        if self.st.enables.cull_face {
+            use crate::enums::Face;
+            if matches!(p.cull_face, Face::Front | Face::FrontAndBack) {
+                poly_mode[0] = poly_mode[1];
+            }
+            if matches!(p.cull_face, Face::Back | Face::FrontAndBack) {
+                poly_mode[1] = poly_mode[0];
+            }
+        }
+        let unfilled = poly_mode != [crate::enums::PolygonMode::Fill; 2];
         // llvmpipe hands unfilled and stippled polygons to Mesa's draw
         // pipeline, which then also applies the polygon offset.
         let pipeline = unfilled || p.stipple.enabled;
@@ -465,7 +477,7 @@ impl Context {
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
             offset: (p.offset[0] && !pipeline).then_some((p.offset_factor, p.offset_units)),
-            poly_mode: p.mode,
+            poly_mode,
             pipeline,
             pipe_offset: (p.offset_factor, p.offset_units, p.offset),
             user_clip: self
