@@ -314,3 +314,53 @@ fn user_planes_clip_points_lines_and_polygons() {
     gl.rect(0.0, 0.0, 32.0, 32.0).unwrap();
     assert_eq!(count(&mut gl), 32 * 32);
 }
+
+/// A smooth quad whose colours show the diagonal it is split along.
+fn colour_quad(gl: &mut Context) -> image::RgbaImage {
+    gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    gl.begin(Primitive::Quads).unwrap();
+    for (i, (x, y)) in [(2.5, 2.5), (29.5, 3.5), (28.5, 29.5), (3.5, 28.5)]
+        .into_iter()
+        .enumerate()
+    {
+        let c = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 1.0, 1.0],
+        ][i];
+        gl.color(c[0], c[1], c[2], 1.0);
+        gl.vertex(x, y, 0.0, 1.0);
+    }
+    gl.end().unwrap();
+    gl.read_image()
+}
+
+#[test]
+fn a_culled_face_takes_the_other_faces_mode() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    let filled = colour_quad(&mut gl);
+    // Back faces outlined: the quad goes through the unfilled stage, which
+    // splits it along the other diagonal (Mesa's draw pipeline).
+    gl.polygon_mode(Face::Back, PolygonMode::Line).unwrap();
+    let unfilled = colour_quad(&mut gl);
+    assert_ne!(filled, unfilled);
+    // Culling back faces makes the back mode irrelevant: drawn as FILL.
+    gl.enable(Cap::CullFace).unwrap();
+    assert_eq!(colour_quad(&mut gl), filled);
+}
+
+/// GL_POLYGON_SMOOTH is state only: llvmpipe draws such polygons aliased
+/// (measured: the same pixels with and without it, also under
+/// GL_SRC_ALPHA_SATURATE blending).
+#[test]
+fn polygon_smooth_is_state_only() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    let plain = colour_quad(&mut gl);
+    gl.enable(Cap::PolygonSmooth).unwrap();
+    assert!(gl.is_enabled(Cap::PolygonSmooth));
+    assert_eq!(gl.get_booleans(GL_POLYGON_SMOOTH), Ok(vec![true]));
+    assert_eq!(colour_quad(&mut gl), plain);
+}
