@@ -18,11 +18,12 @@ const TILES: [u32; 4] = [8, 16, 64, 256];
 /// A scene: GL commands drawn into a fresh W × H context.
 type Scene = fn(&mut Context);
 
-const SCENES: [(&str, Scene); 4] = [
+const SCENES: [(&str, Scene); 5] = [
     ("smooth_depth_triangles", smooth_depth_triangles),
     ("clipped_perspective", clipped_perspective),
     ("lines_points", lines_points),
     ("scissor_blend", scissor_blend),
+    ("polygon_modes", polygon_modes),
 ];
 
 struct Frame {
@@ -355,6 +356,56 @@ fn scissor_blend(gl: &mut Context) {
     gl.scissor(100, 50, 37, 41).unwrap();
     gl.clear_color(0.0, 1.0, 0.0, 1.0);
     gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+}
+
+/// Polygon modes LINE/POINT with offset, the window-aligned stipple and a
+/// user clip plane, over smooth depth-tested triangles.
+fn polygon_modes(gl: &mut Context) {
+    window_coords(gl);
+    gl.enable(Cap::DepthTest).unwrap();
+    gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT).unwrap();
+    let mut pat = [0u8; 128];
+    for (i, b) in pat.iter_mut().enumerate() {
+        *b = (i as u8).wrapping_mul(37) ^ 0x5a;
+    }
+    gl.polygon_stipple(&pat).unwrap();
+    gl.clip_plane(GL_CLIP_PLANE0 + 1, [-1.0, 0.3, 0.0, 170.0])
+        .unwrap();
+    let mut r = Rng(7);
+    for k in 0..60 {
+        let mode = [PolygonMode::Fill, PolygonMode::Line, PolygonMode::Point][k % 3];
+        gl.polygon_mode(Face::Front, mode).unwrap();
+        gl.polygon_mode(Face::Back, [PolygonMode::Line, PolygonMode::Fill][k % 2])
+            .unwrap();
+        let stipple = k % 4 == 0;
+        let clip = k % 5 < 2;
+        let cap = |gl: &mut Context, c: Cap, on: bool| {
+            if on {
+                gl.enable(c).unwrap()
+            } else {
+                gl.disable(c).unwrap()
+            }
+        };
+        cap(gl, Cap::PolygonStipple, stipple);
+        cap(gl, Cap::ClipPlane(1), clip);
+        cap(gl, Cap::PolygonOffset(1), k % 3 == 1);
+        gl.polygon_offset(1.0, -2.0).unwrap();
+        gl.begin(Primitive::Polygon).unwrap();
+        let (cx, cy) = (r.f(0.0, W as f32), r.f(0.0, H as f32));
+        for i in 0..5 {
+            let a = i as f32 * 1.2566 + r.f(0.0, 0.4);
+            gl.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
+            gl.edge_flag(i != 3 || k % 7 != 0);
+            let rad = r.f(10.0, 45.0);
+            gl.vertex(cx + rad * a.cos(), cy + rad * a.sin(), r.f(-0.9, 0.9), 1.0);
+        }
+        gl.end().unwrap();
+    }
+}
+
+#[test]
+fn polygon_modes_invariant() {
+    check("polygon_modes", polygon_modes, 1000);
 }
 
 #[test]
