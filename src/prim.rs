@@ -214,8 +214,10 @@ impl<'a> Assembler<'a> {
             }
             Primitive::TriangleStrip => {
                 for i in 0..n.saturating_sub(2) {
-                    // Strips and fans draw every edge (§2.6.2: edge flags
-                    // apply to polygons, triangles and quads only).
+                    // Every edge of a strip or fan triangle is a boundary
+                    // edge. GL 1.5 §2.6.2 gives edge flags to polygons,
+                    // triangles and quads only, but Mesa applies each
+                    // vertex's flag here too (measured), and so do we.
                     if i & 1 == 1 {
                         self.tri(v, [i + 1, i, i + 2], i + 2, E_ALL);
                     } else {
@@ -457,10 +459,11 @@ impl<'a> Assembler<'a> {
         // plane order, as Mesa's draw_pipe_clip does it (GL 1.5 §2.12):
         // new vertices interpolate from the vertex nearer the plane, and
         // original vertices keep their window coordinates. Each vertex
-        // carries whether the edge starting at it is drawn: an edge cut
-        // by a view-volume plane is not, one along a user plane is (Mesa
-        // copies NVIDIA there); a vertex coming back in continues the
-        // edge it lies on.
+        // carries whether the edge starting at it is drawn: a vertex coming
+        // back in continues the edge it lies on; the new edge along a user
+        // plane is drawn, but the one along a view-volume plane is not —
+        // Mesa departs there from §2.12, which flags every edge introduced
+        // by clipping as boundary, and its pixels are the reference.
         let mut poly: Vec<(ClipVert<N>, Option<WinVert>, bool)> =
             (0..3).map(|i| (v[i], Some(win[i]), edges[i])).collect();
         let mut out = Vec::with_capacity(8);
