@@ -7,6 +7,11 @@
 //! POINT their first vertices (0, 1, 2). Lines and points are the ordinary
 //! line and point primitives of §3.4 and §3.3, with the polygon's colours
 //! (the provoking vertex's under flat shading).
+//!
+//! One departure from Mesa: with GL_POLYGON_STIPPLE on, Mesa's pstipple
+//! stage also stipples the lines and points of LINE/POINT polygons; §3.5.4
+//! rasterizes them as lines and points, which the polygon stipple does not
+//! touch, and so does softgl.
 
 use super::{Assembler, PolygonMode, WinVert};
 use crate::enums::{Face, FrontFace};
