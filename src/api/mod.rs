@@ -8,6 +8,7 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod polygon;
 mod raster_state;
 pub(crate) mod render_mode;
 mod teximage;
