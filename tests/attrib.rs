@@ -57,6 +57,11 @@ fn mutate(gl: &mut Context) {
     gl.tex_env(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &[GL_DECAL as f32])
         .unwrap();
     gl.list_base(40).unwrap(); // list
+    gl.polygon_mode(Face::Back, PolygonMode::Line).unwrap(); // polygon
+    gl.enable(Cap::PolygonStipple).unwrap();
+    gl.polygon_stipple(&[0x55; 128]).unwrap(); // polygon stipple
+    gl.clip_plane(GL_CLIP_PLANE2, [1.0, 0.0, 0.0, 0.5]).unwrap(); // transform
+    gl.enable(Cap::ClipPlane(2)).unwrap();
 }
 
 #[test]
@@ -79,6 +84,29 @@ fn pop_all_attrib_bits_restores_every_group() {
     gl.active_texture(GL_TEXTURE1).unwrap();
     assert!(!gl.is_enabled(Cap::Texture(TexTarget::T2D)));
     assert_eq!(gl.get_integers(GL_TEXTURE_BINDING_2D).unwrap(), vec![0]);
+    assert_eq!(gl.get_clip_plane(GL_CLIP_PLANE2).unwrap(), [0.0; 4]);
+    assert!(!gl.is_enabled(Cap::ClipPlane(2)));
+    let mut pat = [0u8; 128];
+    gl.get_polygon_stipple(&mut pat).unwrap();
+    assert_eq!(pat, [0xff; 128]);
+}
+
+#[test]
+fn the_stipple_pattern_is_its_own_group() {
+    let mut gl = ctx(16, 16);
+    gl.push_attrib(GL_POLYGON_BIT).unwrap();
+    gl.polygon_stipple(&[0x0f; 128]).unwrap();
+    gl.enable(Cap::PolygonStipple).unwrap();
+    gl.pop_attrib().unwrap();
+    assert!(!gl.is_enabled(Cap::PolygonStipple));
+    let mut pat = [0u8; 128];
+    gl.get_polygon_stipple(&mut pat).unwrap();
+    assert_eq!(pat, [0x0f; 128], "GL_POLYGON_BIT leaves the pattern");
+    gl.push_attrib(GL_POLYGON_STIPPLE_BIT).unwrap();
+    gl.polygon_stipple(&[0xf0; 128]).unwrap();
+    gl.pop_attrib().unwrap();
+    gl.get_polygon_stipple(&mut pat).unwrap();
+    assert_eq!(pat, [0x0f; 128]);
 }
 
 #[test]

@@ -208,9 +208,14 @@ impl Context {
             st.raster.line_width = s.raster.line_width;
         }
         if m & GL_POLYGON_BIT != 0 {
-            let shade = st.polygon.shade_model;
+            // The shade model is lighting state, the pattern its own group.
+            let (shade, rows) = (st.polygon.shade_model, st.polygon.stipple.rows);
             st.polygon = s.polygon;
             st.polygon.shade_model = shade;
+            st.polygon.stipple.rows = rows;
+        }
+        if m & GL_POLYGON_STIPPLE_BIT != 0 {
+            st.polygon.stipple.rows = s.polygon.stipple.rows;
         }
         if m & GL_LIGHTING_BIT != 0 {
             st.light = s.light.clone();
@@ -230,6 +235,7 @@ impl Context {
         }
         if m & GL_TRANSFORM_BIT != 0 {
             st.transform.mode = s.transform.mode;
+            st.transform.clip.eye = s.transform.clip.eye;
         }
         if m & GL_COLOR_BUFFER_BIT != 0 {
             st.color = s.color;
