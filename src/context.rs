@@ -74,8 +74,8 @@ impl ContextBuilder {
         self.stencil_bits = bits;
         self
     }
-    /// Accumulation buffer bits per channel (recorded; the accumulation
-    /// buffer itself is not implemented yet).
+    /// Accumulation buffer bits per channel: 0 for none; any other value
+    /// gives the 16-bit signed buffer Mesa's OSMesa gives.
     pub fn accum_bits(mut self, bits: u32) -> Self {
         self.accum_bits = bits;
         self
@@ -107,6 +107,7 @@ impl ContextBuilder {
             stencil_bits,
         )?;
         let threads = self.threads.unwrap_or_else(default_threads);
+        let accum = crate::api::AccumBuffer::new(self.width, self.height, self.accum_bits)?;
         Ok(Context {
             st: State::new(self.width, self.height),
             error: None,
@@ -114,6 +115,7 @@ impl ContextBuilder {
             fb,
             threads,
             accum_bits: self.accum_bits,
+            accum,
             begin: None,
             verts: Vec::new(),
             mat_runs: Vec::new(),
@@ -167,6 +169,8 @@ pub struct Context {
     pub(crate) scene: Scene,
     pub(crate) threads: usize,
     pub(crate) accum_bits: u32,
+    /// The accumulation buffer (§4.2.4), empty without one.
+    pub(crate) accum: crate::api::AccumBuffer,
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
     pub(crate) verts: Vec<Vertex>,
@@ -236,9 +240,9 @@ impl Context {
         self.fb.stencil_bits
     }
 
-    /// Accumulation bits requested at creation.
+    /// Accumulation bits per channel of the buffer (0 or 16).
     pub fn accum_bits(&self) -> u32 {
-        self.accum_bits
+        self.accum.bits()
     }
 
     /// Records `e` in the sticky error flag unless an error is already
@@ -287,8 +291,10 @@ impl Context {
             self.fb.depth_bits,
             self.fb.stencil_bits,
         )?;
+        let accum = crate::api::AccumBuffer::new(w, h, self.accum_bits)?;
         self.scene = Scene::new(&fb);
         self.fb = fb;
+        self.accum = accum;
         Ok(())
     }
 
@@ -338,10 +344,14 @@ impl Context {
     /// The per-fragment state snapshot for the current GL state.
     pub(crate) fn frag_state(&self) -> FragState {
         let c = &self.st.color;
-        let mask = (0..4).fold(
+        let mut mask = (0..4).fold(
             0u32,
             |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m },
         );
+        // glDrawBuffer(GL_NONE): no colour is written (§4.2.1).
+        if self.st.pixel_rect.draw_buffer == crate::gl::GL_NONE {
+            mask = 0;
+        }
         let has_depth = self.fb.depth_bits > 0;
         FragState {
             depth_test: self.st.enables.depth_test && has_depth,

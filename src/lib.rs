@@ -22,7 +22,7 @@ mod state;
 mod texture;
 mod tnl;
 
-pub use api::{BufferFormat, GetKind};
+pub use api::{AccumOp, BufferFormat, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;

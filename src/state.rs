@@ -341,6 +341,12 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    /// The current raster position (§2.13).
+    pub raster_pos: crate::api::RasterPos,
+    /// glPixelZoom, glDrawBuffer, glReadBuffer.
+    pub pixel_rect: crate::api::PixelRect,
+    /// GL_ACCUM_CLEAR_VALUE.
+    pub accum_clear: [f32; 4],
 }
 
 /// The fog group (table 6.13).
@@ -403,6 +409,9 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            raster_pos: Default::default(),
+            pixel_rect: Default::default(),
+            accum_clear: [0.0; 4],
         }
     }
 }

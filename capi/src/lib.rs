@@ -10,6 +10,7 @@ mod lighting;
 mod missing;
 mod multitex;
 mod osmesa;
+mod pixels;
 mod teximage;
 mod texture;
 mod types;

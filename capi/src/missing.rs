@@ -12,25 +12,7 @@ use crate::types::{
 // GL_VERSION_1_1
 
 #[no_mangle]
-pub extern "C" fn glAccum(_op: GLenum, _value: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glArrayElement(_i: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBitmap(
-    _width: GLsizei,
-    _height: GLsizei,
-    _xorig: GLfloat,
-    _yorig: GLfloat,
-    _xmove: GLfloat,
-    _ymove: GLfloat,
-    _bitmap: *const GLubyte,
-) {
     crate::boundary::missing();
 }
 
@@ -45,11 +27,6 @@ pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid)
 }
 
 #[no_mangle]
-pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
     crate::boundary::missing();
 }
@@ -60,17 +37,6 @@ pub extern "C" fn glColorPointer(
     _type: GLenum,
     _stride: GLsizei,
     _pointer: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCopyPixels(
-    _x: GLint,
-    _y: GLint,
-    _width: GLsizei,
-    _height: GLsizei,
-    _type: GLenum,
 ) {
     crate::boundary::missing();
 }
@@ -91,27 +57,11 @@ pub extern "C" fn glDrawArrays(_mode: GLenum, _first: GLint, _count: GLsizei) {
 }
 
 #[no_mangle]
-pub extern "C" fn glDrawBuffer(_buf: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glDrawElements(
     _mode: GLenum,
     _count: GLsizei,
     _type: GLenum,
     _indices: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDrawPixels(
-    _width: GLsizei,
-    _height: GLsizei,
-    _format: GLenum,
-    _type: GLenum,
-    _pixels: *const GLvoid,
 ) {
     crate::boundary::missing();
 }
@@ -444,11 +394,6 @@ pub extern "C" fn glPassThrough(_token: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
     crate::boundary::missing();
 }
@@ -485,131 +430,6 @@ pub extern "C" fn glPushClientAttrib(_mask: GLbitfield) {
 
 #[no_mangle]
 pub extern "C" fn glPushName(_name: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2d(_x: GLdouble, _y: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2f(_x: GLfloat, _y: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2i(_x: GLint, _y: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2s(_x: GLshort, _y: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos2sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3d(_x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3f(_x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3i(_x: GLint, _y: GLint, _z: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3s(_x: GLshort, _y: GLshort, _z: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4d(_x: GLdouble, _y: GLdouble, _z: GLdouble, _w: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4f(_x: GLfloat, _y: GLfloat, _z: GLfloat, _w: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4i(_x: GLint, _y: GLint, _z: GLint, _w: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4s(_x: GLshort, _y: GLshort, _z: GLshort, _w: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRasterPos4sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glReadBuffer(_src: GLenum) {
     crate::boundary::missing();
 }
 
@@ -800,86 +620,6 @@ pub extern "C" fn glSecondaryColorPointer(
     _stride: GLsizei,
     _pointer: *const GLvoid,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2d(_x: GLdouble, _y: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2f(_x: GLfloat, _y: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2i(_x: GLint, _y: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2s(_x: GLshort, _y: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos2sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3d(_x: GLdouble, _y: GLdouble, _z: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3f(_x: GLfloat, _y: GLfloat, _z: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3i(_x: GLint, _y: GLint, _z: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3s(_x: GLshort, _y: GLshort, _z: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glWindowPos3sv(_v: *const GLshort) {
     crate::boundary::missing();
 }
 

@@ -248,15 +248,27 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => (Int, vec![8.0]),
             GL_DEPTH_BITS => (Int, vec![self.fb.depth_bits as f64]),
             GL_STENCIL_BITS => (Int, vec![self.fb.stencil_bits as f64]),
-            // No accumulation buffer exists yet.
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                (Int, vec![0.0])
+                (Int, vec![self.accum.bits() as f64])
             }
+            GL_ACCUM_CLEAR_VALUE => (Normalized, f4(st.accum_clear)),
+            // The current raster position (table 6.5).
+            GL_CURRENT_RASTER_POSITION => (Float, f4(st.raster_pos.pos)),
+            GL_CURRENT_RASTER_DISTANCE => (Float, vec![st.raster_pos.distance as f64]),
+            GL_CURRENT_RASTER_COLOR => (Normalized, f4(st.raster_pos.color)),
+            GL_CURRENT_RASTER_INDEX => (Float, vec![st.raster_pos.index as f64]),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => {
+                (Float, f4(st.raster_pos.texcoord[st.texture.active]))
+            }
+            GL_CURRENT_RASTER_POSITION_VALID => (Bool, vec![b(st.raster_pos.valid)]),
+            GL_ZOOM_X => (Float, vec![st.pixel_rect.zoom[0] as f64]),
+            GL_ZOOM_Y => (Float, vec![st.pixel_rect.zoom[1] as f64]),
             GL_INDEX_BITS | GL_AUX_BUFFERS => (Int, vec![0.0]),
             GL_SUBPIXEL_BITS => (Int, vec![8.0]),
             GL_RGBA_MODE => (Bool, vec![1.0]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => (Bool, vec![0.0]),
-            GL_DRAW_BUFFER | GL_READ_BUFFER => (Enum, vec![e(GL_FRONT)]),
+            GL_DRAW_BUFFER => (Enum, vec![e(st.pixel_rect.draw_buffer)]),
+            GL_READ_BUFFER => (Enum, vec![e(st.pixel_rect.read_buffer)]),
             _ => return Err(Error::InvalidEnum),
         })
     }

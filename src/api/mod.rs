@@ -1,17 +1,23 @@
 //! GL commands, one file per area of the specification. Each command
 //! validates everything first and changes state only when it succeeds.
 
+mod accum;
 mod begin_end;
+mod draw_pixels;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod raster_pos;
 mod raster_state;
 mod teximage;
 mod texture;
 
+pub use accum::{AccumBuffer, AccumOp};
 pub use begin_end::convert;
+pub use draw_pixels::PixelRect;
 pub use get::GetKind;
 pub use pixels::BufferFormat;
+pub use raster_pos::RasterPos;
 pub use teximage::{ImageTarget, PixelData};

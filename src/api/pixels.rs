@@ -107,6 +107,14 @@ impl Context {
             return Err(Error::InvalidValue);
         }
         layout::validate(format, ty)?;
+        let color = !matches!(
+            format,
+            PixelFormat::StencilIndex | PixelFormat::DepthComponent
+        );
+        if color && self.st.pixel_rect.read_buffer == GL_NONE {
+            // glReadBuffer(GL_NONE): no colour buffer to read (as Mesa).
+            return Err(Error::InvalidOperation);
+        }
         match format {
             // RGBA contexts have no colour indices (GL 1.5 §4.3.2).
             PixelFormat::ColorIndex => Err(Error::InvalidOperation),
@@ -187,7 +195,7 @@ impl Context {
 
     /// One value per pixel of the GL window rectangle (x, y, w, h), which
     /// lies inside the framebuffer: rows bottom first, as client images.
-    fn gather<T: Copy + Default>(
+    pub(crate) fn gather<T: Copy + Default>(
         &self,
         x: i32,
         y: i32,

@@ -278,6 +278,9 @@ impl Context {
         if mask & !all != 0 {
             return Err(Error::InvalidValue);
         }
+        if mask & GL_ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
         let fs = self.frag_state();
         let color = if mask & GL_COLOR_BUFFER_BIT != 0 && fs.color_mask != 0 {
             Some((pack_rgba(self.st.color.clear.map(unorm8)), fs.color_mask))

@@ -163,15 +163,21 @@ impl PixelTransfer {
         z * self.depth_scale + self.depth_bias
     }
 
-    /// Index shift and offset, then MAP_STENCIL for stencil indices
-    /// (§3.6.5, "Arithmetic on Indices", "Stencil Index Lookup").
-    pub fn stencil(&self, s: u32) -> u32 {
+    /// Index shift and offset (§3.6.5 "Arithmetic on Indices").
+    pub fn shift_offset(&self, s: u32) -> i64 {
         let sh = self.index_shift;
-        let v = if sh >= 0 {
+        if sh >= 0 {
             (s as i64) << sh.min(31)
         } else {
             (s as i64) >> (-sh).min(31)
-        } + self.index_offset as i64;
+        }
+        .wrapping_add(self.index_offset as i64)
+    }
+
+    /// Index shift and offset, then MAP_STENCIL for stencil indices
+    /// (§3.6.5, "Arithmetic on Indices", "Stencil Index Lookup").
+    pub fn stencil(&self, s: u32) -> u32 {
+        let v = self.shift_offset(s);
         if self.map_stencil {
             let m = &self.maps[1];
             let i = (v as usize) & (m.len() - 1);

@@ -124,8 +124,6 @@ pub fn unpack_depth(
 /// FLOAT truncates toward zero (pixel_pack.c G), GL_BITMAP gives 0 or 1
 /// per bit (UNPACK_LSB_FIRST chooses the bit order, §3.6.4).
 /// GL_INVALID_OPERATION for another format or a short `src`.
-// Index data is read by glDrawPixels/glBitmap (issue 5), not yet implemented.
-#[allow(dead_code)]
 pub fn unpack_index(
     ps: &PixelStore,
     img: &ClientImage,
