@@ -307,8 +307,6 @@ static void expect_missing(void)
     GLuint names[4] = {0};
     glLineStipple(1, 0xF0F0);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
-    glAccum(GL_ACCUM, 1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
@@ -325,8 +323,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
     glPolygonStipple(NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
-    glPixelZoom(2.0f, 2.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
     glBindBuffer(GL_ARRAY_BUFFER, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     CHECK(glGenLists(1) == 0, "unimplemented glGenLists returns 0");

@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    pixels: PathBuf,
+    pixels_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,6 +86,19 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let pixels = out.join("pixels");
+        compile_c(&src.join("pixels.c"), &pixels, LinkWith::Softgl, &lib, &inc);
+        let pixels_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("pixels-mesa");
+            compile_c(
+                &src.join("pixels.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
             threads,
@@ -91,6 +106,8 @@ fn built() -> &'static Built {
             lighting_mesa,
             texture,
             texture_mesa,
+            pixels,
+            pixels_mesa,
             out,
         }
     })
@@ -200,6 +217,24 @@ fn texture_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 70);
         }
         None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
+    }
+}
+
+/// Raster position, pixel rectangles, bitmaps, buffers and the
+/// accumulation buffer (harness/c-tests/pixels.c).
+#[test]
+fn pixel_rectangle_errors_and_queries() {
+    run(&built().pixels, &[], 80);
+}
+
+/// The pixel-rectangle expectations hold on Mesa too.
+#[test]
+fn pixel_rectangle_expectations_hold_on_mesa() {
+    match &built().pixels_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 80);
+        }
+        None => eprintln!("system libOSMesa not installed: pixel checks not run on Mesa"),
     }
 }
 

@@ -1,0 +1,190 @@
+//! Raster position, pixel rectangles, bitmaps and the accumulation buffer
+//! through the Rust API (GL 1.5 §2.13, §3.6–3.7, §4.2.4, §4.3): errors
+//! leave state and pixels unchanged, and exact results.
+
+mod common;
+
+use common::{assert_same_state, px, snapshot};
+use softgl::gl::*;
+use softgl::*;
+
+fn gl(w: u32, h: u32) -> Context {
+    Context::builder(w, h)
+        .accum_bits(16)
+        .threads(1)
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn erroring_commands_change_nothing() {
+    let mut c = gl(16, 16);
+    c.window_pos(3.0, 4.0, 0.0).unwrap();
+    let before = snapshot(&c);
+    let img = c.read_image();
+    let px4 = [255u8; 4];
+    let fmt = PixelFormat::Rgba;
+    let ub = PixelType::UnsignedByte;
+    assert_eq!(
+        c.draw_pixels(-1, 1, fmt, ub, &px4),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        c.draw_pixels(2, 2, fmt, ub, &px4),
+        Err(Error::InvalidOperation),
+        "data shorter than the image"
+    );
+    assert_eq!(
+        c.draw_pixels(1, 1, PixelFormat::Rgb, PixelType::UnsignedShort4444, &px4),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(c.copy_pixels(0, 0, 1, 1, GL_RGBA), Err(Error::InvalidEnum));
+    assert_eq!(
+        c.copy_pixels(0, 0, -1, 1, GL_COLOR),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(
+        c.bitmap(-1, 1, 0.0, 0.0, 1.0, 1.0, None),
+        Err(Error::InvalidValue)
+    );
+    assert_eq!(c.draw_buffer(GL_AUX1), Err(Error::InvalidOperation));
+    assert_eq!(c.read_buffer(GL_BACK_RIGHT), Err(Error::InvalidOperation));
+    assert_eq!(c.draw_buffer(GL_TEXTURE_2D), Err(Error::InvalidEnum));
+    assert_eq!(AccumOp::try_from(GL_TEXTURE_2D), Err(Error::InvalidEnum));
+    c.begin(Primitive::Points).unwrap();
+    assert_eq!(
+        c.raster_pos(0.0, 0.0, 0.0, 1.0),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(c.window_pos(0.0, 0.0, 0.0), Err(Error::InvalidOperation));
+    assert_eq!(c.pixel_zoom(2.0, 2.0), Err(Error::InvalidOperation));
+    assert_eq!(c.accum(AccumOp::Load, 1.0), Err(Error::InvalidOperation));
+    assert_eq!(
+        c.clear_accum(1.0, 1.0, 1.0, 1.0),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        c.draw_pixels(1, 1, fmt, ub, &px4),
+        Err(Error::InvalidOperation)
+    );
+    c.end().unwrap();
+    assert_same_state(&before, &snapshot(&c), "after errors");
+    assert_eq!(c.read_image(), img, "pixels changed by an erroring command");
+    assert_eq!(
+        c.get_floats(GL_CURRENT_RASTER_POSITION).unwrap(),
+        [3.0, 4.0, 0.0, 1.0]
+    );
+
+    let mut none = Context::builder(8, 8).build().unwrap();
+    assert_eq!(none.accum(AccumOp::Add, 0.5), Err(Error::InvalidOperation));
+    assert_eq!(none.get_integers(GL_ACCUM_RED_BITS).unwrap(), [0]);
+    assert_eq!(c.get_integers(GL_ACCUM_ALPHA_BITS).unwrap(), [16]);
+}
+
+#[test]
+fn draw_pixels_zoom_and_depth_test() {
+    let mut c = gl(32, 32);
+    c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT).unwrap();
+    // A 2×1 image, zoom 3 × 2 at (4, 5): columns 4..7 and 7..10, rows 5, 6.
+    let img = [255, 0, 0, 255, 0, 255, 0, 255];
+    c.pixel_zoom(3.0, 2.0).unwrap();
+    c.window_pos(4.0, 5.0, 0.5).unwrap();
+    c.enable(Cap::DepthTest).unwrap();
+    c.draw_pixels(2, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &img)
+        .unwrap();
+    let out = c.read_image();
+    for y in 5..7 {
+        for x in 4..7 {
+            assert_eq!(px(&out, x, y), [255, 0, 0, 255], "({x},{y})");
+        }
+        for x in 7..10 {
+            assert_eq!(px(&out, x, y), [0, 255, 0, 255], "({x},{y})");
+        }
+        assert_eq!(px(&out, 10, y), [0, 0, 0, 0]);
+        assert_eq!(px(&out, 3, y), [0, 0, 0, 0]);
+    }
+    assert_eq!(px(&out, 5, 7), [0, 0, 0, 0]);
+    // The fragments wrote depth 0.5: a second draw at 0.75 fails GL_LESS.
+    let blue = [0, 0, 255, 255, 0, 0, 255, 255];
+    c.window_pos(4.0, 5.0, 0.75).unwrap();
+    c.draw_pixels(2, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &blue)
+        .unwrap();
+    assert_eq!(px(&c.read_image(), 5, 5), [255, 0, 0, 255]);
+    c.window_pos(4.0, 5.0, 0.25).unwrap();
+    c.draw_pixels(2, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &blue)
+        .unwrap();
+    assert_eq!(px(&c.read_image(), 5, 5), [0, 0, 255, 255]);
+}
+
+#[test]
+fn copy_pixels_depth_and_stencil_through_transfer() {
+    let mut c = gl(16, 16);
+    c.clear_depth(0.5).unwrap();
+    c.clear_stencil(3).unwrap();
+    c.clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
+        .unwrap();
+    c.enable(Cap::DepthTest).unwrap();
+    c.depth_func(CompareFunc::Always).unwrap();
+    c.pixel_transfer(GL_DEPTH_SCALE, 0.5).unwrap();
+    c.pixel_transfer(GL_INDEX_SHIFT, 2.0).unwrap();
+    c.window_pos(8.0, 8.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 2, 2, GL_DEPTH).unwrap();
+    c.copy_pixels(0, 0, 2, 2, GL_STENCIL).unwrap();
+    c.pixel_transfer(GL_DEPTH_SCALE, 1.0).unwrap();
+    c.pixel_transfer(GL_INDEX_SHIFT, 0.0).unwrap();
+    let mut z = [0u8; 4];
+    c.read_pixels(
+        9,
+        9,
+        1,
+        1,
+        PixelFormat::DepthComponent,
+        PixelType::UnsignedInt,
+        &mut z,
+    )
+    .unwrap();
+    let z = u32::from_ne_bytes(z) >> 8;
+    assert!(z.abs_diff(4_194_304) <= 1, "depth 0.25 copied, got {z}");
+    let mut s = [0u8; 1];
+    c.read_pixels(
+        9,
+        9,
+        1,
+        1,
+        PixelFormat::StencilIndex,
+        PixelType::UnsignedByte,
+        &mut s,
+    )
+    .unwrap();
+    assert_eq!(s[0], 12, "stencil 3 << 2");
+}
+
+#[test]
+fn accumulation_honours_scissor_and_mask() {
+    let mut c = gl(8, 8);
+    c.clear_accum(1.0, 0.5, 0.0, 1.0).unwrap();
+    c.clear(GL_ACCUM_BUFFER_BIT).unwrap();
+    c.enable(Cap::ScissorTest).unwrap();
+    c.scissor(0, 0, 4, 8).unwrap();
+    c.clear_accum(0.0, 0.0, 0.0, 0.0).unwrap();
+    c.clear(GL_ACCUM_BUFFER_BIT).unwrap();
+    c.disable(Cap::ScissorTest).unwrap();
+    c.clear_color(0.0, 0.0, 1.0, 0.0);
+    c.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    c.color_mask(true, true, false, true).unwrap();
+    c.accum(AccumOp::Return, 1.0).unwrap();
+    let out = c.read_image();
+    assert_eq!(
+        px(&out, 1, 1),
+        [0, 0, 255, 0],
+        "cleared to 0 under the scissor"
+    );
+    assert_eq!(px(&out, 6, 1), [255, 127, 255, 255], "blue masked");
+    c.resize(4, 4).unwrap();
+    c.accum(AccumOp::Return, 1.0).unwrap();
+    assert_eq!(
+        px(&c.read_image(), 1, 1),
+        [0, 0, 0, 0],
+        "resized buffer is zero"
+    );
+}
