@@ -479,7 +479,7 @@ mod tests {
             Some(1),
             Some(2),
             Some(2),
-            None,
+            Some(2),
             None,
         ];
         assert_eq!(m, want);
