@@ -307,6 +307,9 @@ static void expect_missing(void)
     GLuint names[4] = {0};
     glLineStipple(1, 0xF0F0);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
+    /* Implemented: the context has no accumulation buffer. */
+    glAccum(GL_ACCUM, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glAccum without an accumulation buffer");
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
@@ -323,6 +326,9 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
     glPolygonStipple(NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
+    glPixelZoom(2.0f, 2.0f);
+    EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
+    glPixelZoom(1.0f, 1.0f);
     glBindBuffer(GL_ARRAY_BUFFER, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     CHECK(glGenLists(1) == 0, "unimplemented glGenLists returns 0");
@@ -1122,7 +1128,7 @@ static void section_fuzz(void)
         case 24:
             switch (rnd() % 4) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
-            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
+            case 1: glBindBuffer(GL_ARRAY_BUFFER, e2); break;
             case 2: glLineWidth(rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }

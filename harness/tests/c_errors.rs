@@ -179,7 +179,7 @@ fn every_entry_point_reports_its_spec_errors() {
         "ok one more push on the projection stack",
         "ok one more push on the texture stack",
         "ok glReadPixels(2^30 x 2^30, NULL)",
-        "ok unimplemented glAccum",
+        "ok glAccum without an accumulation buffer",
     ] {
         assert!(out.contains(want), "missing check {want:?}");
     }
