@@ -188,3 +188,29 @@ fn accumulation_honours_scissor_and_mask() {
         "resized buffer is zero"
     );
 }
+
+#[test]
+fn pixel_commands_record_into_display_lists() {
+    let mut c = gl(16, 16);
+    let img = [10u8, 20, 30, 255, 40, 50, 60, 255];
+    c.new_list(1, ListMode::Compile).unwrap();
+    c.window_pos(2.0, 3.0, 0.0).unwrap();
+    // The image is captured with the unpack store of compile time.
+    c.draw_pixels(2, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &img)
+        .unwrap();
+    c.pixel_zoom(2.0, 2.0).unwrap();
+    c.end_list().unwrap();
+    assert_eq!(
+        c.get_floats(GL_CURRENT_RASTER_POSITION).unwrap(),
+        [0.0, 0.0, 0.0, 1.0],
+        "GL_COMPILE does not execute"
+    );
+    assert_eq!(px(&c.read_image(), 2, 3), [0, 0, 0, 0]);
+    c.pixel_store(GL_UNPACK_SKIP_PIXELS, 1.0).unwrap();
+    c.call_list(1).unwrap();
+    c.pixel_store(GL_UNPACK_SKIP_PIXELS, 0.0).unwrap();
+    let out = c.read_image();
+    assert_eq!(px(&out, 2, 3), [10, 20, 30, 255]);
+    assert_eq!(px(&out, 3, 3), [40, 50, 60, 255]);
+    assert_eq!(c.get_floats(GL_ZOOM_X).unwrap(), [2.0]);
+}

@@ -17,16 +17,6 @@ pub extern "C" fn glArrayElement(_i: GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glCallList(_list: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
     crate::boundary::missing();
 }
@@ -38,11 +28,6 @@ pub extern "C" fn glColorPointer(
     _stride: GLsizei,
     _pointer: *const GLvoid,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
 
@@ -83,11 +68,6 @@ pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glEnableClientState(_array: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEndList() {
     crate::boundary::missing();
 }
 
@@ -154,12 +134,6 @@ pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
 #[no_mangle]
 pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
     crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
-    crate::boundary::missing();
-    0
 }
 
 #[no_mangle]
@@ -263,23 +237,12 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 }
 
 #[no_mangle]
-pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glListBase(_base: GLuint) {
     crate::boundary::missing();
 }
 
@@ -375,11 +338,6 @@ pub extern "C" fn glMapGrid2f(
     _v1: GLfloat,
     _v2: GLfloat,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
     crate::boundary::missing();
 }
 

@@ -10,6 +10,7 @@
 //! (clamped, rounded to nearest even).
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::unpack_rgba;
 use crate::gl::*;
@@ -93,6 +94,7 @@ fn float_to_short(f: f32) -> i16 {
 impl Context {
     /// glClearAccum: the values are clamped to [−1, 1].
     pub fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) -> GlResult {
+        compile!(self, |c| c.clear_accum(r, g, b, a));
         self.outside_begin_end()?;
         self.st.accum_clear = [r, g, b, a].map(|x| x.clamp(-1.0, 1.0));
         Ok(())
@@ -125,6 +127,7 @@ impl Context {
     /// glAccum (§4.2.4). GL_INVALID_ENUM for an unknown operation, then
     /// GL_INVALID_OPERATION without an accumulation buffer.
     pub fn accum(&mut self, op: AccumOp, value: f32) -> GlResult {
+        compile!(self, |c| c.accum(op, value));
         self.outside_begin_end()?;
         if !self.accum.exists() {
             return Err(Error::InvalidOperation);

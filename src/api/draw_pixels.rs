@@ -11,6 +11,7 @@
 //! first, so the fragments are applied in order on the calling thread.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::{PixelFormat, PixelType};
 use crate::error::{Error, GlResult};
 use crate::framebuffer::unpack_rgba;
@@ -84,6 +85,7 @@ fn zoom_map(origin: f32, zoom: f32, n: usize, lo: i32, hi: i32) -> Vec<Option<us
 impl Context {
     /// glPixelZoom.
     pub fn pixel_zoom(&mut self, x: f32, y: f32) -> GlResult {
+        compile!(self, |c| c.pixel_zoom(x, y));
         self.outside_begin_end()?;
         self.st.pixel_rect.zoom = [x, y];
         Ok(())
@@ -91,6 +93,7 @@ impl Context {
 
     /// glDrawBuffer (§4.2.1); GL_NONE discards colour writes.
     pub fn draw_buffer(&mut self, buf: u32) -> GlResult {
+        compile!(self, |c| c.draw_buffer(buf));
         self.outside_begin_end()?;
         check_buffer(buf)?;
         self.st.pixel_rect.draw_buffer = buf;
@@ -100,6 +103,7 @@ impl Context {
     /// glReadBuffer (§4.3.2); with GL_NONE, colour reads are
     /// GL_INVALID_OPERATION.
     pub fn read_buffer(&mut self, buf: u32) -> GlResult {
+        compile!(self, |c| c.read_buffer(buf));
         self.outside_begin_end()?;
         check_buffer(buf)?;
         self.st.pixel_rect.read_buffer = buf;
@@ -138,6 +142,9 @@ impl Context {
         ty: PixelType,
         data: &[u8],
     ) -> GlResult {
+        // §5.4: the image is taken as the unpack store of compile time reads it.
+        compile!(self, [data = data.to_vec(), unpack = self.st.unpack], |c| c
+            .with_unpack(unpack, |c| c.draw_pixels(w, h, format, ty, &data)));
         self.outside_begin_end()?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
@@ -207,6 +214,7 @@ impl Context {
     /// through a temporary image. Source pixels outside the framebuffer
     /// are skipped with their destination (as Mesa clips them).
     pub fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: u32) -> GlResult {
+        compile!(self, |c| c.copy_pixels(x, y, w, h, ty));
         self.outside_begin_end()?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
@@ -273,6 +281,19 @@ impl Context {
         ymove: f32,
         data: Option<&[u8]>,
     ) -> GlResult {
+        compile!(
+            self,
+            [data = data.map(<[u8]>::to_vec), unpack = self.st.unpack],
+            |c| c.with_unpack(unpack, |c| c.bitmap(
+                w,
+                h,
+                xorig,
+                yorig,
+                xmove,
+                ymove,
+                data.as_deref()
+            ))
+        );
         self.outside_begin_end()?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);

@@ -4,6 +4,7 @@
 //! directly), and the raster state glBitmap and glDrawPixels read.
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::error::GlResult;
 use crate::light::{Lighter, MaterialRun};
 use crate::math::Mat4;
@@ -49,6 +50,7 @@ impl Context {
     /// (§2.13). User clip planes are not implemented yet: when they are,
     /// their test belongs next to the view-volume test below.
     pub fn raster_pos(&mut self, x: f32, y: f32, z: f32, w: f32) -> GlResult {
+        compile!(self, |c| c.raster_pos(x, y, z, w));
         self.outside_begin_end()?;
         let obj = [x, y, z, w];
         let t = &self.st.transform;
@@ -146,6 +148,7 @@ impl Context {
     /// the texture coordinates the current ones, the distance the fog
     /// coordinate when that is the fog source, else 0 (as Mesa).
     pub fn window_pos(&mut self, x: f32, y: f32, z: f32) -> GlResult {
+        compile!(self, |c| c.window_pos(x, y, z));
         self.outside_begin_end()?;
         let v = &self.st.viewport;
         let (n, f) = (v.near as f32, v.far as f32);
