@@ -9,6 +9,17 @@
 //! (`raster::textured`, `raster::fragment`), then goes through every
 //! per-fragment operation with `FragState::apply`. Drawing is finished
 //! first, so the fragments are applied in order on the calling thread.
+//!
+//! Measured against Mesa 22.3.6's OSMesa, which draws pixel rectangles as
+//! textured quads: the raster position is rounded to whole pixels first
+//! (as here); where a zoomed group boundary falls exactly on a pixel centre
+//! Mesa's choice follows its texture-coordinate rounding (here: the spec's
+//! half-open rule). Where Mesa departs from GL 1.5, softgl follows the
+//! spec: Mesa fogs glDrawPixels fragments at distance 0 instead of the
+//! raster distance, ignores INDEX_SHIFT/OFFSET for GL_COLOR_INDEX and
+//! GL_STENCIL_INDEX glDrawPixels and the pixel transfer of depth and
+//! stencil glCopyPixels, and looks MAP_COLOR tables up through a 256-entry
+//! texture; textured glBitmap crashes it.
 
 use crate::context::Context;
 use crate::dlist::compile;
