@@ -214,3 +214,30 @@ fn pixel_commands_record_into_display_lists() {
     assert_eq!(px(&out, 3, 3), [40, 50, 60, 255]);
     assert_eq!(c.get_floats(GL_ZOOM_X).unwrap(), [2.0]);
 }
+
+#[test]
+fn push_pop_attrib_restores_the_pixel_rectangle_state() {
+    let mut c = gl(8, 8);
+    c.window_pos(1.0, 2.0, 0.0).unwrap();
+    c.clear_accum(0.5, 0.5, 0.5, 0.5).unwrap();
+    c.push_attrib(GL_CURRENT_BIT | GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)
+        .unwrap();
+    c.raster_pos(5.0, 0.0, 0.0, 1.0).unwrap(); // invalid
+    c.pixel_zoom(2.0, -1.0).unwrap();
+    c.draw_buffer(GL_NONE).unwrap();
+    c.read_buffer(GL_BACK).unwrap();
+    c.clear_accum(0.0, 0.0, 0.0, 0.0).unwrap();
+    c.pop_attrib().unwrap();
+    assert_eq!(
+        c.get_floats(GL_CURRENT_RASTER_POSITION).unwrap(),
+        [1.0, 2.0, 0.0, 1.0]
+    );
+    assert_eq!(
+        c.get_integers(GL_CURRENT_RASTER_POSITION_VALID).unwrap(),
+        [1]
+    );
+    assert_eq!(c.get_floats(GL_ZOOM_Y).unwrap(), [1.0]);
+    assert_eq!(c.get_integers(GL_DRAW_BUFFER).unwrap(), [GL_FRONT as i32]);
+    assert_eq!(c.get_integers(GL_READ_BUFFER).unwrap(), [GL_FRONT as i32]);
+    assert_eq!(c.get_floats(GL_ACCUM_CLEAR_VALUE).unwrap(), [0.5; 4]);
+}

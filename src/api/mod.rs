@@ -2,6 +2,7 @@
 //! validates everything first and changes state only when it succeeds.
 
 mod accum;
+pub(crate) mod attrib;
 mod begin_end;
 mod draw_pixels;
 mod fog;
