@@ -307,8 +307,9 @@ static void expect_missing(void)
     GLuint names[4] = {0};
     glLineStipple(1, 0xF0F0);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
+    /* Implemented: the context has no accumulation buffer. */
     glAccum(GL_ACCUM, 1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
+    EXPECT_ERR(GL_INVALID_OPERATION, "glAccum without an accumulation buffer");
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
@@ -318,7 +319,8 @@ static void expect_missing(void)
     glLineWidth(-1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPixelZoom(2.0f, 2.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
+    EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
+    glPixelZoom(1.0f, 1.0f);
     glBindBuffer(GL_ARRAY_BUFFER, 1);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     {
@@ -1135,7 +1137,7 @@ static void section_fuzz(void)
         case 24:
             switch (rnd() % 4) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
-            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
+            case 1: glBindBuffer(GL_ARRAY_BUFFER, e2); break;
             case 2: glLineWidth(rnd_float()); break;
             default: glDrawArrays(e1, rnd_size(), rnd_size());
             }

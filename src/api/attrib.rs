@@ -200,6 +200,7 @@ impl Context {
         let st = &mut self.st;
         if m & GL_CURRENT_BIT != 0 {
             st.current = s.current.clone();
+            st.raster_pos = s.raster_pos;
         }
         if m & GL_POINT_BIT != 0 {
             st.raster.point_size = s.raster.point_size;
@@ -239,6 +240,10 @@ impl Context {
         }
         if m & GL_COLOR_BUFFER_BIT != 0 {
             st.color = s.color;
+            st.pixel_rect.draw_buffer = s.pixel_rect.draw_buffer;
+        }
+        if m & GL_ACCUM_BUFFER_BIT != 0 {
+            st.accum_clear = s.accum_clear;
         }
         if m & GL_HINT_BIT != 0 {
             st.hints = s.hints;
@@ -248,6 +253,8 @@ impl Context {
         }
         if m & GL_PIXEL_MODE_BIT != 0 {
             st.transfer = s.transfer.clone();
+            st.pixel_rect.zoom = s.pixel_rect.zoom;
+            st.pixel_rect.read_buffer = s.pixel_rect.read_buffer;
         }
         if m & GL_LIST_BIT != 0 {
             self.dl.base = f.list_base;
