@@ -444,3 +444,53 @@ fn name_stack_and_pass_through_are_compiled_render_mode_is_not() {
     let pt = GL_PASS_THROUGH_TOKEN as f32;
     assert_eq!((n, v), (5, vec![GL_POINT_TOKEN as f32, 8.0, 8.0, pt, 4.0]));
 }
+
+/// Pixel commands in feedback mode give their tokens and the raster
+/// position (values measured on Mesa 22.3.6, 64×64 window); glBitmap still
+/// moves the raster position; nothing is drawn; a valid glRasterPos and
+/// glWindowPos are selection hits at their window z (§5.2, §5.3).
+#[test]
+fn raster_position_commands_in_selection_and_feedback() {
+    let mut gl = ctx(64, 64);
+    gl.feedback_buffer(64, FeedbackType::D3, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.raster_pos(0.25, -0.5, 0.0, 1.0).unwrap();
+    gl.bitmap(8, 8, 0.0, 0.0, 10.0, 2.0, Some(&[0xff; 8]))
+        .unwrap();
+    gl.draw_pixels(1, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &[255; 4])
+        .unwrap();
+    gl.copy_pixels(0, 0, 2, 2, GL_COLOR).unwrap();
+    let (n, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let want = [
+        GL_BITMAP_TOKEN as f32,
+        40.0,
+        16.0,
+        0.5,
+        GL_DRAW_PIXEL_TOKEN as f32,
+        50.0,
+        18.0,
+        0.5,
+        GL_COPY_PIXEL_TOKEN as f32,
+        50.0,
+        18.0,
+        0.5,
+    ];
+    assert_eq!((n, &v[..]), (12, &want[..]));
+    assert!(gl.read_image().pixels().all(|p| p.0 == [0; 4]), "drawn");
+
+    gl.select_buffer(16, 1).unwrap();
+    gl.render_mode(RenderMode::Select).unwrap();
+    gl.init_names().unwrap();
+    gl.push_name(7).unwrap();
+    gl.raster_pos(0.0, 0.0, 0.3, 1.0).unwrap();
+    gl.load_name(8).unwrap();
+    gl.raster_pos(5.0, 0.0, 0.0, 1.0).unwrap(); // outside: no hit
+    gl.load_name(9).unwrap();
+    gl.window_pos(3.0, 4.0, 0.25).unwrap();
+    let (n, v) = select_values(gl.render_mode(RenderMode::Render).unwrap());
+    assert_eq!(n, 2);
+    assert_eq!(
+        v,
+        [1, 2791728639, 2791728639, 7, 1, 1073741824, 1073741824, 9]
+    );
+}

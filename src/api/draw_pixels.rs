@@ -170,6 +170,9 @@ impl Context {
             }
             _ => {}
         }
+        if self.pixel_feedback(GL_DRAW_PIXEL_TOKEN) {
+            return Ok(());
+        }
         if w == 0 || h == 0 || !self.st.raster_pos.valid {
             return Ok(());
         }
@@ -239,6 +242,9 @@ impl Context {
             GL_STENCIL if self.fb.stencil_bits == 0 => return Err(Error::InvalidOperation),
             GL_DEPTH | GL_STENCIL => {}
             _ => return Err(Error::InvalidEnum),
+        }
+        if self.pixel_feedback(GL_COPY_PIXEL_TOKEN) {
+            return Ok(());
         }
         if w == 0 || h == 0 || !self.st.raster_pos.valid {
             return Ok(());
@@ -312,7 +318,8 @@ impl Context {
         if !self.st.raster_pos.valid {
             return Ok(());
         }
-        if let (Some(data), true) = (data, w > 0 && h > 0) {
+        let fed_back = self.pixel_feedback(GL_BITMAP_TOKEN);
+        if let (Some(data), true, false) = (data, w > 0 && h > 0, fed_back) {
             let img = ClientImage::new_2d(
                 PixelFormat::ColorIndex,
                 PixelType::Bitmap,
@@ -330,6 +337,14 @@ impl Context {
         p[0] += xmove;
         p[1] += ymove;
         Ok(())
+    }
+
+    /// Selection and feedback of a pixel command (§5.2, §5.3): with a valid
+    /// raster position, feedback records `token` and the raster position
+    /// as a vertex; in either mode nothing is drawn (true).
+    fn pixel_feedback(&mut self, token: u32) -> bool {
+        let rp = self.st.raster_pos;
+        rp.valid && self.feedback_raster_item(token, rp.pos, rp.color, rp.texcoord[0])
     }
 
     /// Fragments with the raster colour at the set bits.

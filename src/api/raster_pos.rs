@@ -47,8 +47,7 @@ impl Context {
     /// glRasterPos{234}{sifd}[v]: (x, y, z, w) in object coordinates is
     /// transformed like a vertex; a position outside the view volume makes
     /// the raster position invalid and leaves the rest of it unchanged
-    /// (§2.13). User clip planes are not implemented yet: when they are,
-    /// their test belongs next to the view-volume test below.
+    /// (§2.13), and so does one outside an enabled user clip plane (§2.12).
     pub fn raster_pos(&mut self, x: f32, y: f32, z: f32, w: f32) -> GlResult {
         compile!(self, |c| c.raster_pos(x, y, z, w));
         self.outside_begin_end()?;
@@ -58,12 +57,12 @@ impl Context {
         let mvp = crate::prim::mvp(t.projection.top(), &mv);
         let clip = mvp.transform(obj);
         let cw = clip[3];
+        let eye = mv.transform(obj);
         let inside = (0..3).all(|k| -cw <= clip[k] && clip[k] <= cw);
-        if !inside {
+        if !inside || !self.eye_point_inside_clip_planes(eye) {
             self.st.raster_pos.valid = false;
             return Ok(());
         }
-        let eye = mv.transform(obj);
         let v = &self.st.viewport;
         let (vx, vy, vw, vh) = (v.x as f32, v.y as f32, v.w as f32, v.h as f32);
         let (n, f) = (v.near as f32, v.far as f32);
@@ -116,6 +115,7 @@ impl Context {
             texcoord,
             valid: true,
         };
+        self.select_raster_pos_hit(pos[2]);
         Ok(())
     }
 
@@ -167,6 +167,8 @@ impl Context {
             texcoord: cur.texcoord,
             valid: true,
         };
+        let z = self.st.raster_pos.pos[2];
+        self.select_raster_pos_hit(z);
         Ok(())
     }
 }

@@ -175,22 +175,19 @@ impl Context {
         u8::from(self.modes.mode == RenderMode::Feedback)
     }
 
-    /// Hook for glRasterPos/glWindowPos (not implemented yet): in selection
-    /// mode a valid raster position is a hit at its window z (§5.2).
-    #[allow(dead_code)]
+    /// glRasterPos/glWindowPos: in selection mode a valid raster position
+    /// is a hit at its window z (§5.2).
     pub(crate) fn select_raster_pos_hit(&mut self, z: f32) {
         if self.modes.mode == RenderMode::Select {
             self.modes.select.hit(z);
         }
     }
 
-    /// Hook for glBitmap, glDrawPixels and glCopyPixels (implemented
-    /// elsewhere): with a valid raster position, feedback mode writes
+    /// glBitmap, glDrawPixels and glCopyPixels: with a valid raster position, feedback mode writes
     /// `token` (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN)
     /// and the raster position as a vertex: window x y z, clip w, colour,
     /// texture coordinates of unit 0 (§5.3). Returns whether the command
     /// was consumed by feedback (or selection: nothing is drawn there).
-    #[allow(dead_code)]
     pub(crate) fn feedback_raster_item(
         &mut self,
         token: u32,
