@@ -168,6 +168,13 @@ pub enum Cap {
     ClipPlane(u8),
     PolygonStipple,
     PolygonSmooth,
+    /// GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+    /// GL_SAMPLE_COVERAGE (§3.2.1, §4.1.3): state only, as the OSMesa
+    /// buffer has no multisample buffer (GL_SAMPLE_BUFFERS is 0).
+    Multisample,
+    SampleAlphaToCoverage,
+    SampleAlphaToOne,
+    SampleCoverage,
 }
 
 impl TryFrom<u32> for Cap {
@@ -206,6 +213,10 @@ impl TryFrom<u32> for Cap {
             }
             GL_POLYGON_STIPPLE => Cap::PolygonStipple,
             GL_POLYGON_SMOOTH => Cap::PolygonSmooth,
+            GL_MULTISAMPLE => Cap::Multisample,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => Cap::SampleAlphaToCoverage,
+            GL_SAMPLE_ALPHA_TO_ONE => Cap::SampleAlphaToOne,
+            GL_SAMPLE_COVERAGE => Cap::SampleCoverage,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -241,6 +252,10 @@ impl Cap {
             Cap::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
             Cap::PolygonStipple => GL_POLYGON_STIPPLE,
             Cap::PolygonSmooth => GL_POLYGON_SMOOTH,
+            Cap::Multisample => GL_MULTISAMPLE,
+            Cap::SampleAlphaToCoverage => GL_SAMPLE_ALPHA_TO_COVERAGE,
+            Cap::SampleAlphaToOne => GL_SAMPLE_ALPHA_TO_ONE,
+            Cap::SampleCoverage => GL_SAMPLE_COVERAGE,
         }
     }
 
@@ -255,11 +270,7 @@ impl Cap {
                 | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
-                | GL_MULTISAMPLE
                 | GL_POINT_SMOOTH
-                | GL_SAMPLE_ALPHA_TO_COVERAGE
-                | GL_SAMPLE_ALPHA_TO_ONE
-                | GL_SAMPLE_COVERAGE
         )
     }
 }

@@ -333,6 +333,31 @@ impl Default for Raster {
     }
 }
 
+/// The multisample group (table 6.14). There is never a multisample
+/// buffer, so this is state only (§3.2.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Multisample {
+    pub enabled: bool,
+    pub alpha_to_coverage: bool,
+    pub alpha_to_one: bool,
+    pub coverage: bool,
+    pub coverage_value: f32,
+    pub coverage_invert: bool,
+}
+
+impl Default for Multisample {
+    fn default() -> Self {
+        Multisample {
+            enabled: true,
+            alpha_to_coverage: false,
+            alpha_to_one: false,
+            coverage: false,
+            coverage_value: 1.0,
+            coverage_invert: false,
+        }
+    }
+}
+
 /// All GL state of a context.
 #[derive(Clone, Debug)]
 pub struct State {
@@ -353,6 +378,7 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    pub multisample: Multisample,
     /// The current raster position (§2.13).
     pub raster_pos: crate::api::RasterPos,
     /// glPixelZoom, glDrawBuffer, glReadBuffer.
@@ -421,6 +447,7 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            multisample: Multisample::default(),
             raster_pos: Default::default(),
             pixel_rect: Default::default(),
             accum_clear: [0.0; 4],

@@ -62,6 +62,9 @@ fn mutate(gl: &mut Context) {
     gl.polygon_stipple(&[0x55; 128]).unwrap(); // polygon stipple
     gl.clip_plane(GL_CLIP_PLANE2, [1.0, 0.0, 0.0, 0.5]).unwrap(); // transform
     gl.enable(Cap::ClipPlane(2)).unwrap();
+    gl.sample_coverage(1.5, true).unwrap(); // multisample
+    gl.disable(Cap::Multisample).unwrap();
+    gl.enable(Cap::SampleCoverage).unwrap();
 }
 
 #[test]
@@ -183,6 +186,28 @@ fn restoring_color_material_tracks_the_current_colour_again() {
             .unwrap(),
         vec![0.0, 0.0, 1.0, 1.0]
     );
+}
+
+#[test]
+fn multisample_state_exists_without_a_multisample_buffer() {
+    let mut gl = ctx(16, 16);
+    assert!(gl.is_enabled(Cap::Multisample), "initially on (table 6.14)");
+    assert_eq!(gl.get_integers(GL_SAMPLE_BUFFERS).unwrap(), vec![0]);
+    assert_eq!(gl.get_integers(GL_SAMPLES).unwrap(), vec![0]);
+    gl.push_attrib(GL_MULTISAMPLE_BIT).unwrap();
+    gl.sample_coverage(-2.0, true).unwrap();
+    assert_eq!(gl.get_floats(GL_SAMPLE_COVERAGE_VALUE).unwrap(), vec![0.0]);
+    assert_eq!(
+        gl.get_booleans(GL_SAMPLE_COVERAGE_INVERT).unwrap(),
+        vec![true]
+    );
+    gl.enable(Cap::SampleAlphaToOne).unwrap();
+    gl.pop_attrib().unwrap();
+    assert_eq!(gl.get_floats(GL_SAMPLE_COVERAGE_VALUE).unwrap(), vec![1.0]);
+    assert!(!gl.is_enabled(Cap::SampleAlphaToOne));
+    gl.begin(Primitive::Points).unwrap();
+    assert_eq!(gl.sample_coverage(0.5, false), Err(Error::InvalidOperation));
+    gl.end().unwrap();
 }
 
 #[test]

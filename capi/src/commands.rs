@@ -715,3 +715,8 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 pub extern "C" fn glPointSize(size: GLfloat) {
     run_outside(|c| c.point_size(size))
 }
+
+#[no_mangle]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    run_outside(|c| c.sample_coverage(value, invert != 0))
+}

@@ -335,13 +335,6 @@ pub extern "C" fn glDrawRangeElements(
     crate::boundary::missing();
 }
 
-// GL_VERSION_1_3
-
-#[no_mangle]
-pub extern "C" fn glSampleCoverage(_value: GLfloat, _invert: GLboolean) {
-    crate::boundary::missing();
-}
-
 // GL_VERSION_1_4
 
 #[no_mangle]

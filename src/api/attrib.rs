@@ -256,6 +256,9 @@ impl Context {
             st.pixel_rect.zoom = s.pixel_rect.zoom;
             st.pixel_rect.read_buffer = s.pixel_rect.read_buffer;
         }
+        if m & GL_MULTISAMPLE_BIT != 0 {
+            st.multisample = s.multisample;
+        }
         if m & GL_LIST_BIT != 0 {
             self.dl.base = f.list_base;
         }

@@ -147,6 +147,10 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
             GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
+            GL_SAMPLE_COVERAGE_VALUE => (Float, vec![st.multisample.coverage_value as f64]),
+            GL_SAMPLE_COVERAGE_INVERT => (Bool, vec![b(st.multisample.coverage_invert)]),
+            // No multisample buffer (OSMesa buffers are single-sampled).
+            GL_SAMPLE_BUFFERS | GL_SAMPLES => (Int, vec![0.0]),
             GL_LIST_BASE => (Int, vec![self.list_state().0 as f64]),
             GL_LIST_INDEX => (Int, vec![self.list_state().1 as f64]),
             GL_LIST_MODE => (Enum, vec![e(self.list_state().2)]),

@@ -57,6 +57,10 @@ impl Context {
             }
             Cap::PolygonStipple => self.st.polygon.stipple.enabled = on,
             Cap::PolygonSmooth => self.st.polygon.smooth = on,
+            Cap::Multisample => self.st.multisample.enabled = on,
+            Cap::SampleAlphaToCoverage => self.st.multisample.alpha_to_coverage = on,
+            Cap::SampleAlphaToOne => self.st.multisample.alpha_to_one = on,
+            Cap::SampleCoverage => self.st.multisample.coverage = on,
         }
         Ok(())
     }
@@ -105,6 +109,10 @@ impl Context {
             Cap::ClipPlane(i) => self.st.transform.clip.enabled & (1 << i) != 0,
             Cap::PolygonStipple => self.st.polygon.stipple.enabled,
             Cap::PolygonSmooth => self.st.polygon.smooth,
+            Cap::Multisample => self.st.multisample.enabled,
+            Cap::SampleAlphaToCoverage => self.st.multisample.alpha_to_coverage,
+            Cap::SampleAlphaToOne => self.st.multisample.alpha_to_one,
+            Cap::SampleCoverage => self.st.multisample.coverage,
         }
     }
 
@@ -433,6 +441,16 @@ impl Context {
 impl Context {
     /// glPointSize (GL 1.5 §3.3): GL_INVALID_VALUE unless size > 0.
     /// Non-antialiased points are squares of the size rounded (half down).
+    /// glSampleCoverage (§4.1.3): the value clamped to [0, 1]. With no
+    /// multisample buffer it has no effect on fragments.
+    pub fn sample_coverage(&mut self, value: f32, invert: bool) -> GlResult {
+        compile!(self, |c| c.sample_coverage(value, invert));
+        self.outside_begin_end()?;
+        self.st.multisample.coverage_value = value.clamp(0.0, 1.0);
+        self.st.multisample.coverage_invert = invert;
+        Ok(())
+    }
+
     pub fn point_size(&mut self, size: f32) -> GlResult {
         compile!(self, |c| c.point_size(size));
         self.outside_begin_end()?;
