@@ -408,6 +408,7 @@ impl Context {
             };
             lighter.shade(verts, runs, &mut front, &mut back);
         }
+        let sizes = self.point_sizes(mode, verts);
         let lit_colors = lit.then_some(&front[..]);
         let back_colors = two_side.then_some(&back[..]);
         if self.tex_capture != 0 {
@@ -415,14 +416,14 @@ impl Context {
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
             self.fog_into(verts, &mut cv);
-            self.assemble(mode, &cv, back_colors);
+            self.assemble(mode, &cv, back_colors, sizes.as_deref());
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
             let mut cv = std::mem::take(&mut self.clip_verts_untextured);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.fog_into(verts, &mut cv);
-            self.assemble(mode, &cv, back_colors);
+            self.assemble(mode, &cv, back_colors, sizes.as_deref());
             self.clip_verts_untextured = cv;
         }
         self.lit_front = front;
@@ -436,9 +437,11 @@ impl Context {
         mode: Primitive,
         cv: &[ClipVert<N>],
         back: Option<&[LitColor]>,
+        sizes: Option<&[f32]>,
     ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
+        let r = &self.st.raster;
         let ps = PrimState {
             viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
             depth_range: [v.near as f32, v.far as f32],
@@ -452,16 +455,55 @@ impl Context {
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
             offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
-            point_size: self.st.raster.point_size,
+            point_size: r.point.clamped(r.point_size),
+            point_smooth: r.point_smooth,
+            line: crate::raster::lines::LineStyle {
+                width: r.line_width,
+                smooth: r.line_smooth,
+                stipple: r.line_stipple.then_some(crate::raster::lines::Stipple {
+                    pattern: r.stipple_pattern,
+                    factor: r.stipple_factor,
+                }),
+            },
             frag: self.frag_state(),
         };
+
         if !ps.clip.is_empty() {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
             }
+            if let Some(s) = sizes {
+                asm = asm.with_point_sizes(s);
+            }
             asm.run(mode, cv);
         }
+    }
+
+    /// The derived size of each point (GL 1.5 §3.3) when glPointParameter
+    /// attenuates sizes, from the vertex's eye-space z; None when every
+    /// point has the (clamped) glPointSize.
+    fn point_sizes(&self, mode: Primitive, verts: &[Vertex]) -> Option<Vec<f32>> {
+        let r = &self.st.raster;
+        if mode != Primitive::Points || !r.point.attenuated() {
+            return None;
+        }
+        // Mesa clamps the attenuated size to the implementation's range as
+        // well (its STATE_POINT_SIZE_CLAMPED).
+        let mut p = r.point;
+        p.size_min = p.size_min.max(1.0);
+        p.size_max = p.size_max.min(crate::raster::points::MAX_POINT_SIZE);
+        let m = self.st.transform.modelview.top();
+        Some(
+            verts
+                .iter()
+                .map(|v| {
+                    let o = v.obj;
+                    let z = ((m.0[2] * o[0] + m.0[6] * o[1]) + m.0[10] * o[2]) + m.0[14] * o[3];
+                    p.derived_size(r.point_size, z)
+                })
+                .collect(),
+        )
     }
 
     /// Texture coordinates of the textured units into the vertices'

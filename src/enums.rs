@@ -159,6 +159,9 @@ pub enum Cap {
     /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
     PolygonOffset(u8),
     StencilTest,
+    LineSmooth,
+    LineStipple,
+    PointSmooth,
 }
 
 impl TryFrom<u32> for Cap {
@@ -190,6 +193,9 @@ impl TryFrom<u32> for Cap {
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
             GL_TEXTURE_GEN_Q => Cap::TexGen(3),
+            GL_LINE_SMOOTH => Cap::LineSmooth,
+            GL_LINE_STIPPLE => Cap::LineStipple,
+            GL_POINT_SMOOTH => Cap::PointSmooth,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -222,6 +228,9 @@ impl Cap {
                 GL_POLYGON_OFFSET_LINE,
                 GL_POLYGON_OFFSET_POINT,
             ][i as usize % 3],
+            Cap::LineSmooth => GL_LINE_SMOOTH,
+            Cap::LineStipple => GL_LINE_STIPPLE,
+            Cap::PointSmooth => GL_POINT_SMOOTH,
         }
     }
 
@@ -233,12 +242,9 @@ impl Cap {
             GL_AUTO_NORMAL
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_SUM
-                | GL_LINE_SMOOTH
-                | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
                 | GL_MULTISAMPLE
-                | GL_POINT_SMOOTH
                 | GL_POLYGON_SMOOTH
                 | GL_POLYGON_STIPPLE
                 | GL_SAMPLE_ALPHA_TO_COVERAGE

@@ -23,7 +23,7 @@ mod texture;
 mod tnl;
 
 pub use api::{BufferFormat, GetKind};
-pub use api::{ImageTarget, PixelData};
+pub use api::{ImageTarget, PixelData, PointParam};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};

@@ -28,8 +28,12 @@ pub struct PrimState {
     pub cull: Option<Face>,
     pub front_face: FrontFace,
     pub flat: bool,
-    /// glPointSize.
+    /// glPointSize, clamped to the glPointParameter range.
     pub point_size: f32,
+    /// GL_POINT_SMOOTH.
+    pub point_smooth: bool,
+    /// glLineWidth, GL_LINE_SMOOTH, glLineStipple.
+    pub line: crate::raster::lines::LineStyle,
     /// Polygon offset (factor, units) for filled polygons, when enabled.
     pub offset: Option<(f32, f32)>,
     pub frag: FragState,
@@ -93,6 +97,10 @@ pub struct Assembler<'a> {
     codes: Vec<u8>,
     /// Back-face colours of two-sided lighting, per vertex.
     back: Option<&'a [LitColor]>,
+    /// Derived point sizes per vertex, when attenuated (GL 1.5 §3.3).
+    point_sizes: Option<&'a [f32]>,
+    /// The line stipple counter (GL 1.5 §3.4.3).
+    stipple_counter: f32,
 }
 
 impl<'a> Assembler<'a> {
@@ -105,7 +113,15 @@ impl<'a> Assembler<'a> {
             win: Vec::new(),
             codes: Vec::new(),
             back: None,
+            point_sizes: None,
+            stipple_counter: 0.0,
         }
+    }
+
+    /// Attenuated points: each vertex's derived size.
+    pub fn with_point_sizes(mut self, sizes: &'a [f32]) -> Self {
+        self.point_sizes = Some(sizes);
+        self
     }
 
     /// Two-sided lighting: polygons facing back take these colours (§2.14.1).
@@ -145,10 +161,13 @@ impl<'a> Assembler<'a> {
             }
             Primitive::Lines => {
                 for i in (0..n / 2 * 2).step_by(2) {
+                    // The stipple restarts with every segment (§3.4.3).
+                    self.stipple_counter = 0.0;
                     self.line(v, i, i + 1);
                 }
             }
             Primitive::LineStrip | Primitive::LineLoop => {
+                self.stipple_counter = 0.0;
                 if n >= 2 {
                     for i in 0..n - 1 {
                         self.line(v, i, i + 1);
@@ -218,10 +237,22 @@ impl<'a> Assembler<'a> {
         if self.codes[i] != 0 {
             return;
         }
-        if let Some(p) = setup::setup_point(
+        let size = self.point_sizes.map_or(self.ps.point_size, |s| s[i]);
+        if self.ps.point_smooth {
+            crate::raster::points::smooth_point(
+                self.scene,
+                &self.win[i],
+                &v[i].v,
+                size,
+                self.point_sizes.is_some(),
+                &self.ps.frag.varyings,
+                self.ps.clip,
+                self.state,
+            );
+        } else if let Some(p) = setup::setup_point(
             &self.win[i],
             &v[i].v,
-            self.ps.point_size,
+            size,
             self.ps.clip,
             self.ps.fb_h,
             self.state,
@@ -279,20 +310,16 @@ impl<'a> Assembler<'a> {
             };
             (ea, eb)
         };
-        let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
-        let attrs: [&[f32]; 2] = [&pa, &pb];
-        if let Some(l) = setup::setup_line(
-            &wa,
-            &wb,
-            attrs,
-            flat.as_ref().map(|f| &f[..]),
-            sum,
-            clip,
-            fb_h,
-            self.state,
-        ) {
-            self.scene.add_line(l);
-        }
+        use crate::raster::lines::{draw_line, LineCtx, LineEnd};
+        let cx = LineCtx {
+            style: &self.ps.line,
+            var: &self.ps.frag.varyings,
+            flat: flat.as_ref().map(|f| &f[..]),
+            clip: self.ps.clip,
+            state: self.state,
+        };
+        let (ea, eb) = (LineEnd::new(wa, &pa), LineEnd::new(wb, &pb));
+        draw_line(self.scene, &cx, &ea, &eb, &mut self.stipple_counter);
     }
 
     /// Window coordinates of a vertex made by the clipper: Mesa computes
@@ -308,10 +335,6 @@ impl<'a> Assembler<'a> {
             z: c.clip[2] * oow * ((f - n) * 0.5) + (f + n) * 0.5,
             oow,
         }
-    }
-
-    fn sum(&self) -> bool {
-        self.ps.frag.varyings.color_sum
     }
 
     /// Whether triangle `idx` faces back, for two-sided lighting: from the

@@ -305,18 +305,32 @@ impl Default for PixelStore {
     }
 }
 
-/// Point and line rasterization state that exists so far.
+/// Point and line rasterization state (tables 6.11, 6.12).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Raster {
     pub point_size: f32,
+    pub point_smooth: bool,
+    /// glPointParameter.
+    pub point: crate::raster::points::PointParams,
     pub line_width: f32,
+    pub line_smooth: bool,
+    pub line_stipple: bool,
+    /// glLineStipple: repeat factor (clamped to 1..=256) and pattern.
+    pub stipple_factor: u16,
+    pub stipple_pattern: u16,
 }
 
 impl Default for Raster {
     fn default() -> Self {
         Raster {
             point_size: 1.0,
+            point_smooth: false,
+            point: Default::default(),
             line_width: 1.0,
+            line_smooth: false,
+            line_stipple: false,
+            stipple_factor: 1,
+            stipple_pattern: 0xFFFF,
         }
     }
 }

@@ -7,6 +7,7 @@ mod boundary;
 mod commands;
 mod immediate;
 mod lighting;
+mod lines_points;
 mod missing;
 mod multitex;
 mod osmesa;

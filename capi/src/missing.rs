@@ -319,16 +319,6 @@ pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
 }
 
 #[no_mangle]
-pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glListBase(_base: GLuint) {
     crate::boundary::missing();
 }
@@ -690,26 +680,6 @@ pub extern "C" fn glMultiDrawElements(
     _indices: *const *const GLvoid,
     _drawcount: GLsizei,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameterf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameterfv(_pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteri(_pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteriv(_pname: GLenum, _params: *const GLint) {
     crate::boundary::missing();
 }
 

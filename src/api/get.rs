@@ -239,12 +239,6 @@ impl Context {
             GL_FOG_HINT => (Enum, vec![hint(st.hints.fog)]),
             GL_GENERATE_MIPMAP_HINT => (Enum, vec![hint(st.hints.generate_mipmap)]),
             GL_TEXTURE_COMPRESSION_HINT => (Enum, vec![hint(st.hints.texture_compression)]),
-            GL_POINT_SIZE => (Float, vec![st.raster.point_size as f64]),
-            GL_LINE_WIDTH => (Float, vec![st.raster.line_width as f64]),
-            // Non-antialiased points are 1..255 px, as in llvmpipe; wide
-            // lines are not implemented yet.
-            GL_ALIASED_POINT_SIZE_RANGE => (Float, vec![1.0, 255.0]),
-            GL_ALIASED_LINE_WIDTH_RANGE => (Float, vec![1.0, 1.0]),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => (Int, vec![8.0]),
             GL_DEPTH_BITS => (Int, vec![self.fb.depth_bits as f64]),
             GL_STENCIL_BITS => (Int, vec![self.fb.stencil_bits as f64]),
@@ -257,7 +251,7 @@ impl Context {
             GL_RGBA_MODE => (Bool, vec![1.0]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => (Bool, vec![0.0]),
             GL_DRAW_BUFFER | GL_READ_BUFFER => (Enum, vec![e(GL_FRONT)]),
-            _ => return Err(Error::InvalidEnum),
+            _ => return self.get_lines_points(pname).ok_or(Error::InvalidEnum),
         })
     }
 

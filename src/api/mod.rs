@@ -5,6 +5,7 @@ mod begin_end;
 mod fog;
 mod get;
 mod lighting;
+mod lines_points;
 mod matrix;
 mod pixels;
 mod raster_state;
@@ -13,5 +14,6 @@ mod texture;
 
 pub use begin_end::convert;
 pub use get::GetKind;
+pub use lines_points::PointParam;
 pub use pixels::BufferFormat;
 pub use teximage::{ImageTarget, PixelData};

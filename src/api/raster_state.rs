@@ -50,6 +50,9 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
             Cap::StencilTest => self.st.stencil.enabled = on,
+            Cap::LineSmooth => self.st.raster.line_smooth = on,
+            Cap::LineStipple => self.st.raster.line_stipple = on,
+            Cap::PointSmooth => self.st.raster.point_smooth = on,
         }
         Ok(())
     }
@@ -93,6 +96,9 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
             Cap::StencilTest => self.st.stencil.enabled,
+            Cap::LineSmooth => self.st.raster.line_smooth,
+            Cap::LineStipple => self.st.raster.line_stipple,
+            Cap::PointSmooth => self.st.raster.point_smooth,
         }
     }
 

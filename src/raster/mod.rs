@@ -5,6 +5,8 @@
 //! whatever the thread count or tile size.
 
 pub mod fragment;
+pub mod lines;
+pub mod points;
 pub mod setup;
 pub mod textured;
 
@@ -13,7 +15,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::math::unorm24;
 use fragment::FragState;
-use setup::{slot, Line, Plane, Point, Rect, Tri};
+use setup::{slot, Plane, Point, Prim, Quad, Rect, Tri};
 
 /// A glClear restricted to a rectangle (scissor) with its masks.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,14 +43,14 @@ pub struct Scene {
     pub tris: Vec<Tri>,
     /// Attribute planes of the triangles (`Tri::planes`).
     pub planes: Vec<Plane>,
-    pub lines: Vec<Line>,
+    /// Set-up lines (their planes are in `planes` too).
+    pub lines: Vec<Quad>,
     pub points: Vec<Point>,
     pub clears: Vec<Clear>,
     pub bins: Vec<Vec<Cmd>>,
     tiles_x: i32,
     tiles_y: i32,
     tile_size: i32,
-    fb_h: i32,
     /// Commands binned since the last flush (all tiles).
     pub cmd_count: usize,
 }
@@ -69,7 +71,6 @@ impl Scene {
             tiles_x: fb.tiles_x,
             tiles_y: fb.tiles_y,
             tile_size: fb.tile_size,
-            fb_h: fb.height,
             cmd_count: 0,
         }
     }
@@ -121,25 +122,11 @@ impl Scene {
         self.bin_rect(&bb, Cmd::Tri(idx));
     }
 
-    pub fn add_line(&mut self, l: Line) {
-        // Bounding rectangle in raster coordinates (one pixel of slack for
-        // the minor-axis rounding), clipped.
-        let h = self.fb_h as f32;
-        let xs = [l.p0[0], l.p1[0]];
-        let ys = [h - l.p0[1], h - l.p1[1]];
-        let r = Rect {
-            x0: xs[0].min(xs[1]).floor() as i32 - 1,
-            y0: ys[0].min(ys[1]).floor() as i32 - 1,
-            x1: xs[0].max(xs[1]).ceil() as i32 + 2,
-            y1: ys[0].max(ys[1]).ceil() as i32 + 2,
-        }
-        .intersect(&l.clip);
-        if r.is_empty() {
-            return;
-        }
+    pub fn add_quad(&mut self, q: Quad) {
         let idx = self.lines.len() as u32;
-        self.lines.push(l);
-        self.bin_rect(&r, Cmd::Line(idx));
+        let bb = q.bbox;
+        self.lines.push(q);
+        self.bin_rect(&bb, Cmd::Line(idx));
     }
 
     pub fn add_point(&mut self, p: Point) {
@@ -233,8 +220,10 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 raster_tri(t, planes, st, tile)
             }
             Cmd::Line(i) => {
-                let l = &scene.lines[i as usize];
-                raster_line(l, &scene.states[l.state as usize], tile, scene.fb_h)
+                let q = &scene.lines[i as usize];
+                let st = &scene.states[q.state as usize];
+                let planes = &scene.planes[q.planes as usize..][..st.varyings.count()];
+                raster_tri(q, planes, st, tile)
             }
             Cmd::Point(i) => {
                 let p = &scene.points[i as usize];
@@ -328,7 +317,7 @@ fn unorm24_v(z: f32) -> u32 {
 // Lane loops index several per-lane arrays at once.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
+fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &mut Tile) {
     let r = t.bbox.intersect(&tile_rect(tile));
     if r.is_empty() {
         return;
@@ -342,7 +331,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    let [e0, e1, e2] = t.edges;
+    let edges = t.edges;
     let Tile {
         color,
         depth,
@@ -352,9 +341,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
     for y in r.y0..r.y1 {
-        let mut v0 = e0.eval(r.x0, y);
-        let mut v1 = e1.eval(r.x0, y);
-        let mut v2 = e2.eval(r.x0, y);
+        let mut ev: [i64; E] = std::array::from_fn(|i| edges[i].eval(r.x0, y));
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
         let mut x = r.x0;
@@ -364,19 +351,46 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             let mut mask = 0u32;
             for l in 0..n {
                 let l64 = l as i64;
-                if ((v0 + e0.a * l64) | (v1 + e1.a * l64) | (v2 + e2.a * l64)) >= 0 {
+                // Inside all edges iff no edge value is negative.
+                let or = (0..E).fold(0i64, |acc, i| acc | (ev[i] + edges[i].a * l64));
+                if or >= 0 {
                     mask |= 1 << l;
                 }
             }
             let step = BLOCK as i64;
-            v0 += e0.a * step;
-            v1 += e1.a * step;
-            v2 += e2.a * step;
+            for i in 0..E {
+                ev[i] += edges[i].a * step;
+            }
             if mask == 0 {
                 x += BLOCK as i32;
                 continue;
             }
             let fx: [f32; BLOCK] = std::array::from_fn(|l| x as f32 + lanes[l]);
+            // Smooth lines and points: the alpha factor per lane; a point
+            // fragment outside its disc is discarded before any test.
+            let mut cov = [1.0f32; BLOCK];
+            if let Some(aa) = &t.aa {
+                for l in 0..n {
+                    if mask & (1 << l) != 0 {
+                        match aa.coverage(fx[l], fy) {
+                            Some(c) => cov[l] = c,
+                            None => mask &= !(1 << l),
+                        }
+                    }
+                }
+                if mask == 0 {
+                    x += BLOCK as i32;
+                    continue;
+                }
+            }
+            let aa_on = t.aa.is_some();
+            let fin = |rgba: [u8; 4], l: usize| {
+                if aa_on {
+                    setup::apply_coverage(rgba, cov[l])
+                } else {
+                    rgba
+                }
+            };
             let i0 = (row + x as isize) as usize;
             // Depth first: a failing fragment needs no colour.
             let mut z = [0u32; BLOCK];
@@ -420,20 +434,20 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             }
                         };
                         let c = st.shade_color(a, fp.eval(fx[l], fy) * w);
-                        st.finish(color, depth, stencil, i0 + l, z[l], c);
+                        st.finish(color, depth, stencil, i0 + l, z[l], fin(c, l));
                     }
                 } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
                     sh.shade_block(p, &t.oow, x, y, mask, &mut rgba);
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.finish(color, depth, stencil, i0 + l, z[l], rgba[l]);
+                            st.finish(color, depth, stencil, i0 + l, z[l], fin(rgba[l], l));
                         }
                     }
                 } else if let Some(c) = flat {
                     for l in 0..n {
                         if mask & (1 << l) != 0 {
-                            st.finish(color, depth, stencil, i0 + l, z[l], c);
+                            st.finish(color, depth, stencil, i0 + l, z[l], fin(c, l));
                         }
                     }
                 } else {
@@ -461,7 +475,7 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
                             if mask & (1 << l) != 0 {
                                 let rgba =
                                     [c[0][l] as u8, c[1][l] as u8, c[2][l] as u8, c[3][l] as u8];
-                                st.finish(color, depth, stencil, i0 + l, z[l], rgba);
+                                st.finish(color, depth, stencil, i0 + l, z[l], fin(rgba, l));
                             }
                         }
                     }
@@ -469,79 +483,5 @@ fn raster_tri(t: &Tri, p: &[Plane], st: &FragState, tile: &mut Tile) {
             }
             x += BLOCK as i32;
         }
-    }
-}
-
-fn raster_line(l: &Line, st: &FragState, tile: &mut Tile, fb_h: i32) {
-    let clip = l.clip.intersect(&tile_rect(tile));
-    if clip.is_empty() {
-        return;
-    }
-    let dx = l.p1[0] - l.p0[0];
-    let dy = l.p1[1] - l.p0[1];
-    // Major-axis pixel range that can land in this tile.
-    let (lo, hi) = if l.x_major {
-        (clip.x0, clip.x1 - 1)
-    } else {
-        // GL row j ↔ raster row fb_h − 1 − j.
-        (fb_h - clip.y1, fb_h - 1 - clip.y0)
-    };
-    let (first, last) = (l.first.max(lo), l.last.min(hi));
-    let tex = textured::TexShader::new(st, l.flat.is_some());
-    let major = if l.x_major { dx } else { dy };
-    // Attribute k at parameter t, perspective-corrected; the colours
-    // (slots 0..7) of a flat line are its provoking vertex's, the fog
-    // distance is interpolated all the same.
-    let w_at = |t: f32| 1.0 / (l.oow[0] + t * (l.oow[1] - l.oow[0]));
-    let attr_at = |t: f32, w: f32, k: usize| -> f32 {
-        match l.flat_attrs {
-            Some(f) if k < slot::FOG => f[k],
-            _ => (l.v[0][k] + t * (l.v[1][k] - l.v[0][k])) * w,
-        }
-    };
-    let attrs_at = |t: f32| -> [f32; setup::NV] {
-        let w = w_at(t);
-        std::array::from_fn(|k| attr_at(t, w, k))
-    };
-    let Tile {
-        color,
-        depth,
-        stencil,
-        ..
-    } = tile;
-    for i in first..=last {
-        let c = i as f32 + 0.5;
-        let (t, x, gy) = if l.x_major {
-            let t = (c - l.p0[0]) / dx;
-            let yl = l.p0[1] + t * dy;
-            // Parallelogram fill rule: the bottom edge is in unless the
-            // line rises (FINDINGS §4.2, (0.5,0.5)→(8.5,3.5)).
-            let row = if dy * dx > 0.0 {
-                yl.floor()
-            } else {
-                yl.ceil() - 1.0
-            };
-            (t, i, row as i32)
-        } else {
-            let t = (c - l.p0[1]) / dy;
-            let xl = l.p0[0] + t * dx;
-            (t, (xl.ceil() - 1.0) as i32, i)
-        };
-        let y = fb_h - 1 - gy;
-        if x < clip.x0 || x >= clip.x1 || y < clip.y0 || y >= clip.y1 {
-            continue;
-        }
-        let z = unorm24(l.z[0] + t * (l.z[1] - l.z[0]));
-        let rgba = if let Some(sh) = &tex {
-            // One pixel on along the major axis gives the LOD derivative.
-            sh.shade_attrs(&attrs_at(t), &attrs_at(t + 1.0 / major))
-        } else if let (Some(c), None) = (l.flat, &st.fog) {
-            c
-        } else {
-            let w = w_at(t);
-            st.shade_color(|k| attr_at(t, w, k), attr_at(t, w, slot::FOG))
-        };
-        let idx = ((y - tile.y0) * tile.w + (x - tile.x0)) as usize;
-        st.apply(color, depth, stencil, idx, z, rgba);
     }
 }

@@ -106,7 +106,7 @@ impl Plane {
 }
 
 /// Precomputed terms shared by every plane of one triangle (lp_make_plane).
-struct PlaneSetup {
+pub(crate) struct PlaneSetup {
     x0c: f32,
     y0c: f32,
     dx01o: f32,
@@ -116,7 +116,7 @@ struct PlaneSetup {
 }
 
 impl PlaneSetup {
-    fn new(x: [f32; 3], y: [f32; 3]) -> Option<Self> {
+    pub(crate) fn new(x: [f32; 3], y: [f32; 3]) -> Option<Self> {
         let dx01 = x[0] - x[1];
         let dy01 = y[0] - y[1];
         let dx20 = x[2] - x[0];
@@ -137,7 +137,7 @@ impl PlaneSetup {
         })
     }
 
-    fn plane(&self, a: [f32; 3]) -> Plane {
+    pub(crate) fn plane(&self, a: [f32; 3]) -> Plane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
         let dadx = da01 * self.dy20o - da20 * self.dy01o;
@@ -190,10 +190,11 @@ impl Rect {
     }
 }
 
-/// A set-up triangle, ready to rasterize in any tile.
+/// A set-up convex primitive of `E` edges (triangles; lines, which
+/// llvmpipe rasterizes as quadrilaterals), ready to rasterize in any tile.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Tri {
-    pub edges: [Edge; 3],
+pub struct Prim<const E: usize> {
+    pub edges: [Edge; E],
     pub bbox: Rect,
     pub z: Plane,
     pub oow: Plane,
@@ -204,6 +205,78 @@ pub struct Tri {
     /// Flat shading: the colour planes hold the provoking vertex's colours.
     pub flat: bool,
     pub state: u32,
+    /// Antialiasing coverage applied to the fragment's alpha (smooth
+    /// lines and points), see [`Aa`].
+    pub aa: Option<Aa>,
+}
+
+/// A set-up triangle.
+pub type Tri = Prim<3>;
+/// A set-up line: the quadrilateral llvmpipe rasterizes (GL 1.5 §3.4).
+pub type Quad = Prim<4>;
+
+/// Antialiasing of the triangles Mesa's draw module makes of smooth
+/// lines and points (draw_pipe_aaline / draw_pipe_aapoint): a coverage
+/// attribute interpolated linearly (no 1/w) over the triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Aa {
+    /// Smooth line (GL 1.5 §3.4.2): `u` runs across the line (±hw at the
+    /// quad's long sides), `v` along it (±hl at its ends); the alpha is
+    /// multiplied by `sat(hw − |u|) · min(sat(hl − |v|), 2·hl − 1)`.
+    Line { u: Plane, v: Plane, hw: f32, hl: f32 },
+    /// Smooth point (GL 1.5 §3.3.2): (s, t) run over −1..1 across the
+    /// square; fragments with d = s² + t² > 1 are discarded, and those with
+    /// d ≤ k get alpha · (1 − d)/(1 − k), as Mesa 22's NIR lowering does
+    /// (its selection is the reverse of the TGSI one: the rim keeps its
+    /// alpha, the centre is scaled up, and the result is clamped).
+    Point { s: Plane, t: Plane, k: f32 },
+}
+
+impl Aa {
+    /// The alpha factor at integer raster (x, y), or None to discard.
+    #[inline]
+    pub fn coverage(&self, x: f32, y: f32) -> Option<f32> {
+        let sat = |v: f32| v.clamp(0.0, 1.0);
+        match *self {
+            Aa::Line { u, v, hw, hl } => {
+                let cu = sat(hw - u.eval(x, y).abs());
+                let cv = sat(hl - v.eval(x, y).abs());
+                Some(cu * cv.min(hl * 2.0 - 1.0))
+            }
+            Aa::Point { s, t, k } => {
+                let (s, t) = (s.eval(x, y), t.eval(x, y));
+                let d = s * s + t * t;
+                if d > 1.0 {
+                    None
+                } else if k >= d {
+                    Some((1.0 - d) * (1.0 / (1.0 - k)))
+                } else {
+                    Some(1.0)
+                }
+            }
+        }
+    }
+}
+
+/// The alpha of `rgba` multiplied by an antialiasing coverage `c`
+/// (GL 1.5 §3.11: coverage times the fragment's alpha), clamped.
+#[inline]
+pub fn apply_coverage(mut rgba: [u8; 4], c: f32) -> [u8; 4] {
+    rgba[3] = crate::math::unorm8(rgba[3] as f32 * (1.0 / 255.0) * c);
+    rgba
+}
+
+/// A linear (not perspective-corrected) plane of `a` over a triangle, in
+/// the setup order [`setup_tri`] uses, for attributes Mesa interpolates
+/// with TGSI_INTERPOLATE_LINEAR.
+pub fn linear_plane(v: &[WinVert; 3], a: [f32; 3]) -> Option<Plane> {
+    let ord = if snapped_area(v) > 0 {
+        [0, 1, 2]
+    } else {
+        [1, 0, 2]
+    };
+    let ps = PlaneSetup::new(ord.map(|i| v[i].x), ord.map(|i| v[i].y))?;
+    Some(ps.plane(ord.map(|i| a[i])))
 }
 
 /// Snap a raster coordinate to 1/256 px relative to the centre of pixel 0:
@@ -214,7 +287,7 @@ pub fn snap(v: f32) -> i64 {
 }
 
 /// Largest |snapped coordinate| setup accepts (keeps edge products in i64).
-const MAX_FIXED: i64 = 1 << 28;
+pub(crate) const MAX_FIXED: i64 = 1 << 28;
 
 /// The signed area (×2, in 1/256² px) of the snapped triangle with the
 /// formula llvmpipe uses; > 0 means counter-clockwise in GL window space.
@@ -231,6 +304,49 @@ fn floor_div(a: i64, b: i64) -> i64 {
 
 fn ceil_div(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
+}
+
+/// The pixels whose centres a polygon with snapped vertices (`sx`, `sy`)
+/// can cover: its bounding box, pixel centres at multiples of 256.
+pub(crate) fn snapped_bbox(sx: &[i64], sy: &[i64]) -> Rect {
+    let minx = *sx.iter().min().unwrap_or(&0);
+    let maxx = *sx.iter().max().unwrap_or(&0);
+    let miny = *sy.iter().min().unwrap_or(&0);
+    let maxy = *sy.iter().max().unwrap_or(&0);
+    Rect {
+        x0: ceil_div(minx, 256) as i32,
+        y0: ceil_div(miny, 256) as i32,
+        x1: floor_div(maxx, 256) as i32 + 1,
+        y1: floor_div(maxy, 256) as i32 + 1,
+    }
+}
+
+/// The edge functions of a convex polygon with snapped vertices, edge i
+/// from vertex i to vertex i+1, oriented so that the interior is positive;
+/// `ccw` is the orientation with the sign of [`snapped_area`] (> 0).
+pub(crate) fn make_edges<const E: usize>(sx: &[i64; E], sy: &[i64; E], ccw: bool) -> [Edge; E] {
+    let sign = if ccw { -1 } else { 1 };
+    std::array::from_fn(|i| {
+        let j = (i + 1) % E;
+        let dx = sx[j] - sx[i];
+        let dy = sy[j] - sy[i];
+        // E(P) = dx·(P.y − Pi.y) − dy·(P.x − Pi.x), P in 1/256 units.
+        let a = -dy * sign;
+        let b = dx * sign;
+        let mut c = (dy * sx[i] - dx * sy[i]) * sign;
+        // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
+        // iff the interior lies on the +x side, or, for a horizontal edge,
+        // on the GL +y side (raster −y).
+        let tie_in = a > 0 || (a == 0 && b < 0);
+        if !tie_in {
+            c -= 1;
+        }
+        Edge {
+            a: a * 256,
+            b: b * 256,
+            c,
+        }
+    })
 }
 
 /// Sets up a triangle, appending its attribute planes to `pool`. `flat`
@@ -256,47 +372,11 @@ pub fn setup_tri(
     if area == 0 {
         return None;
     }
-    // Coverage: bounding box of the snapped vertices, pixel centres at
-    // multiples of 256.
-    let minx = *sx.iter().min().unwrap();
-    let maxx = *sx.iter().max().unwrap();
-    let miny = *sy.iter().min().unwrap();
-    let maxy = *sy.iter().max().unwrap();
-    let bb = Rect {
-        x0: ceil_div(minx, 256) as i32,
-        y0: ceil_div(miny, 256) as i32,
-        x1: floor_div(maxx, 256) as i32 + 1,
-        y1: floor_div(maxy, 256) as i32 + 1,
-    }
-    .intersect(&clip);
+    let bb = snapped_bbox(&sx, &sy).intersect(&clip);
     if bb.is_empty() {
         return None;
     }
-    // Edge i runs from vertex i to vertex i+1. Orient them so that the
-    // interior is positive (area > 0 ⇔ ccw in GL ⇔ this orientation).
-    let sign = if area > 0 { -1 } else { 1 };
-    let mut edges = [Edge { a: 0, b: 0, c: 0 }; 3];
-    for i in 0..3 {
-        let j = (i + 1) % 3;
-        let dx = sx[j] - sx[i];
-        let dy = sy[j] - sy[i];
-        // E(P) = dx·(P.y − Pi.y) − dy·(P.x − Pi.x), P in 1/256 units.
-        let a = -dy * sign;
-        let b = dx * sign;
-        let mut c = (dy * sx[i] - dx * sy[i]) * sign;
-        // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
-        // iff the interior lies on the +x side, or, for a horizontal edge,
-        // on the GL +y side (raster −y).
-        let tie_in = a > 0 || (a == 0 && b < 0);
-        if !tie_in {
-            c -= 1;
-        }
-        edges[i] = Edge {
-            a: a * 256,
-            b: b * 256,
-            c,
-        };
-    }
+    let edges = make_edges(&sx, &sy, area > 0);
 
     // Attribute planes in setup order (v1, v0, v2 when the area is negative).
     let ord = if area > 0 { [0, 1, 2] } else { [1, 0, 2] };
@@ -331,117 +411,7 @@ pub fn setup_tri(
         planes: start,
         flat: flat.is_some(),
         state,
-    })
-}
-
-/// A set-up width-1 line (GL 1.5 §3.4.1, diamond exit), in GL window
-/// coordinates (y up) so that the tie rules read as in FINDINGS §4.2.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Line {
-    /// Endpoints in GL window coordinates.
-    pub p0: [f32; 2],
-    pub p1: [f32; 2],
-    pub x_major: bool,
-    /// First and last major-axis pixel index (inclusive); empty if first > last.
-    pub first: i32,
-    pub last: i32,
-    pub z: [f32; 2],
-    pub oow: [f32; 2],
-    /// Attributes·(1/w) at both ends, or the flat colour.
-    pub v: [[f32; NV]; 2],
-    pub flat: Option<[u8; 4]>,
-    /// The provoking vertex's colour attributes (slots 0..8) under flat
-    /// shading, for texture environments that need the float colour.
-    pub flat_attrs: Option<[f32; 8]>,
-    pub clip: Rect,
-    pub state: u32,
-}
-
-/// Sets up a line between two raster-space vertices; `fb_h` converts to GL y.
-#[allow(clippy::too_many_arguments)]
-pub fn setup_line(
-    a: &WinVert,
-    b: &WinVert,
-    attrs: [&[f32]; 2],
-    flat: Option<&[f32]>,
-    sum: bool,
-    clip: Rect,
-    fb_h: i32,
-    state: u32,
-) -> Option<Line> {
-    let h = fb_h as f32;
-    let p0 = [a.x, h - a.y];
-    let p1 = [b.x, h - b.y];
-    if !(p0
-        .iter()
-        .chain(p1.iter())
-        .all(|c| c.is_finite() && c.abs() < 1.0e6))
-    {
-        return None;
-    }
-    let dx = p1[0] - p0[0];
-    let dy = p1[1] - p0[1];
-    let x_major = dx.abs() >= dy.abs();
-    let (m0, m1) = if x_major {
-        (p0[0], p1[0])
-    } else {
-        (p0[1], p1[1])
-    };
-    if m0 == m1 {
-        return None;
-    }
-    // Diamond exit (GL 1.5 §3.4.1, FINDINGS §4.2). Pixels strictly between
-    // the end points' major-axis pixels are always crossed. The start
-    // pixel is drawn if the start lies inside its diamond or before the
-    // diamond's centre (the line then crosses it); the end pixel if the
-    // line passes its centre and does not stop inside its diamond. An
-    // x-major line cannot touch a diamond whose centre column it misses.
-    let (n0, n1) = if x_major {
-        (p0[1], p1[1])
-    } else {
-        (p0[0], p1[0])
-    };
-    let inside = |m: f32, n: f32| (m - m.floor() - 0.5).abs() + (n - n.floor() - 0.5).abs() < 0.5;
-    let dir = if m1 > m0 { 1.0 } else { -1.0 };
-    let (c0, c1) = (m0.floor() as i32, m1.floor() as i32);
-    let d0 = (m0 - m0.floor() - 0.5) * dir;
-    let d1 = (m1 - m1.floor() - 0.5) * dir;
-    let start = inside(m0, n0) || d0 < 0.0;
-    let end = d1 > 0.0 && !inside(m1, n1);
-    let (first, last) = if c0 == c1 {
-        if start && end {
-            (c0, c0)
-        } else {
-            return None;
-        }
-    } else if dir > 0.0 {
-        (
-            if start { c0 } else { c0 + 1 },
-            if end { c1 } else { c1 - 1 },
-        )
-    } else {
-        (
-            if end { c1 } else { c1 + 1 },
-            if start { c0 } else { c0 - 1 },
-        )
-    };
-    if first > last {
-        return None;
-    }
-    let pv = |w: &WinVert, v: &[f32]| std::array::from_fn(|k| v.get(k).map_or(0.0, |&a| a * w.oow));
-    Some(Line {
-        p0,
-        p1,
-        x_major,
-        first,
-        last,
-        z: [a.z, b.z],
-        oow: [a.oow, b.oow],
-        v: [pv(a, attrs[0]), pv(b, attrs[1])],
-        flat: flat.map(|c| flat_rgba(c, sum)),
-        flat_attrs: flat.map(|c| std::array::from_fn(|k| c.get(k).copied().unwrap_or(0.0))),
-        clip,
-        state,
+        aa: None,
     })
 }
 
@@ -647,42 +617,5 @@ mod tests {
         assert!(hits.values().all(|&n| n == 1));
         // The disc's interior is covered.
         assert!(hits.contains_key(&(31, 32)) && hits.contains_key(&(40, 40)));
-    }
-
-    #[test]
-    fn lines_follow_diamond_exit() {
-        let line = |x0: f32, x1: f32| {
-            setup_line(
-                &wv(x0, 16.0 - 0.5),
-                &wv(x1, 16.0 - 0.5),
-                [&ONES[..]; 2],
-                None,
-                false,
-                BIG,
-                16,
-                0,
-            )
-            .unwrap()
-        };
-        let l = line(0.5, 8.5);
-        assert_eq!((l.first, l.last), (0, 7));
-        let l = line(8.5, 0.5);
-        assert_eq!((l.first, l.last), (1, 8));
-        let l = line(8.0, 0.0);
-        assert_eq!((l.first, l.last), (0, 7));
-        let l = line(1.75, 5.75);
-        assert_eq!((l.first, l.last), (1, 4));
-        // 0.6 px long, inside one pixel's diamond: nothing (FINDINGS §4.2).
-        assert!(setup_line(
-            &wv(3.2, 10.5),
-            &wv(3.8, 10.5),
-            [&ONES; 2],
-            None,
-            false,
-            BIG,
-            16,
-            0
-        )
-        .is_none());
     }
 }
