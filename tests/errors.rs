@@ -215,12 +215,15 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_POLYGON_OFFSET_FILL, Cap::PolygonOffset(0)),
         (GL_POLYGON_OFFSET_POINT, Cap::PolygonOffset(2)),
         (GL_STENCIL_TEST, Cap::StencilTest),
+        (GL_LINE_SMOOTH, Cap::LineSmooth),
+        (GL_LINE_STIPPLE, Cap::LineStipple),
+        (GL_POINT_SMOOTH, Cap::PointSmooth),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [GL_CLIP_PLANE0, GL_CLIP_PLANE5, GL_LINE_STIPPLE] {
+    for v in [GL_CLIP_PLANE0, GL_CLIP_PLANE5, GL_MAP1_VERTEX_3] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
@@ -414,7 +417,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_CLIP_PLANE2] {
+    for cap in [GL_MAP1_VERTEX_3, GL_AUTO_NORMAL, GL_CLIP_PLANE2] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

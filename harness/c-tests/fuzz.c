@@ -131,7 +131,7 @@ static void section_nocontext(void)
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin,
           "OSMesaGetProcAddress(glBegin)");
     CHECK(OSMesaGetProcAddress("glLineStipple") == (OSMESAproc)glLineStipple,
-          "OSMesaGetProcAddress of an unimplemented entry point");
+          "OSMesaGetProcAddress(glLineStipple)");
     CHECK(glGetError() == GL_NO_ERROR, "still no error without a context");
     CHECK(OSMesaGetCurrentContext() == NULL, "still no context");
 }
@@ -305,8 +305,6 @@ static void section_osmesa(void)
 static void expect_missing(void)
 {
     GLuint names[4] = {0};
-    glLineStipple(1, 0xF0F0);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
     glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -319,8 +317,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
     glClipPlane(GL_CLIP_PLANE0, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glClipPlane");
-    glLineWidth(-1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
     glPolygonStipple(NULL);
@@ -487,9 +483,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_LINE_STIPPLE);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_LINE_STIPPLE) (unimplemented)");
-    CHECK(glIsEnabled(GL_LINE_STIPPLE) == GL_FALSE, "glIsEnabled(GL_LINE_STIPPLE) is FALSE");
+    glEnable(GL_MAP1_VERTEX_3);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_MAP1_VERTEX_3) (unimplemented)");
+    CHECK(glIsEnabled(GL_MAP1_VERTEX_3) == GL_FALSE, "glIsEnabled(GL_MAP1_VERTEX_3) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -502,6 +498,9 @@ static void section_errors(void)
     } while (0)
     VALUE_ERR(glClear(0x1), "glClear(0x1)");
     VALUE_ERR(glClear(GL_COLOR_BUFFER_BIT | 0x80000000u), "glClear(COLOR | 0x80000000)");
+    VALUE_ERR(glLineWidth(-1.0f), "glLineWidth(-1)");
+    VALUE_ERR(glLineWidth(0.0f), "glLineWidth(0)");
+    VALUE_ERR(glPointParameterf(GL_POINT_SIZE_MIN, -1.0f), "glPointParameterf(GL_POINT_SIZE_MIN, -1)");
     VALUE_ERR(glViewport(0, 0, -1, 4), "glViewport(width -1)");
     VALUE_ERR(glViewport(0, 0, 4, INT_MIN), "glViewport(height INT_MIN)");
     VALUE_ERR(glScissor(0, 0, 2, -2), "glScissor(height -2)");

@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    lines_points: PathBuf,
+    lines_points_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,6 +86,25 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let lines_points = out.join("lines_points");
+        compile_c(
+            &src.join("lines_points.c"),
+            &lines_points,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let lines_points_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("lines_points-mesa");
+            compile_c(
+                &src.join("lines_points.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
             threads,
@@ -91,6 +112,8 @@ fn built() -> &'static Built {
             lighting_mesa,
             texture,
             texture_mesa,
+            lines_points,
+            lines_points_mesa,
             out,
         }
     })
@@ -236,4 +259,21 @@ fn two_threads_render_concurrently() {
     assert!(
         out.contains("ok different scenes: thread 1's 25 frames equal the single-thread render")
     );
+}
+
+#[test]
+fn lines_points_errors_and_queries() {
+    let out = run(&built().lines_points, &[], 62);
+    assert!(out.contains("ok glPointParameterf(GL_POINT_DISTANCE_ATTENUATION)"));
+}
+
+/// The line and point expectations hold on Mesa too (minus the marked ones).
+#[test]
+fn lines_points_expectations_hold_on_mesa() {
+    match &built().lines_points_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 60);
+        }
+        None => eprintln!("system libOSMesa not installed: line/point checks not run on Mesa"),
+    }
 }

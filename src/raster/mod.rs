@@ -417,9 +417,10 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
                 }
             }
             if mask != 0 {
-                if let (None, Some(_)) = (&tex, &st.fog) {
-                    // Fogged, untextured: colour (and secondary) in float,
-                    // fog per fragment, then convert.
+                if tex.is_none() && (st.fog.is_some() || aa_on) {
+                    // Fogged or antialiased, untextured: colour (and
+                    // secondary) in float, fog per fragment, the coverage
+                    // times alpha, then convert.
                     let fp = p[st.varyings.fog_plane().unwrap_or(0)];
                     for l in 0..n {
                         if mask & (1 << l) == 0 {
@@ -427,14 +428,19 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
                         }
                         let w = 1.0f32 / t.oow.eval(fx[l], fy);
                         let a = |k: usize| {
-                            if t.flat {
+                            let v = if t.flat {
                                 p[k].a0
                             } else {
                                 p[k].eval(fx[l], fy) * w
+                            };
+                            if k == 3 {
+                                v * cov[l]
+                            } else {
+                                v
                             }
                         };
                         let c = st.shade_color(a, fp.eval(fx[l], fy) * w);
-                        st.finish(color, depth, stencil, i0 + l, z[l], fin(c, l));
+                        st.finish(color, depth, stencil, i0 + l, z[l], c);
                     }
                 } else if let Some(sh) = &tex {
                     let mut rgba = [[0u8; 4]; BLOCK];
