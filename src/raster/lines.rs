@@ -187,7 +187,6 @@ fn corners(p: [f32; 2], q: [f32; 2], width: f32) -> Option<([i64; 4], [i64; 4])>
         return None;
     }
     let (mut v1, mut v2) = (p, q);
-    if std::env::var_os("LPDBG").is_some() { eprintln!("corners {:?} {:?} w {}", p, q, width); }
     let x1diff = v1[0] - v1[0].floor() - 0.5;
     let y1diff = v1[1] - v1[1].floor() - 0.5;
     let mut x2diff = v2[0] - v2[0].floor() - 0.5;

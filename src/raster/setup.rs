@@ -475,7 +475,16 @@ pub fn setup_point(
     Some(Point {
         rect,
         z: v.z,
-        attrs: std::array::from_fn(|k| attrs.get(k).copied().unwrap_or(0.0)),
+        // llvmpipe interpolates a point's attributes like any others:
+        // a·(1/w) times the reciprocal of 1/w, which need not give a back.
+        attrs: std::array::from_fn(|k| {
+            let a = attrs.get(k).copied().unwrap_or(0.0);
+            if v.oow.is_finite() && v.oow != 0.0 {
+                (a * v.oow) * (1.0 / v.oow)
+            } else {
+                a
+            }
+        }),
         state,
     })
 }
