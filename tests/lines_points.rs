@@ -31,9 +31,19 @@ fn line_width_errors() {
 #[test]
 fn line_stipple_clamps_its_factor() {
     let mut gl = ctx(4, 4);
-    assert_eq!(gl.get_integers(GL_LINE_STIPPLE_PATTERN).unwrap(), vec![0xFFFF]);
+    assert_eq!(
+        gl.get_integers(GL_LINE_STIPPLE_PATTERN).unwrap(),
+        vec![0xFFFF]
+    );
     assert_eq!(gl.get_integers(GL_LINE_STIPPLE_REPEAT).unwrap(), vec![1]);
-    for (factor, want) in [(0, 1), (-3, 1), (1, 1), (256, 256), (257, 256), (i32::MAX, 256)] {
+    for (factor, want) in [
+        (0, 1),
+        (-3, 1),
+        (1, 1),
+        (256, 256),
+        (257, 256),
+        (i32::MAX, 256),
+    ] {
         gl.line_stipple(factor, 0x0F0F).unwrap();
         assert_eq!(
             gl.get_integers(GL_LINE_STIPPLE_REPEAT).unwrap(),
@@ -46,7 +56,10 @@ fn line_stipple_clamps_its_factor() {
     assert_eq!(gl.line_stipple(3, 0x1111), Err(Error::InvalidOperation));
     gl.end().unwrap();
     assert_same_state(&before, &snapshot(&gl), "glLineStipple in glBegin");
-    assert_eq!(gl.get_integers(GL_LINE_STIPPLE_PATTERN).unwrap(), vec![0x0F0F]);
+    assert_eq!(
+        gl.get_integers(GL_LINE_STIPPLE_PATTERN).unwrap(),
+        vec![0x0F0F]
+    );
 }
 
 #[test]
@@ -80,7 +93,10 @@ fn point_parameter_errors() {
     );
     let before = snapshot(&gl);
     gl.begin(Primitive::Points).unwrap();
-    assert_eq!(gl.point_parameter(SizeMin, 2.0), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.point_parameter(SizeMin, 2.0),
+        Err(Error::InvalidOperation)
+    );
     assert_eq!(
         gl.point_parameter_v(DistanceAttenuation, &[1.0, 0.0, 0.0]),
         Err(Error::InvalidOperation)
@@ -186,7 +202,11 @@ fn stipple_continues_along_strips_and_restarts_per_segment() {
     line(&mut gl, Primitive::Lines, &[(0.5, 2.5), (40.5, 2.5)]);
     assert_eq!(xs(&mut gl), on(&[(0, 8), (16, 24), (32, 40)]));
     // A strip through x = 20.5 continues the pattern.
-    line(&mut gl, Primitive::LineStrip, &[(0.5, 2.5), (20.5, 2.5), (40.5, 2.5)]);
+    line(
+        &mut gl,
+        Primitive::LineStrip,
+        &[(0.5, 2.5), (20.5, 2.5), (40.5, 2.5)],
+    );
     assert_eq!(xs(&mut gl), on(&[(0, 8), (16, 24), (32, 40)]));
     // GL_LINES restarts it at every segment.
     line(

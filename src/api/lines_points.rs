@@ -110,9 +110,10 @@ impl Context {
             GL_POINT_SIZE_MIN => (Float, vec![r.point.size_min as f64]),
             GL_POINT_SIZE_MAX => (Float, vec![r.point.size_max as f64]),
             GL_POINT_FADE_THRESHOLD_SIZE => (Float, vec![r.point.fade_threshold as f64]),
-            GL_POINT_DISTANCE_ATTENUATION => {
-                (Float, r.point.attenuation.iter().map(|&c| c as f64).collect())
-            }
+            GL_POINT_DISTANCE_ATTENUATION => (
+                Float,
+                r.point.attenuation.iter().map(|&c| c as f64).collect(),
+            ),
             GL_LINE_WIDTH => (Float, vec![r.line_width as f64]),
             GL_LINE_STIPPLE_PATTERN => (Int, vec![r.stipple_pattern as f64]),
             GL_LINE_STIPPLE_REPEAT => (Int, vec![r.stipple_factor as f64]),

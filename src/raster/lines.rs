@@ -13,8 +13,7 @@
 //! primitives and (later) polygon edges alike.
 
 use super::setup::{
-    make_edges, setup_tri, snapped_bbox, Aa, Plane, Quad, Rect, Varyings, WinVert, MAX_FIXED,
-    NV,
+    make_edges, setup_tri, snapped_bbox, Aa, Plane, Quad, Rect, Varyings, WinVert, MAX_FIXED, NV,
 };
 use super::Scene;
 
@@ -210,9 +209,7 @@ fn corners(p: [f32; 2], q: [f32; 2], width: f32) -> Option<([i64; 4], [i64; 4])>
             let yi = fracf(v1[1]) + x1diff * dydx;
             yi < 1.0 && yi > 0.0
         };
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(x2diff) != sign(-dx) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(x2diff) != sign(-dx) {
             false
         } else if sign(-y2diff) == sign(dy) {
             true
@@ -266,15 +263,13 @@ fn corners(p: [f32; 2], q: [f32; 2], width: f32) -> Option<([i64; 4], [i64; 4])>
             let xi = fracf(v1[0]) + y1diff * dxdy;
             xi < 1.0 && xi > 0.0
         };
-        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
-            false
-        } else if sign(-y2diff) != sign(dy) {
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(-y2diff) != sign(dy) {
             false
         } else if sign(x2diff) == sign(-dx) {
             true
         } else {
             let xi = fracf(v2[0]) + y2diff * dxdy;
-            xi < 1.0 && xi >= 0.0
+            (0.0..1.0).contains(&xi)
         };
         let will_start = sign(y1diff) == sign(dy);
         let will_end = sign(-y2diff) == sign(dy) || y2diff == 0.0;
@@ -497,9 +492,18 @@ mod tests {
     fn width_one_follows_diamond_exit() {
         // Raster row 5 is centred on y = 5.5 (FINDINGS §4.2, y flipped).
         let xs = |v: Vec<(i32, i32)>| v.into_iter().map(|(x, _)| x).collect::<Vec<_>>();
-        assert_eq!(xs(line((0.5, 5.5), (8.5, 5.5), 1.0)), (0..8).collect::<Vec<_>>());
-        assert_eq!(xs(line((8.5, 5.5), (0.5, 5.5), 1.0)), (1..9).collect::<Vec<_>>());
-        assert_eq!(xs(line((1.75, 5.5), (5.75, 5.5), 1.0)), (1..5).collect::<Vec<_>>());
+        assert_eq!(
+            xs(line((0.5, 5.5), (8.5, 5.5), 1.0)),
+            (0..8).collect::<Vec<_>>()
+        );
+        assert_eq!(
+            xs(line((8.5, 5.5), (0.5, 5.5), 1.0)),
+            (1..9).collect::<Vec<_>>()
+        );
+        assert_eq!(
+            xs(line((1.75, 5.5), (5.75, 5.5), 1.0)),
+            (1..5).collect::<Vec<_>>()
+        );
         // 0.6 px long, inside one pixel's diamond: nothing.
         assert!(line((3.2, 5.5), (3.8, 5.5), 1.0).is_empty());
     }
@@ -509,7 +513,9 @@ mod tests {
         // x-major width 3 at y = 5.5: rows 4..6 for every column 2..9.
         let v = line((2.5, 5.5), (10.5, 5.5), 3.0);
         assert_eq!(v.len(), 8 * 3);
-        assert!(v.iter().all(|&(x, y)| (2..10).contains(&x) && (4..7).contains(&y)));
+        assert!(v
+            .iter()
+            .all(|&(x, y)| (2..10).contains(&x) && (4..7).contains(&y)));
         // 2.5 rounds up to 3, 1.4 down to 1.
         assert_eq!(line((2.5, 5.5), (10.5, 5.5), 2.5).len(), 8 * 3);
         assert_eq!(line((2.5, 5.5), (10.5, 5.5), 1.4).len(), 8);

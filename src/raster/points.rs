@@ -85,7 +85,7 @@ pub fn smooth_point(
     } else {
         0.5 * size
     };
-    if !(r > 0.0) {
+    if r.is_nan() || r <= 0.0 {
         return;
     }
     let kr = 1.0 / r;

@@ -223,7 +223,12 @@ pub enum Aa {
     /// Smooth line (GL 1.5 §3.4.2): `u` runs across the line (±hw at the
     /// quad's long sides), `v` along it (±hl at its ends); the alpha is
     /// multiplied by `sat(hw − |u|) · min(sat(hl − |v|), 2·hl − 1)`.
-    Line { u: Plane, v: Plane, hw: f32, hl: f32 },
+    Line {
+        u: Plane,
+        v: Plane,
+        hw: f32,
+        hl: f32,
+    },
     /// Smooth point (GL 1.5 §3.3.2): (s, t) run over −1..1 across the
     /// square; fragments with d = s² + t² > 1 are discarded, and those with
     /// d ≤ k get alpha · (1 − d)/(1 − k), as Mesa 22's NIR lowering does
