@@ -455,10 +455,15 @@ impl Context {
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
             offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
-            point_size: r.point.clamped(r.point_size),
+            // Sizes and widths are clamped to the implementation's ranges
+            // (Mesa clamps them in its state) before rasterization.
+            point_size: r
+                .point
+                .clamped(r.point_size)
+                .min(crate::raster::points::MAX_POINT_SIZE),
             point_smooth: r.point_smooth,
             line: crate::raster::lines::LineStyle {
-                width: r.line_width,
+                width: r.line_width.min(crate::api::MAX_LINE_WIDTH),
                 smooth: r.line_smooth,
                 stipple: r.line_stipple.then_some(crate::raster::lines::Stipple {
                     pattern: r.stipple_pattern,

@@ -1123,14 +1123,24 @@ static void section_fuzz(void)
             snprintf(what, sizeof what, "glRectf");
             break;
         case 24:
-            switch (rnd() % 4) {
-            case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
-            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
-            case 2: glLineWidth(rnd_float()); break;
-            default: glDrawArrays(e1, rnd_size(), rnd_size());
-            }
             want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "an unimplemented entry point");
+            switch (rnd() % 4) {
+            case 0:
+                glLineStipple((GLint)e1, (GLushort)e2); /* any factor: clamped */
+                want = GL_NO_ERROR;
+                snprintf(what, sizeof what, "glLineStipple");
+                break;
+            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
+            case 2: {
+                float w = rnd_float();
+                glLineWidth(w);
+                want = w > 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE; /* NaN too */
+                snprintf(what, sizeof what, "glLineWidth(%g)", (double)w);
+                break;
+            }
+            default: glDrawArrays(e1, rnd_size(), rnd_size());
+            }
             break;
         case 25:
             if (rnd() % 2)

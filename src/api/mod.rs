@@ -14,6 +14,6 @@ mod texture;
 
 pub use begin_end::convert;
 pub use get::GetKind;
-pub use lines_points::PointParam;
+pub use lines_points::{PointParam, MAX_LINE_WIDTH};
 pub use pixels::BufferFormat;
 pub use teximage::{ImageTarget, PixelData};

@@ -345,7 +345,35 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
         let mut x = r.x0;
-        while x < r.x1 {
+        let mut x_end = r.x1;
+        if E == 4 {
+            // Lines: a long thin quad covers little of its bounding box, so
+            // the row is cut to the span inside every edge first (whole
+            // blocks from r.x0, so that the lanes, and the 2×2 quads of the
+            // texture LOD, stay where they would be).
+            let (mut lo, mut hi) = (r.x0 as i64, r.x1 as i64 - 1);
+            for i in 0..E {
+                let (a, v) = (edges[i].a, ev[i]);
+                let x0 = r.x0 as i64;
+                if a > 0 {
+                    lo = lo.max(x0 + (-v).div_euclid(a) + ((-v).rem_euclid(a) != 0) as i64);
+                } else if a < 0 {
+                    hi = hi.min(x0 + v.div_euclid(-a));
+                } else if v < 0 {
+                    hi = lo - 1;
+                }
+            }
+            if lo > hi {
+                continue;
+            }
+            let skip = (lo - r.x0 as i64) / BLOCK as i64 * BLOCK as i64;
+            x += skip as i32;
+            for i in 0..E {
+                ev[i] += edges[i].a * skip;
+            }
+            x_end = (hi + 1) as i32;
+        }
+        while x < x_end {
             let n = ((r.x1 - x) as usize).min(BLOCK);
             // Coverage of the block's pixels.
             let mut mask = 0u32;
