@@ -222,7 +222,9 @@ pub type Quad = Prim<4>;
 pub enum Aa {
     /// Smooth line (GL 1.5 §3.4.2): `u` runs across the line (±hw at the
     /// quad's long sides), `v` along it (±hl at its ends); the alpha is
-    /// multiplied by `sat(hw − |u|) · min(sat(hl − |v|), 2·hl − 1)`.
+    /// multiplied by `sat(hw − |u|) · sat(hl − |v|) · min(1, (2·hl − 1)/hl)`.
+    /// The last factor, which dims lines shorter than a pixel, was fitted
+    /// to Mesa 22.3 (length p < 1: p/(p+1) at the start pixel, exactly).
     Line {
         u: Plane,
         v: Plane,
@@ -246,7 +248,7 @@ impl Aa {
             Aa::Line { u, v, hw, hl } => {
                 let cu = sat(hw - u.eval(x, y).abs());
                 let cv = sat(hl - v.eval(x, y).abs());
-                Some(cu * cv.min(hl * 2.0 - 1.0))
+                Some(cu * (cv * ((hl * 2.0 - 1.0) / hl).min(1.0)))
             }
             Aa::Point { s, t, k } => {
                 let (s, t) = (s.eval(x, y), t.eval(x, y));
