@@ -105,7 +105,7 @@ int main(int argc, char **argv)
     /* Depth test and fog with attenuated points. */
     glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
     glEnable(GL_DEPTH_TEST);
-    glColor3f(0.45f, 0.45f, 0.5f);
+    glColor3f(0.45f, 0.45f, 0.52f);
     glBegin(GL_QUADS);
     glVertex3f(-1.0f, -1.2f, -3.0f);
     glVertex3f(1.0f, -1.2f, -3.0f);
