@@ -175,6 +175,9 @@ pub enum Cap {
     SampleAlphaToCoverage,
     SampleAlphaToOne,
     SampleCoverage,
+    LineSmooth,
+    LineStipple,
+    PointSmooth,
 }
 
 impl TryFrom<u32> for Cap {
@@ -217,6 +220,9 @@ impl TryFrom<u32> for Cap {
             GL_SAMPLE_ALPHA_TO_COVERAGE => Cap::SampleAlphaToCoverage,
             GL_SAMPLE_ALPHA_TO_ONE => Cap::SampleAlphaToOne,
             GL_SAMPLE_COVERAGE => Cap::SampleCoverage,
+            GL_LINE_SMOOTH => Cap::LineSmooth,
+            GL_LINE_STIPPLE => Cap::LineStipple,
+            GL_POINT_SMOOTH => Cap::PointSmooth,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -256,6 +262,9 @@ impl Cap {
             Cap::SampleAlphaToCoverage => GL_SAMPLE_ALPHA_TO_COVERAGE,
             Cap::SampleAlphaToOne => GL_SAMPLE_ALPHA_TO_ONE,
             Cap::SampleCoverage => GL_SAMPLE_COVERAGE,
+            Cap::LineSmooth => GL_LINE_SMOOTH,
+            Cap::LineStipple => GL_LINE_STIPPLE,
+            Cap::PointSmooth => GL_POINT_SMOOTH,
         }
     }
 
@@ -266,11 +275,8 @@ impl Cap {
             v,
             GL_AUTO_NORMAL
                 | GL_COLOR_SUM
-                | GL_LINE_SMOOTH
-                | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
                 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
-                | GL_POINT_SMOOTH
         )
     }
 }

@@ -28,7 +28,7 @@ mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{AccumOp, BufferFormat, GetKind, PixelRect, RasterPos};
-pub use api::{ImageTarget, PixelData};
+pub use api::{ImageTarget, PixelData, PointParam};
 pub use context::{Context, ContextBuilder, ShareGroup};
 pub use dlist::ListMode;
 pub use enums::*;

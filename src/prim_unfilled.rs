@@ -64,6 +64,8 @@ impl Assembler<'_> {
         match mode {
             PolygonMode::Fill => self.emit_tri(&w, a, flat),
             PolygonMode::Line => {
+                // Mesa's stipple stage restarts the pattern per triangle.
+                self.stipple_counter = 0.0;
                 for (s, e) in [(2, 0), (0, 1), (1, 2)] {
                     if edges[s] {
                         self.emit_line(&w[s], &w[e], [a[s], a[e]], flat);
@@ -82,9 +84,9 @@ impl Assembler<'_> {
                                 p[..n].copy_from_slice(&a[k][..n]);
                                 let c = slot::FOG.min(f.len());
                                 p[..c].copy_from_slice(&f[..c]);
-                                self.emit_point(&w[k], &p[..n]);
+                                self.emit_point(&w[k], &p[..n], self.ps.point_size, false);
                             }
-                            None => self.emit_point(&w[k], a[k]),
+                            None => self.emit_point(&w[k], a[k], self.ps.point_size, false),
                         }
                     }
                 }

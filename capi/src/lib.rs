@@ -8,6 +8,7 @@ mod boundary;
 mod commands;
 mod immediate;
 mod lighting;
+mod lines_points;
 mod lists;
 mod missing;
 mod multitex;

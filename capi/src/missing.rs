@@ -197,16 +197,6 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 }
 
 #[no_mangle]
-pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glMap1d(
     _target: GLenum,
     _u1: GLdouble,
@@ -360,26 +350,6 @@ pub extern "C" fn glMultiDrawElements(
     _indices: *const *const GLvoid,
     _drawcount: GLsizei,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameterf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameterfv(_pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteri(_pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteriv(_pname: GLenum, _params: *const GLint) {
     crate::boundary::missing();
 }
 

@@ -61,6 +61,9 @@ impl Context {
             Cap::SampleAlphaToCoverage => self.st.multisample.alpha_to_coverage = on,
             Cap::SampleAlphaToOne => self.st.multisample.alpha_to_one = on,
             Cap::SampleCoverage => self.st.multisample.coverage = on,
+            Cap::LineSmooth => self.st.raster.line_smooth = on,
+            Cap::LineStipple => self.st.raster.line_stipple = on,
+            Cap::PointSmooth => self.st.raster.point_smooth = on,
         }
         Ok(())
     }
@@ -113,6 +116,9 @@ impl Context {
             Cap::SampleAlphaToCoverage => self.st.multisample.alpha_to_coverage,
             Cap::SampleAlphaToOne => self.st.multisample.alpha_to_one,
             Cap::SampleCoverage => self.st.multisample.coverage,
+            Cap::LineSmooth => self.st.raster.line_smooth,
+            Cap::LineStipple => self.st.raster.line_stipple,
+            Cap::PointSmooth => self.st.raster.point_smooth,
         }
     }
 
