@@ -128,6 +128,7 @@ impl ContextBuilder {
             tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
+            queries: Default::default(),
         })
     }
 }
@@ -189,6 +190,8 @@ pub struct Context {
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).
     pub(crate) tex_proxies: [TexObject; 4],
+    /// Occlusion query objects (GL 1.5 §4.1.7).
+    pub(crate) queries: crate::query::Queries,
 }
 
 impl Context {
@@ -382,6 +385,7 @@ impl Context {
             )),
             fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
+            samples: self.queries.active.as_ref().map(|a| a.1.clone()),
         }
     }
 

@@ -159,6 +159,10 @@ pub enum Cap {
     /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
     PolygonOffset(u8),
     StencilTest,
+    /// GL_MAP1_* and GL_MAP2_* (§5.1).
+    Map(crate::eval::MapTarget),
+    /// GL_AUTO_NORMAL.
+    AutoNormal,
 }
 
 impl TryFrom<u32> for Cap {
@@ -190,6 +194,10 @@ impl TryFrom<u32> for Cap {
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
             GL_TEXTURE_GEN_Q => Cap::TexGen(3),
+            GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4 => {
+                Cap::Map(crate::eval::MapTarget::try_from(v)?)
+            }
+            GL_AUTO_NORMAL => Cap::AutoNormal,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -217,6 +225,8 @@ impl Cap {
             Cap::ColorLogicOp => GL_COLOR_LOGIC_OP,
             Cap::StencilTest => GL_STENCIL_TEST,
             Cap::IndexLogicOp => GL_INDEX_LOGIC_OP,
+            Cap::Map(t) => t.gl(),
+            Cap::AutoNormal => GL_AUTO_NORMAL,
             Cap::PolygonOffset(i) => [
                 GL_POLYGON_OFFSET_FILL,
                 GL_POLYGON_OFFSET_LINE,
@@ -230,13 +240,10 @@ impl Cap {
     pub fn is_known_unimplemented(v: u32) -> bool {
         matches!(
             v,
-            GL_AUTO_NORMAL
-                | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
+            GL_CLIP_PLANE0..=GL_CLIP_PLANE5
                 | GL_COLOR_SUM
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
-                | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
-                | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
                 | GL_MULTISAMPLE
                 | GL_POINT_SMOOTH
                 | GL_POLYGON_SMOOTH

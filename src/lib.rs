@@ -10,6 +10,7 @@ mod api;
 mod context;
 mod enums;
 mod error;
+mod eval;
 mod framebuffer;
 mod light;
 mod math;
@@ -17,16 +18,20 @@ mod math;
 // and glDrawPixels.
 mod pixel;
 mod prim;
+mod query;
 mod raster;
 mod state;
 mod texture;
 mod tnl;
 
+pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};
+pub use eval::{MapKind, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
+pub use query::COUNTER_BITS as QUERY_COUNTER_BITS;
 pub use texture::object::TexTarget;
 
 pub use pixel::transfer::{

@@ -341,6 +341,8 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    /// Evaluator maps, grids and enables (GL 1.5 §5.1).
+    pub eval: crate::eval::EvalState,
 }
 
 /// The fog group (table 6.13).
@@ -403,6 +405,7 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            eval: Default::default(),
         }
     }
 }

@@ -5,11 +5,13 @@
 
 mod boundary;
 mod commands;
+mod eval;
 mod immediate;
 mod lighting;
 mod missing;
 mod multitex;
 mod osmesa;
+mod query;
 mod teximage;
 mod texture;
 mod types;

@@ -142,66 +142,6 @@ pub extern "C" fn glEndList() {
 }
 
 #[no_mangle]
-pub extern "C" fn glEvalCoord1d(_u: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1dv(_u: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1f(_u: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord1fv(_u: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2d(_u: GLdouble, _v: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2dv(_u: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2f(_u: GLfloat, _v: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalCoord2fv(_u: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalMesh1(_mode: GLenum, _i1: GLint, _i2: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalMesh2(_mode: GLenum, _i1: GLint, _i2: GLint, _j1: GLint, _j2: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalPoint1(_i: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
     crate::boundary::missing();
 }
@@ -214,21 +154,6 @@ pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
 
 #[no_mangle]
 pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapdv(_target: GLenum, _query: GLenum, _v: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapfv(_target: GLenum, _query: GLenum, _v: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
     crate::boundary::missing();
 }
 
@@ -335,96 +260,6 @@ pub extern "C" fn glListBase(_base: GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glLoadName(_name: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMap1d(
-    _target: GLenum,
-    _u1: GLdouble,
-    _u2: GLdouble,
-    _stride: GLint,
-    _order: GLint,
-    _points: *const GLdouble,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMap1f(
-    _target: GLenum,
-    _u1: GLfloat,
-    _u2: GLfloat,
-    _stride: GLint,
-    _order: GLint,
-    _points: *const GLfloat,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMap2d(
-    _target: GLenum,
-    _u1: GLdouble,
-    _u2: GLdouble,
-    _ustride: GLint,
-    _uorder: GLint,
-    _v1: GLdouble,
-    _v2: GLdouble,
-    _vstride: GLint,
-    _vorder: GLint,
-    _points: *const GLdouble,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMap2f(
-    _target: GLenum,
-    _u1: GLfloat,
-    _u2: GLfloat,
-    _ustride: GLint,
-    _uorder: GLint,
-    _v1: GLfloat,
-    _v2: GLfloat,
-    _vstride: GLint,
-    _vorder: GLint,
-    _points: *const GLfloat,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid1d(_un: GLint, _u1: GLdouble, _u2: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid1f(_un: GLint, _u1: GLfloat, _u2: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid2d(
-    _un: GLint,
-    _u1: GLdouble,
-    _u2: GLdouble,
-    _vn: GLint,
-    _v1: GLdouble,
-    _v2: GLdouble,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMapGrid2f(
-    _un: GLint,
-    _u1: GLfloat,
-    _u2: GLfloat,
-    _vn: GLint,
-    _v1: GLfloat,
-    _v2: GLfloat,
-) {
     crate::boundary::missing();
 }
 
@@ -886,11 +721,6 @@ pub extern "C" fn glWindowPos3sv(_v: *const GLshort) {
 // GL_VERSION_1_5
 
 #[no_mangle]
-pub extern "C" fn glBeginQuery(_target: GLenum, _id: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glBindBuffer(_target: GLenum, _buffer: GLuint) {
     crate::boundary::missing();
 }
@@ -921,22 +751,7 @@ pub extern "C" fn glDeleteBuffers(_n: GLsizei, _buffers: *const GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glDeleteQueries(_n: GLsizei, _ids: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEndQuery(_target: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGenBuffers(_n: GLsizei, _buffers: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGenQueries(_n: GLsizei, _ids: *mut GLuint) {
     crate::boundary::missing();
 }
 
@@ -961,28 +776,7 @@ pub extern "C" fn glGetBufferSubData(
 }
 
 #[no_mangle]
-pub extern "C" fn glGetQueryObjectiv(_id: GLuint, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetQueryObjectuiv(_id: GLuint, _pname: GLenum, _params: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetQueryiv(_target: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glIsBuffer(_buffer: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glIsQuery(_id: GLuint) -> GLboolean {
     crate::boundary::missing();
     0
 }

@@ -85,6 +85,9 @@ impl Context {
             let i = (pname - GL_PIXEL_MAP_I_TO_I_SIZE) as usize;
             return Ok((Int, vec![st.transfer.maps[i].len() as f64]));
         }
+        if let Some(v) = self.eval_get(pname) {
+            return Ok(v);
+        }
         if pname == GL_MAX_PIXEL_MAP_TABLE {
             return Ok((Int, vec![crate::pixel::transfer::MAX_MAP as f64]));
         }

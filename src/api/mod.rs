@@ -2,11 +2,13 @@
 //! validates everything first and changes state only when it succeeds.
 
 mod begin_end;
+mod eval;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod query;
 mod raster_state;
 mod teximage;
 mod texture;
@@ -14,4 +16,5 @@ mod texture;
 pub use begin_end::convert;
 pub use get::GetKind;
 pub use pixels::BufferFormat;
+pub use query::{QueryObjectParam, QueryParam, QueryTarget};
 pub use teximage::{ImageTarget, PixelData};

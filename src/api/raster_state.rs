@@ -50,6 +50,8 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
             Cap::StencilTest => self.st.stencil.enabled = on,
+            Cap::Map(t) => self.st.eval.set_enabled(t, on),
+            Cap::AutoNormal => self.st.eval.auto_normal = on,
         }
         Ok(())
     }
@@ -93,6 +95,8 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
             Cap::StencilTest => self.st.stencil.enabled,
+            Cap::Map(t) => self.st.eval.is_enabled(t),
+            Cap::AutoNormal => self.st.eval.auto_normal,
         }
     }
 

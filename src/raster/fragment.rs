@@ -30,6 +30,9 @@ pub struct FragState {
     /// The alpha test (§4.1.4): function and reference, when enabled;
     /// the reference already converted to 8 bits.
     pub alpha_test: Option<(CompareFunc, u8)>,
+    /// The active occlusion query's counter (§4.1.7): every fragment that
+    /// passes the tests before blending adds one. None: no query active.
+    pub samples: Option<crate::query::SampleCounter>,
 }
 
 /// Fog equations (§3.10).
@@ -408,9 +411,13 @@ impl FragState {
         true
     }
 
-    /// Blending and the masked colour write of a fragment that passed.
+    /// Blending and the masked colour write of a fragment that passed
+    /// (counted by an active occlusion query, whatever the colour mask).
     #[inline(always)]
     pub fn write_color(&self, color: &mut [u32], i: usize, rgba: [u8; 4]) {
+        if let Some(q) = &self.samples {
+            q.add(1);
+        }
         let dst = color[i];
         let s = u32::from_le_bytes(rgba);
         let src = match (self.logic_op, self.blend) {
