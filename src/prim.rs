@@ -344,10 +344,14 @@ impl<'a> Assembler<'a> {
         let mask = c[0] | c[1] | c[2];
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
-                // Re-run this triangle with the back colours in place.
-                let bv: [ClipVert<N>; 3] = idx.map(|i| ClipVert {
-                    clip: v[i].clip,
-                    v: crate::tnl::lit_attrs(&back[i]),
+                // Re-run this triangle with the back colours in place of
+                // the primary and secondary colours (fog and texture
+                // coordinates stay).
+                let bv: [ClipVert<N>; 3] = idx.map(|i| {
+                    let mut a = v[i].v;
+                    let lit: [f32; N] = crate::tnl::lit_attrs(&back[i]);
+                    a[..setup::slot::FOG].copy_from_slice(&lit[..setup::slot::FOG]);
+                    ClipVert { clip: v[i].clip, v: a }
                 });
                 let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
                 let flat = self.ps.flat.then(|| bv[pvk].v);
