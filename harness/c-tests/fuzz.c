@@ -312,9 +312,11 @@ static void expect_missing(void)
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
+    EXPECT_ERR(GL_NO_ERROR, "glGenQueries");
+    CHECK(names[0] != 0 && names[3] != 0, "glGenQueries wrote four names");
     glGenQueries(-1, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
+    EXPECT_ERR(GL_INVALID_VALUE, "glGenQueries(-1, NULL)");
+    glDeleteQueries(4, names);
     glPolygonMode(GL_FRONT, GL_POINT);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
     glClipPlane(GL_CLIP_PLANE0, NULL);

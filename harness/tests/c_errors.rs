@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    eval_query: PathBuf,
+    eval_query_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,8 +86,29 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let eval_query = out.join("eval_query");
+        compile_c(
+            &src.join("eval_query.c"),
+            &eval_query,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let eval_query_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("eval_query-mesa");
+            compile_c(
+                &src.join("eval_query.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
             fuzz,
+            eval_query,
+            eval_query_mesa,
             threads,
             lighting,
             lighting_mesa,
@@ -183,6 +206,24 @@ fn lighting_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 60);
         }
         None => eprintln!("system libOSMesa not installed: lighting checks not run on Mesa"),
+    }
+}
+
+#[test]
+fn evaluator_and_occlusion_query_errors() {
+    let out = run(&built().eval_query, &[], 110);
+    assert!(out.contains("ok glEvalMesh2(GL_FILL) of the grid covers each pixel once"));
+    assert!(out.contains("ok fragments failing the depth test do not count"));
+}
+
+/// The evaluator and query expectations hold on Mesa too.
+#[test]
+fn evaluator_and_occlusion_query_expectations_hold_on_mesa() {
+    match &built().eval_query_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 110);
+        }
+        None => eprintln!("system libOSMesa not installed: eval/query checks not run on Mesa"),
     }
 }
 

@@ -148,6 +148,14 @@ pub const PNAMES: &[u32] = &[
     GL_POLYGON_OFFSET_FILL,
     GL_POLYGON_OFFSET_FACTOR,
     GL_POLYGON_OFFSET_UNITS,
+    GL_MAP1_GRID_DOMAIN,
+    GL_MAP1_GRID_SEGMENTS,
+    GL_MAP2_GRID_DOMAIN,
+    GL_MAP2_GRID_SEGMENTS,
+    GL_MAX_EVAL_ORDER,
+    GL_AUTO_NORMAL,
+    GL_MAP1_VERTEX_3,
+    GL_MAP2_COLOR_4,
 ];
 
 /// All queryable state, plus the open-primitive flag. Must be taken
