@@ -240,8 +240,7 @@ impl Cap {
     pub fn is_known_unimplemented(v: u32) -> bool {
         matches!(
             v,
-            GL_CLIP_PLANE0..=GL_CLIP_PLANE5
-                | GL_COLOR_SUM
+            GL_COLOR_SUM
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
                 | GL_MULTISAMPLE
@@ -251,6 +250,7 @@ impl Cap {
                 | GL_SAMPLE_ALPHA_TO_COVERAGE
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE
+                | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
         )
     }
 }

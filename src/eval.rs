@@ -73,9 +73,13 @@ impl TryFrom<u32> for MapTarget {
     type Error = Error;
     fn try_from(v: u32) -> Result<Self, Error> {
         if (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).contains(&v) {
-            Ok(MapTarget::Map1(MapKind::ALL[(v - GL_MAP1_COLOR_4) as usize]))
+            Ok(MapTarget::Map1(
+                MapKind::ALL[(v - GL_MAP1_COLOR_4) as usize],
+            ))
         } else if (GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4).contains(&v) {
-            Ok(MapTarget::Map2(MapKind::ALL[(v - GL_MAP2_COLOR_4) as usize]))
+            Ok(MapTarget::Map2(
+                MapKind::ALL[(v - GL_MAP2_COLOR_4) as usize],
+            ))
         } else {
             Err(Error::InvalidEnum)
         }
@@ -171,7 +175,13 @@ impl Map1 {
     /// (0, 0, 0, 1).
     pub fn eval(&self, u: f32, k: usize) -> [f32; 4] {
         let mut out = [0.0, 0.0, 0.0, 1.0];
-        horner_curve(&self.points, &mut out[..k], (u - self.u1) * self.du, k, self.order);
+        horner_curve(
+            &self.points,
+            &mut out[..k],
+            (u - self.u1) * self.du,
+            k,
+            self.order,
+        );
         out
     }
 }
@@ -284,7 +294,8 @@ impl Map2 {
             rows_p[i] = p;
             rows_d[i] = d;
         }
-        let flat = |r: &[[f32; 4]]| -> Vec<f32> { r.iter().flat_map(|x| x[..k].to_vec()).collect() };
+        let flat =
+            |r: &[[f32; 4]]| -> Vec<f32> { r.iter().flat_map(|x| x[..k].to_vec()).collect() };
         let (p, du) = casteljau(&flat(&rows_p[..uo]), s, k, uo);
         let (dv, _) = casteljau(&flat(&rows_d[..uo]), s, k, uo);
         let mut out = SurfacePoint {
@@ -325,6 +336,8 @@ pub fn horner_curve(cp: &[f32], out: &mut [f32], t: f32, dim: usize, order: usiz
 
 /// The point and first derivative of a Bézier curve at t by de Casteljau
 /// (the derivative is (order − 1)·(b − a) of the last two points).
+// Points and their neighbours are indexed together.
+#[allow(clippy::needless_range_loop)]
 fn casteljau(cp: &[f32], t: f32, dim: usize, order: usize) -> ([f32; 4], [f32; 4]) {
     let mut w = [[0.0f32; 4]; MAX_EVAL_ORDER as usize];
     for (i, p) in w.iter_mut().enumerate().take(order) {
@@ -619,7 +632,11 @@ mod tests {
         let n = auto_normal(&m.eval_derivs(0.3, 0.6, 3), false);
         assert_eq!(n, [0.0, 0.0, 1.0]);
         // A degenerate (order 1 in v) map gives the zero normal.
-        let m = Map2::new((0.0, 1.0, 2), (0.0, 1.0, 1), vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+        let m = Map2::new(
+            (0.0, 1.0, 2),
+            (0.0, 1.0, 1),
+            vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        );
         assert_eq!(auto_normal(&m.eval_derivs(0.5, 0.5, 3), false), [0.0; 3]);
         // Homogeneous: the same plane with w = 2 everywhere.
         let pts = vec![
@@ -629,7 +646,10 @@ mod tests {
             2.0, 2.0, 0.0, 2.0,
         ];
         let m = Map2::new((0.0, 1.0, 2), (0.0, 1.0, 2), pts);
-        assert_eq!(auto_normal(&m.eval_derivs(0.5, 0.5, 4), true), [0.0, 0.0, 1.0]);
+        assert_eq!(
+            auto_normal(&m.eval_derivs(0.5, 0.5, 4), true),
+            [0.0, 0.0, 1.0]
+        );
     }
 
     #[test]

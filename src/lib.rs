@@ -24,9 +24,9 @@ mod state;
 mod texture;
 mod tnl;
 
-pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
+pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};

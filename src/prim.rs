@@ -351,7 +351,10 @@ impl<'a> Assembler<'a> {
                     let mut a = v[i].v;
                     let lit: [f32; N] = crate::tnl::lit_attrs(&back[i]);
                     a[..setup::slot::FOG].copy_from_slice(&lit[..setup::slot::FOG]);
-                    ClipVert { clip: v[i].clip, v: a }
+                    ClipVert {
+                        clip: v[i].clip,
+                        v: a,
+                    }
                 });
                 let pvk = idx.iter().position(|&i| i == pv).unwrap_or(2);
                 let flat = self.ps.flat.then(|| bv[pvk].v);

@@ -58,7 +58,11 @@ impl Queries {
         }
         let mut out = Vec::new();
         out.try_reserve_exact(n).ok()?;
-        let mut next = self.names.keys().next_back().map_or(1, |&k| k.wrapping_add(1));
+        let mut next = self
+            .names
+            .keys()
+            .next_back()
+            .map_or(1, |&k| k.wrapping_add(1));
         while out.len() < n {
             if next == 0 {
                 next = 1;

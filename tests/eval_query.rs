@@ -31,8 +31,14 @@ fn failing_map_commands_change_nothing() {
         ("order 0", gl.map1f(V3, 0.0, 1.0, 3, 0, &pts)),
         ("order 31", gl.map1f(V3, 0.0, 1.0, 3, 31, &pts)),
         ("too few points", gl.map1f(V3, 0.0, 1.0, 3, 3, &pts)),
-        ("v1 = v2", gl.map2f(V3, 0.0, 1.0, 3, 1, 2.0, 2.0, 3, 2, &pts)),
-        ("vstride", gl.map2d(V3, 0.0, 1.0, 3, 1, 0.0, 1.0, 1, 2, &[0.0; 6])),
+        (
+            "v1 = v2",
+            gl.map2f(V3, 0.0, 1.0, 3, 1, 2.0, 2.0, 3, 2, &pts),
+        ),
+        (
+            "vstride",
+            gl.map2d(V3, 0.0, 1.0, 3, 1, 0.0, 1.0, 1, 2, &[0.0; 6]),
+        ),
         ("grid n 0", gl.map_grid1(0, 0.0, 1.0)),
         ("grid nv -1", gl.map_grid2(1, 0.0, 1.0, -1, 0.0, 1.0)),
     ];
@@ -41,12 +47,21 @@ fn failing_map_commands_change_nothing() {
     }
     assert_eq!(gl.eval_mesh1(MeshMode::Fill, 0, 1), Err(Error::InvalidEnum));
     gl.active_texture(GL_TEXTURE1).unwrap();
-    assert_eq!(gl.map1f(V3, 0.0, 1.0, 3, 2, &pts), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.map1f(V3, 0.0, 1.0, 3, 2, &pts),
+        Err(Error::InvalidOperation)
+    );
     gl.active_texture(GL_TEXTURE0).unwrap();
     gl.begin(Primitive::Points).unwrap();
-    assert_eq!(gl.map1f(V3, 0.0, 1.0, 3, 2, &pts), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.map1f(V3, 0.0, 1.0, 3, 2, &pts),
+        Err(Error::InvalidOperation)
+    );
     assert_eq!(gl.map_grid1(2, 0.0, 1.0), Err(Error::InvalidOperation));
-    assert_eq!(gl.eval_mesh2(MeshMode::Line, 0, 1, 0, 1), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.eval_mesh2(MeshMode::Line, 0, 1, 0, 1),
+        Err(Error::InvalidOperation)
+    );
     assert_eq!(
         gl.get_map(MapTarget::Map1(V3), MapQuery::Order),
         Err(Error::InvalidOperation)
@@ -54,14 +69,19 @@ fn failing_map_commands_change_nothing() {
     gl.eval_coord1(0.5); // legal here
     gl.end().unwrap();
     assert_same_state(&before, &snapshot(&gl), "failed map commands");
-    assert_eq!(gl.get_map(MapTarget::Map1(V3), MapQuery::Coeff).unwrap(), coeff);
+    assert_eq!(
+        gl.get_map(MapTarget::Map1(V3), MapQuery::Coeff).unwrap(),
+        coeff
+    );
 }
 
 /// glEvalMesh1/2 are the immediate-mode code fragments of §5.1 (with
 /// GL_FILL as triangle strips of the same vertices, as Mesa draws it).
 #[test]
 fn meshes_draw_what_the_code_fragments_draw() {
-    let curve = [-0.9f32, -0.8, 0.0, -0.2, 1.6, 0.0, 0.4, -1.4, 0.0, 0.9, 0.7, 0.0];
+    let curve = [
+        -0.9f32, -0.8, 0.0, -0.2, 1.6, 0.0, 0.4, -1.4, 0.0, 0.9, 0.7, 0.0,
+    ];
     let patch: Vec<f32> = (0..3)
         .flat_map(|i| {
             (0..3).flat_map(move |j| {
@@ -75,9 +95,21 @@ fn meshes_draw_what_the_code_fragments_draw() {
         ortho_unit(gl);
         gl.map1f(V3, 0.0, 1.0, 3, 4, &curve).unwrap();
         gl.map1f(MapKind::Color4, 0.0, 1.0, 4, 2, &colors).unwrap();
-        gl.map2f(V3, 0.0, 1.0, 9, 3, 0.0, 1.0, 3, 3, &patch).unwrap();
-        gl.map2f(MapKind::Color4, 0.0, 1.0, 8, 2, 0.0, 1.0, 4, 2, &[colors, colors].concat())
+        gl.map2f(V3, 0.0, 1.0, 9, 3, 0.0, 1.0, 3, 3, &patch)
             .unwrap();
+        gl.map2f(
+            MapKind::Color4,
+            0.0,
+            1.0,
+            8,
+            2,
+            0.0,
+            1.0,
+            4,
+            2,
+            &[colors, colors].concat(),
+        )
+        .unwrap();
         for t in [MapTarget::Map1(V3), MapTarget::Map1(MapKind::Color4)] {
             gl.enable(Cap::Map(t)).unwrap();
         }
@@ -95,8 +127,20 @@ fn meshes_draw_what_the_code_fragments_draw() {
     a.eval_mesh1(MeshMode::Line, 2, 17).unwrap();
     a.eval_mesh1(MeshMode::Point, 0, 17).unwrap();
     let (g1, g2) = (
-        |i: i32| if i == 17 { 1.0 } else { i as f32 * (1.0 / 17.0) },
-        |i: i32, n: i32| if i == n { 1.0 } else { i as f32 * (1.0 / n as f32) },
+        |i: i32| {
+            if i == 17 {
+                1.0
+            } else {
+                i as f32 * (1.0 / 17.0)
+            }
+        },
+        |i: i32, n: i32| {
+            if i == n {
+                1.0
+            } else {
+                i as f32 * (1.0 / n as f32)
+            }
+        },
     );
     for j in 0..5 {
         b.begin(Primitive::TriangleStrip).unwrap();
@@ -131,7 +175,10 @@ fn meshes_draw_what_the_code_fragments_draw() {
     }
     b.end().unwrap();
     let (ia, ib) = (a.read_image(), b.read_image());
-    assert!(ia.pixels().filter(|p| p.0[3] != 0).count() > 500, "something was drawn");
+    assert!(
+        ia.pixels().filter(|p| p.0[3] != 0).count() > 500,
+        "something was drawn"
+    );
     assert_eq!(ia, ib);
 }
 
@@ -140,7 +187,9 @@ fn meshes_draw_what_the_code_fragments_draw() {
 fn auto_normal_is_the_analytic_normal() {
     // A tilted plane: p(u, v) = (u − 0.5, v − 0.5, 0.5u) has
     // ∂p/∂u × ∂p/∂v = (1, 0, 0.5) × (0, 1, 0) = (−0.5, 0, 1).
-    let plane = [-0.5f32, -0.5, 0.0, -0.5, 0.5, 0.0, 0.5, -0.5, 0.5, 0.5, 0.5, 0.5];
+    let plane = [
+        -0.5f32, -0.5, 0.0, -0.5, 0.5, 0.0, 0.5, -0.5, 0.5, 0.5, 0.5, 0.5,
+    ];
     let n = 1.0 / (0.25f32 + 1.0).sqrt();
     let lit = |gl: &mut Context| {
         ortho_unit(gl);
@@ -237,10 +286,22 @@ fn query_errors() {
     gl.end_query(sp).unwrap();
     assert_eq!(gl.get_query_object(q[0], QueryObjectParam::Result), Ok(0));
     assert_eq!(gl.get_query(sp, QueryParam::CurrentQuery), Ok(0));
-    assert_eq!(gl.get_query(sp, QueryParam::CounterBits), Ok(QUERY_COUNTER_BITS));
-    assert_eq!(QueryTarget::try_from(GL_TEXTURE_2D), Err(Error::InvalidEnum));
-    assert_eq!(QueryParam::try_from(GL_QUERY_RESULT), Err(Error::InvalidEnum));
-    assert_eq!(QueryObjectParam::try_from(GL_CURRENT_QUERY), Err(Error::InvalidEnum));
+    assert_eq!(
+        gl.get_query(sp, QueryParam::CounterBits),
+        Ok(QUERY_COUNTER_BITS)
+    );
+    assert_eq!(
+        QueryTarget::try_from(GL_TEXTURE_2D),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        QueryParam::try_from(GL_QUERY_RESULT),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        QueryObjectParam::try_from(GL_CURRENT_QUERY),
+        Err(Error::InvalidEnum)
+    );
     gl.delete_queries(&q).unwrap();
     assert_eq!(gl.is_query(q[0]), Ok(false));
 }

@@ -242,9 +242,25 @@ static void evaluation(void)
           "evaluation leaves the current colour");
     glColor3f(1.0f, 1.0f, 1.0f);
     glEnable(GL_COLOR_MATERIAL);
-    glEvalCoord1f(0.0f);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    /* Lit, colour material: the evaluated colour feeds the lighting as
+     * glColor would (§5.1): u = 0.25 gives (0.75, 0, 0.25). */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_POINTS);
+    glEvalCoord1f(0.25f);
+    glEnd();
     glGetMaterialfv(GL_FRONT, GL_DIFFUSE, fv);
     CHECK(fv[0] == 1.0f && fv[1] == 1.0f && fv[2] == 1.0f, "nor the colour-tracked material");
+    glColor4f(0.75f, 0.0f, 0.25f, 1.0f);
+    glBegin(GL_POINTS);
+    glVertex3f(0.5f, 0.5f, 0.0f);
+    glEnd();
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glFinish();
+    CHECK(px(16, 16)[0] > 100 && memcmp(px(16, 16), px(48, 48), 4) == 0,
+          "an evaluated colour is lit as a glColor under GL_COLOR_MATERIAL");
+    glDisable(GL_LIGHTING);
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_MAP1_COLOR_4);
     glDisable(GL_MAP1_VERTEX_3);

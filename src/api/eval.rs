@@ -111,8 +111,7 @@ impl Context {
         self.map_check(k, &[u, v])?;
         let (ud, vd) = ((u.2 as usize, u.3 as usize), (v.2 as usize, v.3 as usize));
         let pts = gather(points, k, ud, vd, conv)?;
-        self.st.eval.map2[kind as usize] =
-            Map2::new((u.0, u.1, ud.1), (v.0, v.1, vd.1), pts);
+        self.st.eval.map2[kind as usize] = Map2::new((u.0, u.1, ud.1), (v.0, v.1, vd.1), pts);
         Ok(())
     }
 
