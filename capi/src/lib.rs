@@ -8,6 +8,7 @@ mod commands;
 mod eval;
 mod immediate;
 mod lighting;
+mod lists;
 mod missing;
 mod multitex;
 mod osmesa;

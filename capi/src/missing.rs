@@ -35,16 +35,6 @@ pub extern "C" fn glBitmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glCallList(_list: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
     crate::boundary::missing();
 }
@@ -72,11 +62,6 @@ pub extern "C" fn glCopyPixels(
     _height: GLsizei,
     _type: GLenum,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
 
@@ -137,19 +122,8 @@ pub extern "C" fn glEnableClientState(_array: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glEndList() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
     crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
-    crate::boundary::missing();
-    0
 }
 
 #[no_mangle]
@@ -238,12 +212,6 @@ pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointe
 }
 
 #[no_mangle]
-pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
     crate::boundary::missing();
 }
@@ -254,17 +222,7 @@ pub extern "C" fn glLineWidth(_width: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glListBase(_base: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glLoadName(_name: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
     crate::boundary::missing();
 }
 
