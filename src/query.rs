@@ -8,27 +8,40 @@ use std::sync::Arc;
 /// GL_QUERY_COUNTER_BITS (as llvmpipe reports).
 pub const COUNTER_BITS: i32 = 64;
 
+/// Slots of a counter: fragments of different tiles mostly land in
+/// different slots (cache lines), so the rasterizer's threads, which own
+/// whole tiles, rarely contend for one.
+const SLOTS: usize = 16;
+
+#[derive(Debug, Default)]
+#[repr(align(64))]
+struct Slot(AtomicU64);
+
 /// The samples-passed counter of one BeginQuery/EndQuery pair, shared with
 /// the fragment state of the draws issued while it is active; tiles add
 /// the fragments that pass to it. Equal only to itself.
 #[derive(Clone, Debug, Default)]
-pub struct SampleCounter(Arc<AtomicU64>);
+pub struct SampleCounter(Arc<[Slot; SLOTS]>);
 
 impl SampleCounter {
-    /// Adds `n` passed samples (saturating, as §4.1.7 recommends).
+    /// Adds `n` passed samples of the tile whose colour buffer is `tile`:
+    /// the buffer's address picks the slot (a Fibonacci hash of it).
+    /// (A u64 cannot overflow in practice: at 10^10 fragments a second it
+    /// takes 58 years.)
     #[inline]
-    pub fn add(&self, n: u64) {
+    pub fn add(&self, n: u64, tile: &[u32]) {
+        let h = (tile.as_ptr() as usize as u64 >> 6).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let i = (h >> 60) as usize % SLOTS;
         // Relaxed: the total is read only after the rasterizer's threads
         // have been joined (a flush), which orders every addition before it.
-        let old = self.0.fetch_add(n, Ordering::Relaxed);
-        if old.checked_add(n).is_none() {
-            self.0.store(u64::MAX, Ordering::Relaxed);
-        }
+        self.0[i].0.fetch_add(n, Ordering::Relaxed);
     }
 
-    /// The count so far.
+    /// The count so far (saturating at 2^64 − 1, as §4.1.7 recommends).
     pub fn get(&self) -> u64 {
-        self.0.load(Ordering::Relaxed)
+        self.0
+            .iter()
+            .fold(0u64, |t, s| t.saturating_add(s.0.load(Ordering::Relaxed)))
     }
 }
 
@@ -115,7 +128,7 @@ mod tests {
         assert!(!q.is_query(1), "a generated name is not an object yet");
         q.begin(2);
         assert!(q.is_query(2));
-        q.counter(2).unwrap().add(5);
+        q.counter(2).unwrap().add(5, &[0]);
         assert_eq!(q.counter(2).unwrap().get(), 5);
         q.delete(2);
         assert!(q.active.is_none() && !q.is_query(2));
@@ -125,11 +138,22 @@ mod tests {
     }
 
     #[test]
-    fn counter_saturates() {
+    fn counter_sums_threads_and_saturates() {
         let c = SampleCounter::default();
-        c.add(u64::MAX - 1);
-        c.add(5);
-        assert_eq!(c.get(), u64::MAX);
+        std::thread::scope(|s| {
+            for _ in 0..20 {
+                s.spawn(|| {
+                    let tile = vec![0u32; 64];
+                    (0..1000).for_each(|_| c.add(1, &tile))
+                });
+            }
+        });
+        assert_eq!(c.get(), 20_000);
+        // The slots' sum saturates.
+        let big = SampleCounter::default();
+        big.0[0].0.store(u64::MAX - 1, Ordering::Relaxed);
+        big.0[3].0.store(5, Ordering::Relaxed);
+        assert_eq!(big.get(), u64::MAX);
         assert!(c != SampleCounter::default() && c == c.clone());
     }
 }

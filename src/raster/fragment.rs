@@ -416,7 +416,7 @@ impl FragState {
     #[inline(always)]
     pub fn write_color(&self, color: &mut [u32], i: usize, rgba: [u8; 4]) {
         if let Some(q) = &self.samples {
-            q.add(1);
+            q.add(1, color);
         }
         let dst = color[i];
         let s = u32::from_le_bytes(rgba);
