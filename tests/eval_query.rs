@@ -338,3 +338,75 @@ fn two_sided_lighting_keeps_texture_coordinates() {
     assert_eq!(im.get_pixel(3, 8).0, [255, 0, 0, 255]);
     assert_eq!(im.get_pixel(12, 8).0, [0, 0, 255, 255]);
 }
+
+/// Maps, grids, evaluations and glBegin/EndQuery are compiled into display
+/// lists (§5.4): nothing happens at GL_COMPILE time, and calling the list
+/// draws and counts what the immediate commands do.
+#[test]
+fn evaluators_and_queries_in_display_lists() {
+    let patch = [
+        -0.8f32, -0.8, 0.0, -0.8, 0.8, 0.0, 0.8, -0.8, 0.0, 0.7, 0.9, 0.0,
+    ];
+    let colors = [1.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0];
+    let draw = |gl: &mut Context, q: u32| {
+        gl.map2f(V3, 0.0, 1.0, 6, 2, 0.0, 1.0, 3, 2, &patch)
+            .unwrap();
+        gl.map1f(MapKind::Color4, 0.0, 1.0, 4, 2, &colors).unwrap();
+        gl.map1f(V3, 0.0, 1.0, 6, 2, &patch).unwrap();
+        gl.map_grid2(4, 0.0, 1.0, 3, 0.0, 1.0).unwrap();
+        gl.map_grid1(5, 0.0, 1.0).unwrap();
+        gl.begin_query(QueryTarget::SamplesPassed, q).unwrap();
+        gl.eval_mesh2(MeshMode::Fill, 0, 4, 0, 3).unwrap();
+        gl.end_query(QueryTarget::SamplesPassed).unwrap();
+        gl.begin(Primitive::Points).unwrap();
+        gl.eval_point2(1, 1);
+        gl.eval_coord2(0.9, 0.1);
+        gl.end().unwrap();
+        gl.eval_mesh1(MeshMode::Point, 0, 5).unwrap();
+        gl.eval_coord1(0.5);
+    };
+    let enable = |gl: &mut Context| {
+        ortho_unit(gl);
+        gl.color(0.2, 0.9, 0.3, 1.0);
+        for t in [
+            MapTarget::Map2(V3),
+            MapTarget::Map1(V3),
+            MapTarget::Map1(MapKind::Color4),
+        ] {
+            gl.enable(Cap::Map(t)).unwrap();
+        }
+    };
+    let mut a = ctx(40, 40);
+    enable(&mut a);
+    let qa = a.gen_queries(1).unwrap()[0];
+    draw(&mut a, qa);
+    let mut b = ctx(40, 40);
+    enable(&mut b);
+    let qb = b.gen_queries(1).unwrap()[0];
+    let list = b.gen_lists(1).unwrap();
+    b.new_list(list, ListMode::Compile).unwrap();
+    draw(&mut b, qb);
+    b.end_list().unwrap();
+    assert!(
+        b.read_image().pixels().all(|p| p.0 == [0, 0, 0, 0]),
+        "nothing drawn while compiling"
+    );
+    assert_eq!(
+        b.is_query(qb),
+        Ok(false),
+        "glBeginQuery was compiled, not run"
+    );
+    assert_eq!(
+        b.get_map(MapTarget::Map1(V3), MapQuery::Order),
+        Ok(vec![1.0])
+    );
+    b.call_list(list).unwrap();
+    assert_eq!(a.read_image(), b.read_image());
+    let n = a.get_query_object(qa, QueryObjectParam::Result).unwrap();
+    assert!(n > 500);
+    assert_eq!(b.get_query_object(qb, QueryObjectParam::Result), Ok(n));
+    assert_eq!(
+        b.get_map(MapTarget::Map1(V3), MapQuery::Order),
+        Ok(vec![2.0])
+    );
+}

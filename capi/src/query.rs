@@ -1,7 +1,7 @@
 //! gl* entry points of occlusion queries (GL 1.5 §4.1.7, §6.1.12).
 #![allow(non_snake_case)]
 
-use crate::boundary::{query_into, read_vec, run_outside, run_ret, slice_mut};
+use crate::boundary::{query_into, read_vec, run_outside, run_outside_now, run_ret, slice_mut};
 use crate::types::*;
 use sgl::*;
 
@@ -9,7 +9,7 @@ use sgl::*;
 /// `ids` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenQueries(n: GLsizei, ids: *mut GLuint) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -29,7 +29,7 @@ pub unsafe extern "C" fn glGenQueries(n: GLsizei, ids: *mut GLuint) {
 /// `ids` is NULL or holds `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glDeleteQueries(n: GLsizei, ids: *const GLuint) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }

@@ -448,12 +448,50 @@ static void queries(void)
     EXPECT_ERR(GL_NO_ERROR, "deleting 0 and unused names is silent");
 }
 
+/* Display lists (§5.4): glMap*, glMapGrid*, glEval* and glBegin/EndQuery
+ * are compiled; glGenQueries, glGetMap and glIsQuery execute at once. */
+static void lists(void)
+{
+    static const GLfloat pts[3 * 3] = {0, 0, 0, 1, 1, 0, 2, 0, 0};
+    GLint iv[2] = {0, 0};
+    GLuint q = 0, n = 99, list = glGenLists(1);
+    glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 1, pts);
+    glMapGrid1f(2, 0.0f, 1.0f);
+    glNewList(list, GL_COMPILE);
+    glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 3, 3, pts);
+    glMapGrid1f(9, 0.0f, 1.0f);
+    glGenQueries(1, &q);
+    glBeginQuery(GL_SAMPLES_PASSED, q);
+    glEvalMesh1(GL_POINT, 0, 9);
+    glEndQuery(GL_SAMPLES_PASSED);
+    glMap1f(GL_MAP1_VERTEX_3, 0.0f, 1.0f, 2, 3, pts); /* an error, when called */
+    glEndList();
+    EXPECT_ERR(GL_NO_ERROR, "compiling evaluator and query commands");
+    glGetMapiv(GL_MAP1_VERTEX_3, GL_ORDER, iv);
+    CHECK(iv[0] == 1, "glMap1f was compiled, not executed");
+    glGetIntegerv(GL_MAP1_GRID_SEGMENTS, iv);
+    CHECK(iv[0] == 2, "glMapGrid1f was compiled, not executed");
+    CHECK(q != 0 && !glIsQuery(q), "glGenQueries ran, glBeginQuery was compiled");
+    glEnable(GL_MAP1_VERTEX_3);
+    glCallList(list);
+    if (!on_mesa) /* SPEC_ONLY: Mesa 22.3 compiles the points packed, with stride k, and drops the error */
+        EXPECT_ERR(GL_INVALID_VALUE, "the compiled bad glMap1f errs when the list runs");
+    else
+        glGetError();
+    glGetMapiv(GL_MAP1_VERTEX_3, GL_ORDER, iv);
+    glGetQueryObjectuiv(q, GL_QUERY_RESULT, &n);
+    CHECK(iv[0] == 3 && glIsQuery(q) && n > 0, "calling the list maps, evaluates and counts");
+    glDisable(GL_MAP1_VERTEX_3);
+    glDeleteQueries(1, &q);
+    glDeleteLists(list, 1);
+    EXPECT_ERR(GL_NO_ERROR, "lists: no stray error");
+}
+
 int main(int argc, char **argv)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     pixels = calloc(W * H, 4);
     on_mesa = argc > 1 && strcmp(argv[1], "mesa") == 0;
-    (void)on_mesa;
     if (!c || !pixels || !OSMesaMakeCurrent(c, pixels, GL_UNSIGNED_BYTE, W, H)) {
         printf("FAIL creating a context\n");
         return 2;
@@ -462,6 +500,7 @@ int main(int argc, char **argv)
     map_errors();
     evaluation();
     queries();
+    lists();
     EXPECT_ERR(GL_NO_ERROR, "no stray error at the end");
     OSMesaDestroyContext(c);
     free(pixels);

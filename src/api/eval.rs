@@ -1,10 +1,12 @@
 //! Evaluator commands (GL 1.5 §5.1): glMap1/glMap2, glGetMap, glEvalCoord,
 //! glMapGrid, glEvalMesh, glEvalPoint. Evaluation feeds the immediate-mode
 //! vertex path with the evaluated values standing in for the current
-//! ones, which it leaves unchanged.
+//! ones, which it leaves unchanged. All of these but glGetMap are compiled
+//! into display lists (§5.4).
 
 use crate::api::GetKind;
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::eval::{Evaluated, Grid1, Map1, Map2, MapKind, MapQuery, MapTarget, MeshMode};
@@ -81,6 +83,8 @@ impl Context {
         order: i32,
         points: &[f32],
     ) -> GlResult {
+        compile!(self, [points = points.to_vec()], |c| c
+            .map1f(kind, u1, u2, stride, order, &points));
         self.map1_any(kind, (u1, u2), stride, order, points, |x| x)
     }
 
@@ -94,6 +98,8 @@ impl Context {
         order: i32,
         points: &[f64],
     ) -> GlResult {
+        compile!(self, [points = points.to_vec()], |c| c
+            .map1d(kind, u1, u2, stride, order, &points));
         self.map1_any(kind, (u1 as f32, u2 as f32), stride, order, points, |x| {
             x as f32
         })
@@ -132,6 +138,9 @@ impl Context {
         vorder: i32,
         points: &[f32],
     ) -> GlResult {
+        compile!(self, [points = points.to_vec()], |c| c.map2f(
+            kind, u1, u2, ustride, uorder, v1, v2, vstride, vorder, &points
+        ));
         let (u, v) = ((u1, u2, ustride, uorder), (v1, v2, vstride, vorder));
         self.map2_any(kind, u, v, points, |x| x)
     }
@@ -151,6 +160,9 @@ impl Context {
         vorder: i32,
         points: &[f64],
     ) -> GlResult {
+        compile!(self, [points = points.to_vec()], |c| c.map2d(
+            kind, u1, u2, ustride, uorder, v1, v2, vstride, vorder, &points
+        ));
         let u = (u1 as f32, u2 as f32, ustride, uorder);
         let v = (v1 as f32, v2 as f32, vstride, vorder);
         self.map2_any(kind, u, v, points, |x| x as f32)
@@ -207,6 +219,7 @@ impl Context {
     /// issues the vertex (nothing without an enabled vertex map). Legal
     /// inside glBegin/glEnd; outside it the vertex has no effect.
     pub fn eval_coord1(&mut self, u: f32) {
+        compile!(self, |c| c.eval_coord1(u));
         if let Some(e) = self.st.eval.eval1(u) {
             self.emit_evaluated(e);
         }
@@ -214,6 +227,7 @@ impl Context {
 
     /// glEvalCoord2f: evaluates the enabled two-dimensional maps at (u, v).
     pub fn eval_coord2(&mut self, u: f32, v: f32) {
+        compile!(self, |c| c.eval_coord2(u, v));
         if let Some(e) = self.st.eval.eval2(u, v) {
             self.emit_evaluated(e);
         }
@@ -221,6 +235,7 @@ impl Context {
 
     /// glMapGrid1f: n partitions of [u1, u2]; GL_INVALID_VALUE if n ≤ 0.
     pub fn map_grid1(&mut self, n: i32, u1: f32, u2: f32) -> GlResult {
+        compile!(self, |c| c.map_grid1(n, u1, u2));
         self.outside_begin_end()?;
         if n <= 0 {
             return Err(Error::InvalidValue);
@@ -231,6 +246,7 @@ impl Context {
 
     /// glMapGrid2f; GL_INVALID_VALUE if nu ≤ 0 or nv ≤ 0.
     pub fn map_grid2(&mut self, nu: i32, u1: f32, u2: f32, nv: i32, v1: f32, v2: f32) -> GlResult {
+        compile!(self, |c| c.map_grid2(nu, u1, u2, nv, v1, v2));
         self.outside_begin_end()?;
         if nu <= 0 || nv <= 0 {
             return Err(Error::InvalidValue);
@@ -248,12 +264,14 @@ impl Context {
 
     /// glEvalPoint1: glEvalCoord1 at grid point i.
     pub fn eval_point1(&mut self, i: i32) {
+        compile!(self, |c| c.eval_point1(i));
         let u = self.st.eval.grid1.at(i);
         self.eval_coord1(u);
     }
 
     /// glEvalPoint2: glEvalCoord2 at grid point (i, j).
     pub fn eval_point2(&mut self, i: i32, j: i32) {
+        compile!(self, |c| c.eval_point2(i, j));
         let g = self.st.eval.grid2;
         self.eval_coord2(g.u.at(i), g.v.at(j));
     }
@@ -262,6 +280,7 @@ impl Context {
     /// grid points i1..=i2. GL_INVALID_ENUM for GL_FILL,
     /// GL_INVALID_OPERATION inside glBegin/glEnd.
     pub fn eval_mesh1(&mut self, mode: MeshMode, i1: i32, i2: i32) -> GlResult {
+        compile!(self, |c| c.eval_mesh1(mode, i1, i2));
         self.outside_begin_end()?;
         let prim = match mode {
             MeshMode::Point => Primitive::Points,
@@ -282,6 +301,7 @@ impl Context {
     /// draws each row as a GL_TRIANGLE_STRIP with the QUAD_STRIP's vertex
     /// order, as Mesa does: the same quads, split the way Mesa splits them.
     pub fn eval_mesh2(&mut self, mode: MeshMode, i1: i32, i2: i32, j1: i32, j2: i32) -> GlResult {
+        compile!(self, |c| c.eval_mesh2(mode, i1, i2, j1, j2));
         self.outside_begin_end()?;
         if !self.st.eval.has_vertex(true) {
             return Ok(());

@@ -1,8 +1,10 @@
 //! Occlusion queries (GL 1.5 §4.1.7, §6.1.12): glGenQueries,
 //! glDeleteQueries, glIsQuery, glBeginQuery/glEndQuery, glGetQueryiv,
-//! glGetQueryObject{i,ui}v.
+//! glGetQueryObject{i,ui}v. glBeginQuery and glEndQuery are compiled
+//! into display lists; the others execute at once (§5.4).
 
 use crate::context::Context;
+use crate::dlist::compile;
 use crate::error::{Error, GlResult};
 use crate::gl::*;
 
@@ -88,6 +90,7 @@ impl Context {
     /// GL_INVALID_OPERATION for id 0 or while a query is active (which
     /// covers `id` being the active query).
     pub fn begin_query(&mut self, target: QueryTarget, id: u32) -> GlResult {
+        compile!(self, |c| c.begin_query(target, id));
         let QueryTarget::SamplesPassed = target;
         self.outside_begin_end()?;
         if id == 0 || self.queries.active.is_some() {
@@ -100,6 +103,7 @@ impl Context {
     /// glEndQuery: GL_INVALID_OPERATION without an active query. Draws
     /// issued before it still add to its count as they are rasterized.
     pub fn end_query(&mut self, target: QueryTarget) -> GlResult {
+        compile!(self, |c| c.end_query(target));
         let QueryTarget::SamplesPassed = target;
         self.outside_begin_end()?;
         if self.queries.active.take().is_none() {
