@@ -410,3 +410,36 @@ fn evaluators_and_queries_in_display_lists() {
         Ok(vec![2.0])
     );
 }
+
+/// GL_EVAL_BIT saves and restores the maps, grids and their enables.
+#[test]
+fn eval_bit_restores_maps_and_grids() {
+    let mut gl = ctx(8, 8);
+    gl.map1f(V3, 0.0, 2.0, 3, 2, &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+        .unwrap();
+    gl.map_grid2(3, 0.0, 1.0, 4, -1.0, 1.0).unwrap();
+    gl.enable(Cap::Map(MapTarget::Map1(V3))).unwrap();
+    let before = common::snapshot(&gl);
+    let coeff = gl.get_map(MapTarget::Map1(V3), MapQuery::Coeff).unwrap();
+    gl.push_attrib(GL_EVAL_BIT).unwrap();
+    gl.map1f(V3, 1.0, 3.0, 3, 1, &[7.0, 7.0, 7.0]).unwrap();
+    gl.map_grid2(9, 0.0, 2.0, 9, 0.0, 2.0).unwrap();
+    gl.disable(Cap::Map(MapTarget::Map1(V3))).unwrap();
+    gl.enable(Cap::AutoNormal).unwrap();
+    gl.pop_attrib().unwrap();
+    assert_same_state(&before, &common::snapshot(&gl), "glPopAttrib(GL_EVAL_BIT)");
+    assert_eq!(
+        gl.get_map(MapTarget::Map1(V3), MapQuery::Coeff).unwrap(),
+        coeff
+    );
+    // Other groups leave the evaluator state alone.
+    gl.push_attrib(GL_ENABLE_BIT).unwrap();
+    gl.map_grid1(5, 0.0, 1.0).unwrap();
+    gl.enable(Cap::AutoNormal).unwrap();
+    gl.pop_attrib().unwrap();
+    assert_eq!(gl.get_integers(GL_MAP1_GRID_SEGMENTS).unwrap(), [5]);
+    assert!(
+        !gl.is_enabled(Cap::AutoNormal),
+        "GL_ENABLE_BIT restores the enable"
+    );
+}
