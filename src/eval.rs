@@ -285,19 +285,18 @@ impl Map2 {
     pub fn eval_derivs(&self, u: f32, v: f32, k: usize) -> SurfacePoint {
         let (s, t) = self.unit(u, v);
         let (uo, vo) = (self.uorder, self.vorder);
-        // For each row i: the v curve's point and derivative at t.
-        let mut rows_p = [[0.0f32; 4]; MAX_EVAL_ORDER as usize];
-        let mut rows_d = [[0.0f32; 4]; MAX_EVAL_ORDER as usize];
+        // For each row i: the v curve's point and derivative at t, packed
+        // k apart for the u curves.
+        let mut fp = [0.0f32; 4 * MAX_EVAL_ORDER as usize];
+        let mut fd = [0.0f32; 4 * MAX_EVAL_ORDER as usize];
         for i in 0..uo {
             let row = &self.points[i * vo * k..][..vo * k];
             let (p, d) = casteljau(row, t, k, vo);
-            rows_p[i] = p;
-            rows_d[i] = d;
+            fp[i * k..i * k + k].copy_from_slice(&p[..k]);
+            fd[i * k..i * k + k].copy_from_slice(&d[..k]);
         }
-        let flat =
-            |r: &[[f32; 4]]| -> Vec<f32> { r.iter().flat_map(|x| x[..k].to_vec()).collect() };
-        let (p, du) = casteljau(&flat(&rows_p[..uo]), s, k, uo);
-        let (dv, _) = casteljau(&flat(&rows_d[..uo]), s, k, uo);
+        let (p, du) = casteljau(&fp, s, k, uo);
+        let (dv, _) = casteljau(&fd, s, k, uo);
         let mut out = SurfacePoint {
             p: [0.0, 0.0, 0.0, 1.0],
             du: [0.0; 4],
