@@ -12,6 +12,7 @@ mod dlist;
 mod enums;
 mod error;
 mod eval;
+mod feedback;
 mod framebuffer;
 mod light;
 mod math;
@@ -21,10 +22,12 @@ mod pixel;
 mod prim;
 mod query;
 mod raster;
+mod select;
 mod state;
 mod texture;
 mod tnl;
 
+pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{BufferFormat, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use api::{QueryObjectParam, QueryParam, QueryTarget};
@@ -34,6 +37,7 @@ pub use enums::*;
 pub use error::{Error, GlResult};
 pub use eval::{MapKind, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
 pub use query::COUNTER_BITS as QUERY_COUNTER_BITS;
+pub use select::MAX_NAME_STACK_DEPTH;
 pub use texture::object::TexTarget;
 
 pub use pixel::transfer::{

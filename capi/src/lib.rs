@@ -14,6 +14,7 @@ mod missing;
 mod multitex;
 mod osmesa;
 mod query;
+mod select;
 mod teximage;
 mod texture;
 mod types;

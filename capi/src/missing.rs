@@ -122,17 +122,7 @@ pub extern "C" fn glEnableClientState(_array: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
     crate::boundary::missing();
 }
 
@@ -202,11 +192,6 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glInitNames() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
@@ -222,17 +207,7 @@ pub extern "C" fn glLineWidth(_width: GLfloat) {
 }
 
 #[no_mangle]
-pub extern "C" fn glLoadName(_name: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPassThrough(_token: GLfloat) {
     crate::boundary::missing();
 }
 
@@ -248,16 +223,6 @@ pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -383,17 +348,6 @@ pub extern "C" fn glRasterPos4sv(_v: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(_src: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRenderMode(_mode: GLenum) -> GLint {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
     crate::boundary::missing();
 }
 

@@ -88,6 +88,9 @@ impl Context {
         if let Some(v) = self.eval_get(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.render_mode_get(pname) {
+            return Ok(v);
+        }
         if pname == GL_MAX_PIXEL_MAP_TABLE {
             return Ok((Int, vec![crate::pixel::transfer::MAX_MAP as f64]));
         }

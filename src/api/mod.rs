@@ -11,6 +11,7 @@ mod matrix;
 mod pixels;
 mod query;
 mod raster_state;
+pub(crate) mod render_mode;
 mod teximage;
 mod texture;
 

@@ -156,6 +156,13 @@ pub const PNAMES: &[u32] = &[
     GL_AUTO_NORMAL,
     GL_MAP1_VERTEX_3,
     GL_MAP2_COLOR_4,
+    // Selection and feedback (tables 6.31, 6.32).
+    GL_RENDER_MODE,
+    GL_NAME_STACK_DEPTH,
+    GL_MAX_NAME_STACK_DEPTH,
+    GL_SELECTION_BUFFER_SIZE,
+    GL_FEEDBACK_BUFFER_SIZE,
+    GL_FEEDBACK_BUFFER_TYPE,
 ];
 
 /// All queryable state, plus the open-primitive flag. Must be taken
