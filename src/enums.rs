@@ -66,6 +66,11 @@ gl_enum!(
 );
 
 gl_enum!(
+    /// glPolygonMode rasterization modes (GL 1.5 §3.5.4).
+    PolygonMode { Point = GL_POINT, Line = GL_LINE, Fill = GL_FILL }
+);
+
+gl_enum!(
     /// glFrontFace.
     FrontFace { Cw = GL_CW, Ccw = GL_CCW }
 );
@@ -163,6 +168,10 @@ pub enum Cap {
     Map(crate::eval::MapTarget),
     /// GL_AUTO_NORMAL.
     AutoNormal,
+    /// GL_CLIP_PLANEi, i < GL_MAX_CLIP_PLANES.
+    ClipPlane(u8),
+    PolygonStipple,
+    PolygonSmooth,
 }
 
 impl TryFrom<u32> for Cap {
@@ -198,6 +207,13 @@ impl TryFrom<u32> for Cap {
                 Cap::Map(crate::eval::MapTarget::try_from(v)?)
             }
             GL_AUTO_NORMAL => Cap::AutoNormal,
+            _ if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + crate::clip_planes::MAX_CLIP_PLANES as u32)
+                .contains(&v) =>
+            {
+                Cap::ClipPlane((v - GL_CLIP_PLANE0) as u8)
+            }
+            GL_POLYGON_STIPPLE => Cap::PolygonStipple,
+            GL_POLYGON_SMOOTH => Cap::PolygonSmooth,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -232,6 +248,9 @@ impl Cap {
                 GL_POLYGON_OFFSET_LINE,
                 GL_POLYGON_OFFSET_POINT,
             ][i as usize % 3],
+            Cap::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
+            Cap::PolygonStipple => GL_POLYGON_STIPPLE,
+            Cap::PolygonSmooth => GL_POLYGON_SMOOTH,
         }
     }
 
@@ -245,8 +264,6 @@ impl Cap {
                 | GL_LINE_STIPPLE
                 | GL_MULTISAMPLE
                 | GL_POINT_SMOOTH
-                | GL_POLYGON_SMOOTH
-                | GL_POLYGON_STIPPLE
                 | GL_SAMPLE_ALPHA_TO_COVERAGE
                 | GL_SAMPLE_ALPHA_TO_ONE
                 | GL_SAMPLE_COVERAGE

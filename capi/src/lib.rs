@@ -13,6 +13,7 @@ mod lists;
 mod missing;
 mod multitex;
 mod osmesa;
+mod polygon;
 mod query;
 mod select;
 mod teximage;

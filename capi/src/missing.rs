@@ -40,11 +40,6 @@ pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _
 }
 
 #[no_mangle]
-pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glColorPointer(
     _size: GLint,
     _type: GLenum,
@@ -102,32 +97,12 @@ pub extern "C" fn glDrawPixels(
 }
 
 #[no_mangle]
-pub extern "C" fn glEdgeFlag(_flag: GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(_stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
-pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glEnableClientState(_array: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetClipPlane(_plane: GLenum, _equation: *mut GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
     crate::boundary::missing();
 }
 
@@ -213,16 +188,6 @@ pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *co
 
 #[no_mangle]
 pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
     crate::boundary::missing();
 }
 

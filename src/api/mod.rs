@@ -9,6 +9,7 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod polygon;
 mod query;
 mod raster_state;
 pub(crate) mod render_mode;

@@ -53,6 +53,12 @@ impl Context {
             Cap::StencilTest => self.st.stencil.enabled = on,
             Cap::Map(t) => self.st.eval.set_enabled(t, on),
             Cap::AutoNormal => self.st.eval.auto_normal = on,
+            Cap::ClipPlane(i) => {
+                let c = &mut self.st.transform.clip;
+                c.enabled = (c.enabled & !(1 << i)) | ((on as u8) << i);
+            }
+            Cap::PolygonStipple => self.st.polygon.stipple.enabled = on,
+            Cap::PolygonSmooth => self.st.polygon.smooth = on,
         }
         Ok(())
     }
@@ -100,6 +106,9 @@ impl Context {
             Cap::StencilTest => self.st.stencil.enabled,
             Cap::Map(t) => self.st.eval.is_enabled(t),
             Cap::AutoNormal => self.st.eval.auto_normal,
+            Cap::ClipPlane(i) => self.st.transform.clip.enabled & (1 << i) != 0,
+            Cap::PolygonStipple => self.st.polygon.stipple.enabled,
+            Cap::PolygonSmooth => self.st.polygon.smooth,
         }
     }
 

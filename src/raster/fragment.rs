@@ -33,6 +33,8 @@ pub struct FragState {
     /// The active occlusion query's counter (§4.1.7): every fragment that
     /// passes the tests before blending adds one. None: no query active.
     pub samples: Option<crate::query::SampleCounter>,
+    /// The polygon stipple (§3.5.2), when enabled: filled triangles only.
+    pub stipple: Option<super::stipple::StippleMask>,
 }
 
 /// Fog equations (§3.10).
