@@ -219,12 +219,15 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_CLIP_PLANE0 + 7, Cap::ClipPlane(7)),
         (GL_POLYGON_STIPPLE, Cap::PolygonStipple),
         (GL_POLYGON_SMOOTH, Cap::PolygonSmooth),
+        (GL_AUTO_NORMAL, Cap::AutoNormal),
+        (GL_MAP1_COLOR_4, Cap::Map(MapTarget::Map1(MapKind::Color4))),
+        (GL_MAP2_VERTEX_4, Cap::Map(MapTarget::Map2(MapKind::Vertex4))),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [GL_AUTO_NORMAL, GL_LINE_STIPPLE] {
+    for v in [GL_COLOR_SUM, GL_LINE_STIPPLE] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
