@@ -29,7 +29,7 @@ mod texture;
 mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
-pub use api::{BufferFormat, GetKind};
+pub use api::{AccumOp, BufferFormat, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData};
 pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use context::{Context, ContextBuilder, ShareGroup};

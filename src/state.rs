@@ -355,6 +355,12 @@ pub struct State {
     pub fog: Fog,
     /// Evaluator maps, grids and enables (GL 1.5 §5.1).
     pub eval: crate::eval::EvalState,
+    /// The current raster position (§2.13).
+    pub raster_pos: crate::api::RasterPos,
+    /// glPixelZoom, glDrawBuffer, glReadBuffer.
+    pub pixel_rect: crate::api::PixelRect,
+    /// GL_ACCUM_CLEAR_VALUE.
+    pub accum_clear: [f32; 4],
 }
 
 /// The fog group (table 6.13).
@@ -418,6 +424,9 @@ impl State {
             transfer: Default::default(),
             fog: Fog::default(),
             eval: Default::default(),
+            raster_pos: Default::default(),
+            pixel_rect: Default::default(),
+            accum_clear: [0.0; 4],
         }
     }
 }

@@ -221,7 +221,10 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_POLYGON_SMOOTH, Cap::PolygonSmooth),
         (GL_AUTO_NORMAL, Cap::AutoNormal),
         (GL_MAP1_COLOR_4, Cap::Map(MapTarget::Map1(MapKind::Color4))),
-        (GL_MAP2_VERTEX_4, Cap::Map(MapTarget::Map2(MapKind::Vertex4))),
+        (
+            GL_MAP2_VERTEX_4,
+            Cap::Map(MapTarget::Map2(MapKind::Vertex4)),
+        ),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));

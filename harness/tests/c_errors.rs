@@ -29,6 +29,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("select", true),
     ("polygon", true),
     ("eval_query", true),
+    ("pixels", true),
 ];
 
 struct Built {
@@ -143,7 +144,7 @@ fn every_entry_point_reports_its_spec_errors() {
         "ok one more push on the projection stack",
         "ok one more push on the texture stack",
         "ok glReadPixels(2^30 x 2^30, NULL)",
-        "ok unimplemented glAccum",
+        "ok glAccum without an accumulation buffer",
     ] {
         assert!(out.contains(want), "missing check {want:?}");
     }
@@ -212,6 +213,19 @@ fn polygon_and_clip_plane_errors_and_queries() {
 #[test]
 fn polygon_expectations_hold_on_mesa() {
     run_on_mesa("polygon", 45);
+}
+
+/// Raster position, pixel rectangles, bitmaps, buffers and the
+/// accumulation buffer (harness/c-tests/pixels.c).
+#[test]
+fn pixel_rectangle_errors_and_queries() {
+    run(exe("pixels"), &[], 80);
+}
+
+/// The pixel-rectangle expectations hold on Mesa too.
+#[test]
+fn pixel_rectangle_expectations_hold_on_mesa() {
+    run_on_mesa("pixels", 80);
 }
 
 #[test]
