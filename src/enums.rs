@@ -172,6 +172,13 @@ pub enum Cap {
     ClipPlane(u8),
     PolygonStipple,
     PolygonSmooth,
+    /// GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+    /// GL_SAMPLE_COVERAGE (§3.2.1, §4.1.3): state only, as the OSMesa
+    /// buffer has no multisample buffer (GL_SAMPLE_BUFFERS is 0).
+    Multisample,
+    SampleAlphaToCoverage,
+    SampleAlphaToOne,
+    SampleCoverage,
 }
 
 impl TryFrom<u32> for Cap {
@@ -214,6 +221,10 @@ impl TryFrom<u32> for Cap {
             }
             GL_POLYGON_STIPPLE => Cap::PolygonStipple,
             GL_POLYGON_SMOOTH => Cap::PolygonSmooth,
+            GL_MULTISAMPLE => Cap::Multisample,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => Cap::SampleAlphaToCoverage,
+            GL_SAMPLE_ALPHA_TO_ONE => Cap::SampleAlphaToOne,
+            GL_SAMPLE_COVERAGE => Cap::SampleCoverage,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -251,6 +262,10 @@ impl Cap {
             Cap::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
             Cap::PolygonStipple => GL_POLYGON_STIPPLE,
             Cap::PolygonSmooth => GL_POLYGON_SMOOTH,
+            Cap::Multisample => GL_MULTISAMPLE,
+            Cap::SampleAlphaToCoverage => GL_SAMPLE_ALPHA_TO_COVERAGE,
+            Cap::SampleAlphaToOne => GL_SAMPLE_ALPHA_TO_ONE,
+            Cap::SampleCoverage => GL_SAMPLE_COVERAGE,
         }
     }
 
@@ -259,15 +274,7 @@ impl Cap {
     pub fn is_known_unimplemented(v: u32) -> bool {
         matches!(
             v,
-            GL_COLOR_SUM
-                | GL_LINE_SMOOTH
-                | GL_LINE_STIPPLE
-                | GL_MULTISAMPLE
-                | GL_POINT_SMOOTH
-                | GL_SAMPLE_ALPHA_TO_COVERAGE
-                | GL_SAMPLE_ALPHA_TO_ONE
-                | GL_SAMPLE_COVERAGE
-                | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
+            GL_COLOR_SUM | GL_LINE_SMOOTH | GL_LINE_STIPPLE | GL_POINT_SMOOTH
         )
     }
 }

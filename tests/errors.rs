@@ -425,7 +425,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_AUTO_NORMAL] {
+    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_COLOR_SUM] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

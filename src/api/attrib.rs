@@ -260,6 +260,9 @@ impl Context {
             // Maps, grids and their enables (table 6.23).
             st.eval = s.eval.clone();
         }
+        if m & GL_MULTISAMPLE_BIT != 0 {
+            st.multisample = s.multisample;
+        }
         if m & GL_LIST_BIT != 0 {
             self.dl.base = f.list_base;
         }
