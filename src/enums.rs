@@ -164,6 +164,10 @@ pub enum Cap {
     /// GL_POLYGON_OFFSET_FILL, _LINE, _POINT (0, 1, 2).
     PolygonOffset(u8),
     StencilTest,
+    /// GL_MAP1_* and GL_MAP2_* (§5.1).
+    Map(crate::eval::MapTarget),
+    /// GL_AUTO_NORMAL.
+    AutoNormal,
     /// GL_CLIP_PLANEi, i < GL_MAX_CLIP_PLANES.
     ClipPlane(u8),
     PolygonStipple,
@@ -209,6 +213,10 @@ impl TryFrom<u32> for Cap {
             GL_TEXTURE_GEN_T => Cap::TexGen(1),
             GL_TEXTURE_GEN_R => Cap::TexGen(2),
             GL_TEXTURE_GEN_Q => Cap::TexGen(3),
+            GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4 => {
+                Cap::Map(crate::eval::MapTarget::try_from(v)?)
+            }
+            GL_AUTO_NORMAL => Cap::AutoNormal,
             _ if (GL_CLIP_PLANE0..GL_CLIP_PLANE0 + crate::clip_planes::MAX_CLIP_PLANES as u32)
                 .contains(&v) =>
             {
@@ -250,6 +258,8 @@ impl Cap {
             Cap::ColorLogicOp => GL_COLOR_LOGIC_OP,
             Cap::StencilTest => GL_STENCIL_TEST,
             Cap::IndexLogicOp => GL_INDEX_LOGIC_OP,
+            Cap::Map(t) => t.gl(),
+            Cap::AutoNormal => GL_AUTO_NORMAL,
             Cap::PolygonOffset(i) => [
                 GL_POLYGON_OFFSET_FILL,
                 GL_POLYGON_OFFSET_LINE,
@@ -271,13 +281,7 @@ impl Cap {
     /// A GL 1.5 capability that softgl does not implement yet: enabling it
     /// would silently do nothing, so it is refused with GL_INVALID_OPERATION.
     pub fn is_known_unimplemented(v: u32) -> bool {
-        matches!(
-            v,
-            GL_AUTO_NORMAL
-                | GL_COLOR_SUM
-                | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
-                | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
-        )
+        matches!(v, GL_COLOR_SUM)
     }
 }
 

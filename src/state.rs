@@ -392,6 +392,8 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    /// Evaluator maps, grids and enables (GL 1.5 §5.1).
+    pub eval: crate::eval::EvalState,
     pub multisample: Multisample,
     /// The current raster position (§2.13).
     pub raster_pos: crate::api::RasterPos,
@@ -461,6 +463,7 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            eval: Default::default(),
             multisample: Multisample::default(),
             raster_pos: Default::default(),
             pixel_rect: Default::default(),

@@ -13,6 +13,10 @@ use common::{assert_same_state, ctx, snapshot, window_coords};
 use softgl::gl::*;
 use softgl::*;
 
+/// Valid GL 1.5 capabilities softgl does not implement yet (empty when all
+/// are): glEnable refuses them, queries report them disabled.
+const UNIMPLEMENTED_CAPS: &[u32] = &[GL_COLOR_SUM];
+
 /// Values that are no GLenum of any decoder here.
 const JUNK: &[u32] = &[0xFFFF_FFFF, 0x7FFF_FFFF, 0xDEAD, 0x1234_5678];
 
@@ -222,12 +226,18 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_LINE_SMOOTH, Cap::LineSmooth),
         (GL_LINE_STIPPLE, Cap::LineStipple),
         (GL_POINT_SMOOTH, Cap::PointSmooth),
+        (GL_AUTO_NORMAL, Cap::AutoNormal),
+        (GL_MAP1_COLOR_4, Cap::Map(MapTarget::Map1(MapKind::Color4))),
+        (
+            GL_MAP2_VERTEX_4,
+            Cap::Map(MapTarget::Map2(MapKind::Vertex4)),
+        ),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [GL_AUTO_NORMAL, GL_MAP1_VERTEX_3] {
+    for &v in UNIMPLEMENTED_CAPS {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
@@ -422,7 +432,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_MAP1_VERTEX_3, GL_AUTO_NORMAL, GL_MAP2_COLOR_4] {
+    for &cap in UNIMPLEMENTED_CAPS {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

@@ -6,6 +6,7 @@
 mod attrib;
 mod boundary;
 mod commands;
+mod eval;
 mod immediate;
 mod lighting;
 mod lines_points;
@@ -15,6 +16,7 @@ mod multitex;
 mod osmesa;
 mod pixels;
 mod polygon;
+mod query;
 mod select;
 mod teximage;
 mod texture;

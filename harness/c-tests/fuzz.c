@@ -311,9 +311,11 @@ static void expect_missing(void)
     glDrawArrays(GL_TRIANGLES, 0, 3);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
+    EXPECT_ERR(GL_NO_ERROR, "glGenQueries");
+    CHECK(names[0] != 0 && names[3] != 0, "glGenQueries wrote four names");
     glGenQueries(-1, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
+    EXPECT_ERR(GL_INVALID_VALUE, "glGenQueries(-1, NULL)");
+    glDeleteQueries(4, names);
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
     glPixelZoom(1.0f, 1.0f);
@@ -483,9 +485,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_MAP1_VERTEX_3);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_MAP1_VERTEX_3) (unimplemented)");
-    CHECK(glIsEnabled(GL_MAP1_VERTEX_3) == GL_FALSE, "glIsEnabled(GL_MAP1_VERTEX_3) is FALSE");
+    glEnable(GL_COLOR_SUM);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_COLOR_SUM) (unimplemented)");
+    CHECK(glIsEnabled(GL_COLOR_SUM) == GL_FALSE, "glIsEnabled(GL_COLOR_SUM) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");

@@ -28,6 +28,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("texture", true),
     ("select", true),
     ("polygon", true),
+    ("eval_query", true),
     ("pixels", true),
     ("lines_points", true),
 ];
@@ -161,6 +162,19 @@ fn lighting_errors_and_queries() {
 #[test]
 fn lighting_expectations_hold_on_mesa() {
     run_on_mesa("lighting", 60);
+}
+
+#[test]
+fn evaluator_and_occlusion_query_errors() {
+    let out = run(exe("eval_query"), &[], 110);
+    assert!(out.contains("ok glEvalMesh2(GL_FILL) of the grid covers each pixel once"));
+    assert!(out.contains("ok fragments failing the depth test do not count"));
+}
+
+/// The evaluator and query expectations hold on Mesa too.
+#[test]
+fn evaluator_and_occlusion_query_expectations_hold_on_mesa() {
+    run_on_mesa("eval_query", 110);
 }
 
 #[test]

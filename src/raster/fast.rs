@@ -1,10 +1,9 @@
 //! The fast fill kernel for the commonest triangle state: untextured, no
-//! fog, alpha test, stencil, logic op, blending, colour sum or polygon
-//! stipple — only the
-//! depth test (any function, with or without the write) and the colour
-//! mask. Each depth function gets its own instantiation, and a block of 8
-//! pixels is tested, shaded and written with whole-block selects, so the
-//! loops become vector code. The arithmetic is the generic path's
+//! fog, alpha test, stencil, logic op, blending, colour sum, polygon
+//! stipple or occlusion query — only the depth test (any function, with
+//! or without the write) and the colour mask. Each depth function gets its
+//! own instantiation, and a block of 8 pixels is tested, shaded and written
+//! with whole-block selects, so the loops become vector code. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs.
 
 use super::fragment::FragState;
@@ -24,6 +23,8 @@ pub(super) fn fits(st: &FragState) -> bool {
         && st.blend.is_none()
         && !st.varyings.color_sum
         && st.stipple.is_none()
+        // An occlusion query counts in the generic path's write_color.
+        && st.samples.is_none()
 }
 
 /// Rasterizes `t` within `r` (already clipped to the tile). `flat` is the
