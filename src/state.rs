@@ -189,6 +189,8 @@ pub struct ColorBuffer {
     pub logic_op: crate::raster::fragment::LogicOp,
     pub clear: [f32; 4],
     pub clear_index: f32,
+    /// glIndexMask (state only: no colour-index buffer).
+    pub index_mask: u32,
     pub mask: [bool; 4],
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
@@ -211,6 +213,7 @@ impl Default for ColorBuffer {
             logic_op: crate::raster::fragment::LogicOp::Copy,
             clear: [0.0; 4],
             clear_index: 0.0,
+            index_mask: !0,
             mask: [true; 4],
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,

@@ -8,6 +8,7 @@ mod boundary;
 mod commands;
 mod eval;
 mod immediate;
+mod index;
 mod lighting;
 mod lines_points;
 mod lists;

@@ -57,62 +57,7 @@ pub extern "C" fn glEnableClientState(_array: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glIndexMask(_mask: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glIndexPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexd(_c: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexdv(_c: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexf(_c: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexfv(_c: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexi(_c: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexiv(_c: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexs(_c: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexsv(_c: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexub(_c: GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexubv(_c: *const GLubyte) {
     crate::boundary::missing();
 }
 

@@ -215,6 +215,7 @@ impl Context {
             GL_DEPTH_CLEAR_VALUE => (Normalized, vec![st.depth.clear]),
             GL_COLOR_CLEAR_VALUE => (Normalized, f4(st.color.clear)),
             GL_COLOR_WRITEMASK => (Bool, st.color.mask.iter().map(|&m| b(m)).collect()),
+            GL_INDEX_WRITEMASK => (Int, vec![st.color.index_mask as i32 as f64]),
             GL_INDEX_CLEAR_VALUE => (Float, vec![st.color.clear_index as f64]),
             GL_BLEND_SRC => (Enum, vec![e(st.color.blend_src.gl())]),
             GL_LOGIC_OP_MODE => (Enum, vec![e(st.color.logic_op.gl())]),

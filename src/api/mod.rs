@@ -8,6 +8,7 @@ mod draw_pixels;
 mod eval;
 mod fog;
 mod get;
+mod index;
 mod lighting;
 mod lines_points;
 mod matrix;
