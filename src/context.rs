@@ -13,20 +13,21 @@ use crate::raster::{self, Scene};
 use crate::state::State;
 use crate::texture::namespace::{Namespace, SharedNamespace};
 use crate::texture::object::{TexObject, TexTarget};
+use crate::buffer::{BufferNamespace, SharedBuffers};
 use crate::tnl::{ClipVert, Vertex};
 use std::sync::Arc;
 
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
-/// A texture object namespace that several contexts can share (a share
-/// list), before or after they exist.
+/// The object namespaces that several contexts can share (a share list),
+/// before or after they exist: texture objects and buffer objects.
 #[derive(Clone, Debug)]
-pub struct TextureNamespace(SharedNamespace);
+pub struct TextureNamespace(SharedNamespace, SharedBuffers);
 
 impl TextureNamespace {
     pub fn new() -> Self {
-        TextureNamespace(Namespace::new_shared())
+        TextureNamespace(Namespace::new_shared(), BufferNamespace::new_shared())
     }
 }
 
@@ -46,20 +47,22 @@ pub struct ContextBuilder {
     accum_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
-    share: Option<SharedNamespace>,
+    share: Option<TextureNamespace>,
 }
 
 impl ContextBuilder {
-    /// Shares texture objects with `other` (OSMesaCreateContextExt's
-    /// `sharelist`): names and objects are common to both (GL 1.5 §3.8.12).
+    /// Shares texture and buffer objects with `other`
+    /// (OSMesaCreateContextExt's `sharelist`): names and objects are common
+    /// to both (GL 1.5 §3.8.12, §2.9).
     pub fn share_with(mut self, other: &Context) -> Self {
-        self.share = Some(other.tex_ns.clone());
+        self.share = Some(other.texture_namespace());
         self
     }
 
-    /// Uses `ns` for texture objects, shared with every context using it.
+    /// Uses `ns` for texture and buffer objects, shared with every context
+    /// using it.
     pub fn share_namespace(mut self, ns: &TextureNamespace) -> Self {
-        self.share = Some(ns.0.clone());
+        self.share = Some(ns.clone());
         self
     }
 
@@ -107,6 +110,7 @@ impl ContextBuilder {
             stencil_bits,
         )?;
         let threads = self.threads.unwrap_or_else(default_threads);
+        let TextureNamespace(tex_ns, buf_ns) = self.share.unwrap_or_default();
         Ok(Context {
             st: State::new(self.width, self.height),
             error: None,
@@ -120,12 +124,17 @@ impl ContextBuilder {
             tex_capture: 0,
             fog_capture: false,
             fog_verts: Vec::new(),
+            sec_capture: false,
+            sec_verts: Vec::new(),
+            arrays: Default::default(),
+            buf_ns,
+            batch: Default::default(),
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
             clip_verts_untextured: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
-            tex_ns: self.share.unwrap_or_else(Namespace::new_shared),
+            tex_ns,
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
         })
@@ -178,6 +187,15 @@ pub struct Context {
     /// Fog coordinates recorded per vertex (fog from GL_FOG_COORD).
     pub(crate) fog_capture: bool,
     pub(crate) fog_verts: Vec<f32>,
+    /// Secondary colours recorded per vertex (GL_COLOR_SUM without lighting).
+    pub(crate) sec_capture: bool,
+    pub(crate) sec_verts: Vec<[f32; 3]>,
+    /// Vertex array client state and buffer bindings (§2.8–2.9).
+    pub(crate) arrays: crate::array::ClientArrays,
+    /// Buffer objects, shared with the contexts of a share list.
+    pub(crate) buf_ns: SharedBuffers,
+    /// Scratch batch of array draws.
+    pub(crate) batch: crate::array::Batch,
     pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
     clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
@@ -218,7 +236,7 @@ impl Context {
 
     /// The texture namespace this context uses (to share it).
     pub fn texture_namespace(&self) -> TextureNamespace {
-        TextureNamespace(self.tex_ns.clone())
+        TextureNamespace(self.tex_ns.clone(), self.buf_ns.clone())
     }
 
     /// Rasterizer threads in use.
@@ -361,7 +379,7 @@ impl Context {
                 None
             },
             varyings: crate::raster::setup::Varyings {
-                color_sum: self.st.light.enabled && self.st.light.separate_specular,
+                color_sum: self.color_sum_active(),
                 tex_units: self.tex_capture,
                 fog: self.st.fog.enabled,
             },
@@ -382,6 +400,17 @@ impl Context {
             )),
             fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
+        }
+    }
+
+    /// Whether fragments add a secondary colour (§3.9): the lit specular
+    /// with SEPARATE_SPECULAR_COLOR, else the current or per-vertex
+    /// secondary colour with GL_COLOR_SUM and lighting off.
+    pub(crate) fn color_sum_active(&self) -> bool {
+        if self.st.light.enabled {
+            self.st.light.separate_specular
+        } else {
+            self.st.enables.color_sum
         }
     }
 
@@ -415,6 +444,7 @@ impl Context {
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
             self.fog_into(verts, &mut cv);
+            self.secondary_into(lit, &mut cv);
             self.assemble(mode, &cv, back_colors);
             self.clip_verts = cv;
         } else {
@@ -422,6 +452,7 @@ impl Context {
             let mut cv = std::mem::take(&mut self.clip_verts_untextured);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.fog_into(verts, &mut cv);
+            self.secondary_into(lit, &mut cv);
             self.assemble(mode, &cv, back_colors);
             self.clip_verts_untextured = cv;
         }
@@ -498,6 +529,20 @@ impl Context {
             for (c, &t) in cv.iter_mut().zip(coords) {
                 let t = if identity { t } else { tm.transform(t) };
                 c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+            }
+        }
+    }
+
+    /// The recorded secondary colours, clamped (§2.14.8), into the
+    /// secondary slots when the colour sum adds them without lighting.
+    fn secondary_into<const N: usize>(&self, lit: bool, cv: &mut [ClipVert<N>]) {
+        use crate::raster::setup::slot;
+        if lit || !self.st.enables.color_sum {
+            return;
+        }
+        for (c, s) in cv.iter_mut().zip(&self.sec_verts) {
+            for k in 0..3 {
+                c.v[slot::SECONDARY + k] = s[k].clamp(0.0, 1.0);
             }
         }
     }

@@ -21,6 +21,8 @@ macro_rules! gl_enum {
         }
     };
 }
+/// Modules with enums of their own (buffer.rs, array.rs) use it too.
+pub(crate) use gl_enum;
 
 gl_enum!(
     /// glBegin modes (GL 1.5 §2.6.1).
@@ -142,6 +144,8 @@ pub enum Cap {
     ScissorTest,
     Blend,
     Dither,
+    /// GL_COLOR_SUM (§3.9).
+    ColorSum,
     Lighting,
     /// GL_LIGHTi, i < GL_MAX_LIGHTS.
     Light(u8),
@@ -170,6 +174,7 @@ impl TryFrom<u32> for Cap {
             GL_SCISSOR_TEST => Cap::ScissorTest,
             GL_BLEND => Cap::Blend,
             GL_DITHER => Cap::Dither,
+            GL_COLOR_SUM => Cap::ColorSum,
             GL_LIGHTING => Cap::Lighting,
             GL_LIGHT0..=GL_LIGHT7 => Cap::Light((v - GL_LIGHT0) as u8),
             GL_COLOR_MATERIAL => Cap::ColorMaterial,
@@ -205,6 +210,7 @@ impl Cap {
             Cap::ScissorTest => GL_SCISSOR_TEST,
             Cap::Blend => GL_BLEND,
             Cap::Dither => GL_DITHER,
+            Cap::ColorSum => GL_COLOR_SUM,
             Cap::Lighting => GL_LIGHTING,
             Cap::Light(i) => GL_LIGHT0 + i as u32,
             Cap::ColorMaterial => GL_COLOR_MATERIAL,
@@ -232,7 +238,6 @@ impl Cap {
             v,
             GL_AUTO_NORMAL
                 | GL_CLIP_PLANE0..=GL_CLIP_PLANE5
-                | GL_COLOR_SUM
                 | GL_LINE_SMOOTH
                 | GL_LINE_STIPPLE
                 | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4

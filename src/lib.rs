@@ -7,6 +7,8 @@
 pub mod gl;
 
 mod api;
+mod array;
+mod buffer;
 mod context;
 mod enums;
 mod error;
@@ -22,7 +24,12 @@ mod state;
 mod texture;
 mod tnl;
 
-pub use api::{BufferFormat, GetKind};
+pub use api::{BufferFormat, Elements, GetKind};
+pub use array::{
+    ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
+    InterleavedFormat,
+};
+pub use buffer::{BufferAccess, BufferParam, BufferTarget, BufferUsage};
 pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;

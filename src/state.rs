@@ -27,6 +27,8 @@ pub struct Current {
     pub edge_flag: bool,
     /// The current fog coordinate (GL 1.4, §2.7).
     pub fog_coord: f32,
+    /// The current secondary colour (§2.7; alpha is always 1).
+    pub secondary_color: [f32; 4],
 }
 
 impl Default for Current {
@@ -38,6 +40,7 @@ impl Default for Current {
             index: 1.0,
             edge_flag: true,
             fog_coord: 0.0,
+            secondary_color: [0.0, 0.0, 0.0, 1.0],
         }
     }
 }
@@ -110,6 +113,8 @@ pub struct Enables {
     pub scissor_test: bool,
     pub blend: bool,
     pub dither: bool,
+    /// GL_COLOR_SUM (§3.9).
+    pub color_sum: bool,
 }
 
 impl Default for Enables {
@@ -121,6 +126,7 @@ impl Default for Enables {
             scissor_test: false,
             blend: false,
             dither: true,
+            color_sum: false,
         }
     }
 }

@@ -3,7 +3,9 @@
 //! wrappers only: decode, fetch the current context, call the core. No
 //! panic crosses this boundary (see `boundary`).
 
+mod arrays;
 mod boundary;
+mod buffers;
 mod commands;
 mod immediate;
 mod lighting;

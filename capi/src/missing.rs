@@ -5,19 +5,14 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use crate::types::{
-    GLbitfield, GLboolean, GLbyte, GLdouble, GLenum, GLfloat, GLint, GLintptr, GLshort, GLsizei,
-    GLsizeiptr, GLubyte, GLuint, GLushort, GLvoid,
+    GLbitfield, GLboolean, GLdouble, GLenum, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint,
+    GLushort, GLvoid,
 };
 
 // GL_VERSION_1_1
 
 #[no_mangle]
 pub extern "C" fn glAccum(_op: GLenum, _value: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glArrayElement(_i: GLint) {
     crate::boundary::missing();
 }
 
@@ -55,16 +50,6 @@ pub extern "C" fn glClipPlane(_plane: GLenum, _equation: *const GLdouble) {
 }
 
 #[no_mangle]
-pub extern "C" fn glColorPointer(
-    _size: GLint,
-    _type: GLenum,
-    _stride: GLsizei,
-    _pointer: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glCopyPixels(
     _x: GLint,
     _y: GLint,
@@ -81,27 +66,7 @@ pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
 }
 
 #[no_mangle]
-pub extern "C" fn glDisableClientState(_array: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDrawArrays(_mode: GLenum, _first: GLint, _count: GLsizei) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glDrawBuffer(_buf: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDrawElements(
-    _mode: GLenum,
-    _count: GLsizei,
-    _type: GLenum,
-    _indices: *const GLvoid,
-) {
     crate::boundary::missing();
 }
 
@@ -122,17 +87,7 @@ pub extern "C" fn glEdgeFlag(_flag: GLboolean) {
 }
 
 #[no_mangle]
-pub extern "C" fn glEdgeFlagPointer(_stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEnableClientState(_array: GLenum) {
     crate::boundary::missing();
 }
 
@@ -233,22 +188,12 @@ pub extern "C" fn glGetMapiv(_target: GLenum, _query: GLenum, _v: *mut GLint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGetPointerv(_pname: GLenum, _params: *mut *mut GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGetPolygonStipple(_mask: *mut GLubyte) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexMask(_mask: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIndexPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
 
@@ -304,11 +249,6 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 
 #[no_mangle]
 pub extern "C" fn glInitNames() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glInterleavedArrays(_format: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
 
@@ -430,11 +370,6 @@ pub extern "C" fn glMapGrid2f(
 
 #[no_mangle]
 pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glNormalPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
     crate::boundary::missing();
 }
 
@@ -624,40 +559,6 @@ pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
     crate::boundary::missing();
 }
 
-#[no_mangle]
-pub extern "C" fn glTexCoordPointer(
-    _size: GLint,
-    _type: GLenum,
-    _stride: GLsizei,
-    _pointer: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glVertexPointer(
-    _size: GLint,
-    _type: GLenum,
-    _stride: GLsizei,
-    _pointer: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-// GL_VERSION_1_2
-
-#[no_mangle]
-pub extern "C" fn glDrawRangeElements(
-    _mode: GLenum,
-    _start: GLuint,
-    _end: GLuint,
-    _count: GLsizei,
-    _type: GLenum,
-    _indices: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
 // GL_VERSION_1_3
 
 #[no_mangle]
@@ -666,32 +567,6 @@ pub extern "C" fn glSampleCoverage(_value: GLfloat, _invert: GLboolean) {
 }
 
 // GL_VERSION_1_4
-
-#[no_mangle]
-pub extern "C" fn glFogCoordPointer(_type: GLenum, _stride: GLsizei, _pointer: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawArrays(
-    _mode: GLenum,
-    _first: *const GLint,
-    _count: *const GLsizei,
-    _drawcount: GLsizei,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glMultiDrawElements(
-    _mode: GLenum,
-    _count: *const GLsizei,
-    _type: GLenum,
-    _indices: *const *const GLvoid,
-    _drawcount: GLsizei,
-) {
-    crate::boundary::missing();
-}
 
 #[no_mangle]
 pub extern "C" fn glPointParameterf(_pname: GLenum, _param: GLfloat) {
@@ -710,96 +585,6 @@ pub extern "C" fn glPointParameteri(_pname: GLenum, _param: GLint) {
 
 #[no_mangle]
 pub extern "C" fn glPointParameteriv(_pname: GLenum, _params: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3b(_red: GLbyte, _green: GLbyte, _blue: GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3bv(_v: *const GLbyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3d(_red: GLdouble, _green: GLdouble, _blue: GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3dv(_v: *const GLdouble) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3f(_red: GLfloat, _green: GLfloat, _blue: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3fv(_v: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3i(_red: GLint, _green: GLint, _blue: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3iv(_v: *const GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3s(_red: GLshort, _green: GLshort, _blue: GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3sv(_v: *const GLshort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ub(_red: GLubyte, _green: GLubyte, _blue: GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ubv(_v: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3ui(_red: GLuint, _green: GLuint, _blue: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3uiv(_v: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3us(_red: GLushort, _green: GLushort, _blue: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColor3usv(_v: *const GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glSecondaryColorPointer(
-    _size: GLint,
-    _type: GLenum,
-    _stride: GLsizei,
-    _pointer: *const GLvoid,
-) {
     crate::boundary::missing();
 }
 
@@ -891,36 +676,6 @@ pub extern "C" fn glBeginQuery(_target: GLenum, _id: GLuint) {
 }
 
 #[no_mangle]
-pub extern "C" fn glBindBuffer(_target: GLenum, _buffer: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBufferData(
-    _target: GLenum,
-    _size: GLsizeiptr,
-    _data: *const GLvoid,
-    _usage: GLenum,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glBufferSubData(
-    _target: GLenum,
-    _offset: GLintptr,
-    _size: GLsizeiptr,
-    _data: *const GLvoid,
-) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteBuffers(_n: GLsizei, _buffers: *const GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glDeleteQueries(_n: GLsizei, _ids: *const GLuint) {
     crate::boundary::missing();
 }
@@ -931,32 +686,7 @@ pub extern "C" fn glEndQuery(_target: GLenum) {
 }
 
 #[no_mangle]
-pub extern "C" fn glGenBuffers(_n: GLsizei, _buffers: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glGenQueries(_n: GLsizei, _ids: *mut GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetBufferParameteriv(_target: GLenum, _pname: GLenum, _params: *mut GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetBufferPointerv(_target: GLenum, _pname: GLenum, _params: *mut *mut GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGetBufferSubData(
-    _target: GLenum,
-    _offset: GLintptr,
-    _size: GLsizeiptr,
-    _data: *mut GLvoid,
-) {
     crate::boundary::missing();
 }
 
@@ -976,25 +706,7 @@ pub extern "C" fn glGetQueryiv(_target: GLenum, _pname: GLenum, _params: *mut GL
 }
 
 #[no_mangle]
-pub extern "C" fn glIsBuffer(_buffer: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glIsQuery(_id: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glMapBuffer(_target: GLenum, _access: GLenum) -> *mut GLvoid {
-    crate::boundary::missing();
-    core::ptr::null_mut()
-}
-
-#[no_mangle]
-pub extern "C" fn glUnmapBuffer(_target: GLenum) -> GLboolean {
     crate::boundary::missing();
     0
 }

@@ -18,6 +18,8 @@ impl Context {
         self.tex_capture = self.textured_units();
         self.fog_capture = self.st.fog.enabled && self.st.fog.coord_src;
         self.fog_verts.clear();
+        self.sec_capture = !self.st.light.enabled && self.st.enables.color_sum;
+        self.sec_verts.clear();
         for t in &mut self.tex_verts {
             t.clear();
         }
@@ -50,6 +52,10 @@ impl Context {
             });
             if self.fog_capture {
                 self.fog_verts.push(self.st.current.fog_coord);
+            }
+            if self.sec_capture {
+                let s = self.st.current.secondary_color;
+                self.sec_verts.push([s[0], s[1], s[2]]);
             }
             let mut m = self.tex_capture;
             while m != 0 {

@@ -51,6 +51,9 @@ impl Context {
     /// enabled, so they report false; unknown values are GL_INVALID_ENUM.
     pub fn is_enabled_raw(&self, cap: u32) -> GlResult<bool> {
         self.outside_begin_end()?;
+        if let Ok(a) = crate::array::ClientArray::try_from(cap) {
+            return Ok(self.is_client_state_enabled(a));
+        }
         match Cap::try_from(cap) {
             Ok(c) => Ok(self.is_enabled(c)),
             Err(Error::InvalidOperation) => Ok(false),
@@ -84,6 +87,9 @@ impl Context {
             // The size pnames follow the map enums in the same order.
             let i = (pname - GL_PIXEL_MAP_I_TO_I_SIZE) as usize;
             return Ok((Int, vec![st.transfer.maps[i].len() as f64]));
+        }
+        if let Some(v) = self.get_array_state(pname) {
+            return Ok(v);
         }
         if pname == GL_MAX_PIXEL_MAP_TABLE {
             return Ok((Int, vec![crate::pixel::transfer::MAX_MAP as f64]));

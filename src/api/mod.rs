@@ -1,7 +1,9 @@
 //! GL commands, one file per area of the specification. Each command
 //! validates everything first and changes state only when it succeeds.
 
+mod arrays;
 mod begin_end;
+mod buffers;
 mod fog;
 mod get;
 mod lighting;
@@ -11,6 +13,7 @@ mod raster_state;
 mod teximage;
 mod texture;
 
+pub use arrays::Elements;
 pub use begin_end::convert;
 pub use get::GetKind;
 pub use pixels::BufferFormat;

@@ -22,6 +22,7 @@ impl Context {
             Cap::ScissorTest => e.scissor_test = on,
             Cap::Blend => e.blend = on,
             Cap::Dither => e.dither = on,
+            Cap::ColorSum => e.color_sum = on,
             Cap::Lighting => l.enabled = on,
             Cap::Light(i) => {
                 l.lights
@@ -74,6 +75,7 @@ impl Context {
             Cap::ScissorTest => e.scissor_test,
             Cap::Blend => e.blend,
             Cap::Dither => e.dither,
+            Cap::ColorSum => e.color_sum,
             Cap::Lighting => l.enabled,
             Cap::Light(i) => l.lights.get(i as usize).is_some_and(|s| s.enabled),
             Cap::ColorMaterial => l.color_material,
