@@ -496,10 +496,24 @@ pub struct Batch {
     /// the edge flag array or the current flag when the mask asks for
     /// them. Polygon mode LINE/POINT consumes them; fill ignores them.
     pub edge_flags: Vec<bool>,
+    /// Empty: draw `verts` in order. Else draw `verts[e]` for each `e`
+    /// (a glDrawElements batch: each distinct vertex is gathered, lit and
+    /// transformed once).
+    pub elements: Vec<u32>,
 }
 
 impl Batch {
+    /// Number of vertices the batch draws.
+    pub fn draw_count(&self) -> usize {
+        if self.elements.is_empty() {
+            self.verts.len()
+        } else {
+            self.elements.len()
+        }
+    }
+
     pub fn clear(&mut self) {
+        self.elements.clear();
         self.verts.clear();
         for t in &mut self.tex {
             t.clear();
@@ -710,6 +724,18 @@ pub fn gather_attrs(
     let Some((lo, hi)) = idx.bounds() else {
         return Ok(());
     };
+    // Indices that name a dense range: gather the range once and draw it
+    // through the indices, so that shared vertices are processed once.
+    let idx = match idx {
+        Indices::List(l) if hi - lo < 2 * l.len() => {
+            out.elements.extend(l.iter().map(|&i| i - lo as u32));
+            Indices::Range {
+                first: lo,
+                count: hi - lo + 1,
+            }
+        }
+        other => other,
+    };
     let vv = |a| opt_view(a, &locked, lo, hi);
     // Resolve every view before writing anything.
     let pos = vv(&arrays.vertex)?;
@@ -832,14 +858,27 @@ mod tests {
             edge_flags: false,
         };
         gather(&a, &cur, Indices::List(&[2, 0]), mask, &mut b).unwrap();
-        assert_eq!(b.verts[0].obj, [5.0, 6.0, 0.0, 1.0]);
-        assert_eq!(b.verts[1].obj, [1.0, 2.0, 0.0, 1.0]);
-        assert_eq!(b.verts[1].color, [1.0, 0.0, 0.2, 1.0]);
-        assert_eq!(b.tex[0], vec![[0.0, 0.0, 0.0, 1.0]; 2]);
-        assert_eq!(b.secondary, vec![[0.5; 3]; 2]);
+        // A dense list: elements 0..=2 gathered once, drawn through indices.
+        assert_eq!(b.elements, vec![2, 0]);
+        assert_eq!(b.draw_count(), 2);
+        assert_eq!(b.verts[2].obj, [5.0, 6.0, 0.0, 1.0]);
+        assert_eq!(b.verts[0].obj, [1.0, 2.0, 0.0, 1.0]);
+        assert_eq!(b.verts[0].color, [1.0, 0.0, 0.2, 1.0]);
+        assert_eq!(b.verts[2].color, [1.0 / 255.0, 2.0 / 255.0, 3.0 / 255.0, 1.0]);
+        assert_eq!(b.tex[0], vec![[0.0, 0.0, 0.0, 1.0]; 3]);
+        assert_eq!(b.secondary, vec![[0.5; 3]; 3]);
+        // A sparse list is gathered per index.
+        gather(&a, &cur, Indices::List(&[2, 2]), mask, &mut b).unwrap();
+        assert_eq!(b.elements, vec![0, 0]);
+        a.vertex.pointer = floats(&[0.0; 3 * 100]);
+        a.color.enabled = false;
+        gather(&a, &cur, Indices::List(&[0, 99]), mask, &mut b).unwrap();
+        assert!(b.elements.is_empty());
+        assert_eq!(b.verts.len(), 2);
+        assert_eq!(b.verts[1].color, cur.color);
         // An index past the end of the client memory is refused.
         assert_eq!(
-            gather(&a, &cur, Indices::List(&[3]), mask, &mut b),
+            gather(&a, &cur, Indices::List(&[100]), mask, &mut b),
             Err(Error::InvalidOperation)
         );
         assert!(b.verts.is_empty());

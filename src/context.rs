@@ -416,6 +416,18 @@ impl Context {
 
     /// Transforms, assembles, clips, sets up and bins `verts` drawn as `mode`.
     pub(crate) fn draw_vertices(&mut self, mode: Primitive, verts: &[Vertex]) {
+        self.draw_indexed(mode, verts, None)
+    }
+
+    /// [`Self::draw_vertices`] of the vertices `verts[e]` for each `e` in
+    /// `elements` (when given): each vertex is lit and transformed once,
+    /// however often the elements name it (glDrawElements).
+    pub(crate) fn draw_indexed(
+        &mut self,
+        mode: Primitive,
+        verts: &[Vertex],
+        elements: Option<&[u32]>,
+    ) {
         let t = &self.st.transform;
         let mvp = crate::prim::mvp(t.projection.top(), t.modelview.top());
         let (mut front, mut back) = (
@@ -445,7 +457,7 @@ impl Context {
             self.texcoords_into(verts, &mut cv);
             self.fog_into(verts, &mut cv);
             self.secondary_into(lit, &mut cv);
-            self.assemble(mode, &cv, back_colors);
+            self.assemble_indexed(mode, &cv, back_colors, elements);
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
@@ -453,12 +465,30 @@ impl Context {
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.fog_into(verts, &mut cv);
             self.secondary_into(lit, &mut cv);
-            self.assemble(mode, &cv, back_colors);
+            self.assemble_indexed(mode, &cv, back_colors, elements);
             self.clip_verts_untextured = cv;
         }
         self.lit_front = front;
         self.lit_back = back;
         self.maybe_flush();
+    }
+
+    /// [`Self::assemble`] of `cv[e]` for each `e` in `elements`, if given.
+    fn assemble_indexed<const N: usize>(
+        &mut self,
+        mode: Primitive,
+        cv: &[ClipVert<N>],
+        back: Option<&[LitColor]>,
+        elements: Option<&[u32]>,
+    ) {
+        let Some(e) = elements else {
+            return self.assemble(mode, cv, back);
+        };
+        let pick = |i: &u32| *i as usize;
+        let cvx: Vec<ClipVert<N>> = e.iter().filter_map(|i| cv.get(pick(i)).copied()).collect();
+        let backx: Option<Vec<LitColor>> =
+            back.map(|b| e.iter().filter_map(|i| b.get(pick(i)).copied()).collect());
+        self.assemble(mode, &cvx, backx.as_deref());
     }
 
     /// Assembles, clips, sets up and bins transformed vertices.

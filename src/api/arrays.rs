@@ -286,7 +286,8 @@ impl Context {
             }
         }
         // HOOK(edge flags): batch.edge_flags goes to polygon-mode assembly.
-        self.draw_vertices(mode, &batch.verts);
+        let elements = (!batch.elements.is_empty()).then_some(&batch.elements[..]);
+        self.draw_indexed(mode, &batch.verts, elements);
         self.tex_capture = 0;
         Ok(())
     }

@@ -33,6 +33,10 @@ const WORKLOADS: &[Workload] = &[
         frames: [10, 10],
     },
     Workload {
+        name: "tiny_200k_arrays",
+        frames: [10, 10],
+    },
+    Workload {
         name: "overdraw_10x",
         frames: [200, 35],
     },
@@ -46,6 +50,10 @@ const WORKLOADS: &[Workload] = &[
     },
     Workload {
         name: "lit_spheres",
+        frames: [100, 60],
+    },
+    Workload {
+        name: "lit_vbo",
         frames: [100, 60],
     },
     Workload {
