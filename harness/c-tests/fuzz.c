@@ -309,8 +309,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
     glGenQueries(4, names);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
@@ -327,8 +325,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
-    glBindBuffer(GL_ARRAY_BUFFER, 1);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     CHECK(glGenLists(1) == 0, "unimplemented glGenLists returns 0");
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenLists");
     CHECK(glIsList(1) == GL_FALSE, "unimplemented glIsList returns FALSE");
@@ -1124,11 +1120,20 @@ static void section_fuzz(void)
             snprintf(what, sizeof what, "glRectf");
             break;
         case 24:
-            switch (rnd() % 4) {
+            if (rnd() % 4 == 0) {
+                /* No array is enabled: nothing is drawn, only errors. */
+                int first = rnd_size(), count = rnd_size();
+                glDrawArrays(e1, first, count);
+                want = !(e1 <= GL_POLYGON)     ? GL_INVALID_ENUM
+                       : count < 0 || first < 0 ? GL_INVALID_VALUE
+                                                : GL_NO_ERROR;
+                snprintf(what, sizeof what, "glDrawArrays(0x%x, %d, %d)", e1, first, count);
+                break;
+            }
+            switch (rnd() % 3) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
             case 1: glPixelZoom(rnd_float(), rnd_float()); break;
-            case 2: glLineWidth(rnd_float()); break;
-            default: glDrawArrays(e1, rnd_size(), rnd_size());
+            default: glLineWidth(rnd_float());
             }
             want = GL_INVALID_OPERATION;
             snprintf(what, sizeof what, "an unimplemented entry point");

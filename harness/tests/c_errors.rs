@@ -25,6 +25,8 @@ struct Built {
     lighting_mesa: Option<PathBuf>,
     texture: PathBuf,
     texture_mesa: Option<PathBuf>,
+    arrays: PathBuf,
+    arrays_mesa: Option<PathBuf>,
     out: PathBuf,
 }
 
@@ -84,7 +86,28 @@ fn built() -> &'static Built {
             );
             exe
         });
+        let arrays = out.join("arrays");
+        compile_c(
+            &src.join("arrays.c"),
+            &arrays,
+            LinkWith::Softgl,
+            &lib,
+            &inc,
+        );
+        let arrays_mesa = system_osmesa_available().then(|| {
+            let exe = out.join("arrays-mesa");
+            compile_c(
+                &src.join("arrays.c"),
+                &exe,
+                LinkWith::SystemOsmesa,
+                &lib,
+                &inc,
+            );
+            exe
+        });
         Built {
+            arrays,
+            arrays_mesa,
             fuzz,
             threads,
             lighting,
@@ -200,6 +223,24 @@ fn texture_expectations_hold_on_mesa() {
             run(exe, &["mesa"], 70);
         }
         None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
+    }
+}
+
+#[test]
+fn array_buffer_and_secondary_color_errors_and_queries() {
+    let out = run(&built().arrays, &[], 140);
+    assert!(out.contains("ok a write through a READ_ONLY mapping is discarded"));
+    assert!(out.contains("ok a buffer of the share list is a buffer here"));
+}
+
+/// The array expectations hold on Mesa too (minus the marked ones).
+#[test]
+fn array_expectations_hold_on_mesa() {
+    match &built().arrays_mesa {
+        Some(exe) => {
+            run(exe, &["mesa"], 135);
+        }
+        None => eprintln!("system libOSMesa not installed: array checks not run on Mesa"),
     }
 }
 
