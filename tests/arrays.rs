@@ -85,7 +85,7 @@ fn set_arrays(gl: &mut Context, m: &Model) {
         ClientArray::Color,
         ClientArray::SecondaryColor,
     ] {
-        gl.enable_client_state(a);
+        gl.enable_client_state(a).unwrap();
     }
 }
 
@@ -215,7 +215,7 @@ fn buffer_objects_give_the_immediate_mode_image() {
             ClientArray::Color,
             ClientArray::SecondaryColor,
         ] {
-            gl.enable_client_state(a);
+            gl.enable_client_state(a).unwrap();
         }
         gl.bind_buffer(BufferTarget::ElementArray, names[1])
             .unwrap();
@@ -248,8 +248,8 @@ fn component_types_convert_as_table_2_9() {
     let one = Indices::Range { first: 0, count: 1 };
     gl.vertex_pointer(2, ArrayType::Short, 0, ArrayPointer::bytes([3i16, -4].iter().flat_map(|v| v.to_ne_bytes()).collect()))
         .unwrap();
-    gl.enable_client_state(ClientArray::Vertex);
-    gl.enable_client_state(ClientArray::Color);
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
+    gl.enable_client_state(ClientArray::Color).unwrap();
     let cases: Vec<(ArrayType, Vec<u8>, [f32; 3])> = vec![
         (ArrayType::UnsignedByte, vec![255, 0, 51], [1.0, 0.0, 0.2]),
         (
@@ -315,7 +315,7 @@ fn component_types_convert_as_table_2_9() {
     // A byte normal array is normalized.
     gl.normal_pointer(ArrayType::Byte, 0, ArrayPointer::bytes(vec![127, 0x80, 0]))
         .unwrap();
-    gl.enable_client_state(ClientArray::Normal);
+    gl.enable_client_state(ClientArray::Normal).unwrap();
     gl.gather_arrays(one, all, &mut b).unwrap();
     assert_eq!(b.verts[0].normal, [1.0, -1.0, 1.0 / 255.0]);
 }
@@ -423,6 +423,24 @@ fn draw_errors() {
         Err(Error::InvalidOperation)
     );
     gl.begin(Primitive::Points).unwrap();
+    // Client state is not allowed between glBegin and glEnd either.
+    assert_eq!(
+        gl.enable_client_state(ClientArray::Vertex),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::Offset(0)),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.interleaved_arrays(InterleavedFormat::V2f, 0, ArrayPointer::Offset(0)),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        gl.get_pointer(GL_VERTEX_ARRAY_POINTER),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(gl.array_element(0), Ok(()), "legal inside");
     assert_eq!(
         gl.draw_arrays(Primitive::Points, 0, 1),
         Err(Error::InvalidOperation)
@@ -453,7 +471,7 @@ fn reads_are_bounded_by_the_array_memory() {
         ArrayPointer::floats(&[1.0, 1.0, 15.0, 1.0, 8.0, 15.0]),
     )
     .unwrap();
-    gl.enable_client_state(ClientArray::Vertex);
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
     assert_eq!(
         gl.draw_arrays(Primitive::Triangles, 1, 3),
         Err(Error::InvalidOperation)
@@ -470,12 +488,12 @@ fn reads_are_bounded_by_the_array_memory() {
     // A NULL pointer with no buffer bound: nothing to read.
     gl.color_pointer(4, ArrayType::Float, 0, ArrayPointer::Offset(0))
         .unwrap();
-    gl.enable_client_state(ClientArray::Color);
+    gl.enable_client_state(ClientArray::Color).unwrap();
     assert_eq!(
         gl.draw_arrays(Primitive::Triangles, 0, 3),
         Err(Error::InvalidOperation)
     );
-    gl.disable_client_state(ClientArray::Color);
+    gl.disable_client_state(ClientArray::Color).unwrap();
     gl.draw_arrays(Primitive::Triangles, 0, 3).unwrap();
     assert_eq!(px(&gl.read_image(), 8, 6), [255, 255, 255, 255]);
     // A buffer store shorter than the draw needs.
@@ -509,7 +527,7 @@ fn client_state_queries() {
     gl.tex_coord_pointer(3, ArrayType::Short, 6, ArrayPointer::Offset(0))
         .unwrap();
     gl.client_active_texture(GL_TEXTURE3).unwrap();
-    gl.enable_client_state(ClientArray::TexCoord);
+    gl.enable_client_state(ClientArray::TexCoord).unwrap();
     assert!(gl.is_enabled_raw(GL_TEXTURE_COORD_ARRAY).unwrap());
     assert_eq!(gl.get_integers(GL_TEXTURE_COORD_ARRAY_SIZE).unwrap(), vec![4]);
     gl.client_active_texture(GL_TEXTURE0).unwrap();
@@ -602,7 +620,7 @@ fn buffer_objects_errors_and_state() {
     // Drawing from a mapped buffer (§2.9.1).
     gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::Offset(0))
         .unwrap();
-    gl.enable_client_state(ClientArray::Vertex);
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
     assert_eq!(
         gl.draw_arrays(Primitive::Points, 0, 0),
         Err(Error::InvalidOperation)
@@ -680,8 +698,8 @@ fn draws_leave_current_values_and_array_element_sets_them() {
         ArrayPointer::bytes(vec![255, 0, 0, 0, 255, 0, 0, 0, 255]),
     )
     .unwrap();
-    gl.enable_client_state(ClientArray::Vertex);
-    gl.enable_client_state(ClientArray::Color);
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
+    gl.enable_client_state(ClientArray::Color).unwrap();
     gl.color(0.5, 0.5, 0.5, 0.5);
     gl.draw_arrays(Primitive::Triangles, 0, 3).unwrap();
     assert_eq!(gl.current_color(), [0.5; 4], "as in Mesa");
@@ -689,7 +707,7 @@ fn draws_leave_current_values_and_array_element_sets_them() {
     assert_eq!(gl.current_color(), [0.0, 1.0, 0.0, 1.0]);
     gl.fog_coord_pointer(ArrayType::Double, 0, ArrayPointer::bytes(3.5f64.to_ne_bytes().to_vec()))
         .unwrap();
-    gl.enable_client_state(ClientArray::FogCoord);
+    gl.enable_client_state(ClientArray::FogCoord).unwrap();
     gl.array_element(0).unwrap();
     assert_eq!(gl.get_floats(GL_CURRENT_FOG_COORD).unwrap(), vec![3.5]);
 }

@@ -58,33 +58,31 @@ fn pointer(p: *const GLvoid) -> ArrayPointer {
 
 #[no_mangle]
 pub extern "C" fn glEnableClientState(array: GLenum) {
-    run(|c| {
-        c.enable_client_state(ClientArray::try_from(array)?);
-        Ok(())
+    run_outside(|c| {
+        c.enable_client_state(ClientArray::try_from(array)?)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDisableClientState(array: GLenum) {
-    run(|c| {
-        c.disable_client_state(ClientArray::try_from(array)?);
-        Ok(())
+    run_outside(|c| {
+        c.disable_client_state(ClientArray::try_from(array)?)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.vertex_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.vertex_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.normal_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.normal_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
@@ -94,39 +92,39 @@ pub extern "C" fn glSecondaryColorPointer(
     stride: GLsizei,
     p: *const GLvoid,
 ) {
-    run(|c| c.secondary_color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.secondary_color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.index_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.index_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.fog_coord_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.fog_coord_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.tex_coord_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside(|c| c.tex_coord_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.edge_flag_pointer(stride, pointer(p)))
+    run_outside(|c| c.edge_flag_pointer(stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run(|c| c.interleaved_arrays(InterleavedFormat::try_from(format)?, stride, pointer(p)))
+    run_outside(|c| c.interleaved_arrays(InterleavedFormat::try_from(format)?, stride, pointer(p)))
 }
 
 /// # Safety
 /// `params` is NULL or points to room for one pointer.
 #[no_mangle]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
-    run(|c| {
+    run_outside(|c| {
         let v = c.get_pointer(pname)?;
         if !params.is_null() {
             // SAFETY: caller contract; the write needs no alignment.

@@ -209,7 +209,7 @@ pub extern "C" fn glActiveTexture(texture: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glClientActiveTexture(texture: GLenum) {
-    run(|c| c.client_active_texture(texture))
+    run_outside(|c| c.client_active_texture(texture))
 }
 
 // ---- glTexEnv, glTexGen ----

@@ -45,19 +45,22 @@ impl Elements<'_> {
 
 impl Context {
     /// glEnableClientState / glDisableClientState (the texture coordinate
-    /// array of the client active unit).
-    pub fn set_client_state(&mut self, array: ClientArray, on: bool) {
+    /// array of the client active unit). GL_INVALID_OPERATION between
+    /// glBegin and glEnd (the refpage allows it; Mesa does it).
+    pub fn set_client_state(&mut self, array: ClientArray, on: bool) -> GlResult {
+        self.outside_begin_end()?;
         let u = self.st.texture.client_active;
         self.arrays.get_mut(array, u).enabled = on;
+        Ok(())
     }
 
     /// glEnableClientState.
-    pub fn enable_client_state(&mut self, array: ClientArray) {
+    pub fn enable_client_state(&mut self, array: ClientArray) -> GlResult {
         self.set_client_state(array, true)
     }
 
     /// glDisableClientState.
-    pub fn disable_client_state(&mut self, array: ClientArray) {
+    pub fn disable_client_state(&mut self, array: ClientArray) -> GlResult {
         self.set_client_state(array, false)
     }
 
@@ -72,7 +75,8 @@ impl Context {
     /// The common part of the glXPointer commands: GL_INVALID_VALUE for a
     /// size table 2.4 does not allow or a negative stride,
     /// GL_INVALID_ENUM for a type it does not allow. The array records
-    /// the current ARRAY_BUFFER binding (§2.9.1).
+    /// the current ARRAY_BUFFER binding (§2.9.1). GL_INVALID_OPERATION
+    /// between glBegin and glEnd (§2.6.3 does not allow it; as Mesa).
     pub fn array_pointer(
         &mut self,
         array: ClientArray,
@@ -81,6 +85,7 @@ impl Context {
         stride: i32,
         pointer: ArrayPointer,
     ) -> GlResult {
+        self.outside_begin_end()?;
         if stride < 0 {
             return Err(Error::InvalidValue);
         }
@@ -169,6 +174,7 @@ impl Context {
         stride: i32,
         p: ArrayPointer,
     ) -> GlResult {
+        self.outside_begin_end()?;
         if stride < 0 {
             return Err(Error::InvalidValue);
         }
@@ -180,12 +186,12 @@ impl Context {
             ClientArray::SecondaryColor,
             ClientArray::FogCoord,
         ] {
-            self.set_client_state(a, false);
+            self.set_client_state(a, false)?;
         }
         // Each sub-array is `p` plus its offset; validation cannot fail
         // below (the table's sizes and types are allowed).
         let set = |c: &mut Self, array, size, ty, off: usize| {
-            c.set_client_state(array, true);
+            c.set_client_state(array, true)?;
             c.array_pointer(array, size, ty, str, p.clone())?;
             let u = c.st.texture.client_active;
             c.arrays.get_mut(array, u).offset = off;
@@ -193,16 +199,16 @@ impl Context {
         };
         match l.tex {
             Some(st) => set(self, ClientArray::TexCoord, st, ArrayType::Float, 0)?,
-            None => self.set_client_state(ClientArray::TexCoord, false),
+            None => self.set_client_state(ClientArray::TexCoord, false)?,
         }
         match l.color {
             Some((sc, tc)) => set(self, ClientArray::Color, sc, tc, l.pc)?,
-            None => self.set_client_state(ClientArray::Color, false),
+            None => self.set_client_state(ClientArray::Color, false)?,
         }
         if l.normal {
             set(self, ClientArray::Normal, 3, ArrayType::Float, l.pn)?;
         } else {
-            self.set_client_state(ClientArray::Normal, false);
+            self.set_client_state(ClientArray::Normal, false)?;
         }
         set(self, ClientArray::Vertex, l.vertex, ArrayType::Float, l.pv)
     }
@@ -539,6 +545,7 @@ impl Context {
 impl Context {
     /// glGetPointerv: the array pointers (§6.1.11).
     pub fn get_pointer(&self, pname: u32) -> GlResult<usize> {
+        self.outside_begin_end()?;
         // HOOK(selection/feedback): GL_SELECTION_BUFFER_POINTER and
         // GL_FEEDBACK_BUFFER_POINTER belong here, answered before the arrays.
         self.get_array_pointer(pname)

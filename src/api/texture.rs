@@ -266,6 +266,8 @@ impl Context {
     /// glClientActiveTexture (the unit glTexCoordPointer and the client
     /// state of texture coordinate arrays refer to). Legal anywhere.
     pub fn client_active_texture(&mut self, texture: u32) -> GlResult {
+        // Client state: illegal between glBegin and glEnd (as in Mesa).
+        self.outside_begin_end()?;
         self.st.texture.client_active = unit_of(texture)?;
         Ok(())
     }
