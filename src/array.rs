@@ -242,11 +242,38 @@ impl InterleavedFormat {
             C4fN3fV3f => l(None, Some((4, Float)), true, 3, 0, 4 * F, 7 * F, 10 * F),
             T2fV3f => l(Some(2), None, false, 3, 0, 0, 2 * F, 5 * F),
             T4fV4f => l(Some(4), None, false, 4, 0, 0, 4 * F, 8 * F),
-            T2fC4ubV3f => l(Some(2), Some((4, Ub)), false, 3, 2 * F, 0, C + 2 * F, C + 5 * F),
+            T2fC4ubV3f => l(
+                Some(2),
+                Some((4, Ub)),
+                false,
+                3,
+                2 * F,
+                0,
+                C + 2 * F,
+                C + 5 * F,
+            ),
             T2fC3fV3f => l(Some(2), Some((3, Float)), false, 3, 2 * F, 0, 5 * F, 8 * F),
             T2fN3fV3f => l(Some(2), None, true, 3, 0, 2 * F, 5 * F, 8 * F),
-            T2fC4fN3fV3f => l(Some(2), Some((4, Float)), true, 3, 2 * F, 6 * F, 9 * F, 12 * F),
-            T4fC4fN3fV4f => l(Some(4), Some((4, Float)), true, 4, 4 * F, 8 * F, 11 * F, 15 * F),
+            T2fC4fN3fV3f => l(
+                Some(2),
+                Some((4, Float)),
+                true,
+                3,
+                2 * F,
+                6 * F,
+                9 * F,
+                12 * F,
+            ),
+            T4fC4fN3fV4f => l(
+                Some(4),
+                Some((4, Float)),
+                true,
+                4,
+                4 * F,
+                8 * F,
+                11 * F,
+                15 * F,
+            ),
         }
     }
 }
@@ -536,13 +563,18 @@ struct View<'a> {
 
 /// The buffer stores a draw reads, locked for reading for its duration.
 struct Locked<'a> {
-    guards: Vec<(&'a Arc<BufferObject>, parking_lot::RwLockReadGuard<'a, Store>)>,
+    guards: Vec<(
+        &'a Arc<BufferObject>,
+        parking_lot::RwLockReadGuard<'a, Store>,
+    )>,
 }
 
 impl<'a> Locked<'a> {
     fn new(arrays: impl Iterator<Item = &'a ArrayState>) -> GlResult<Self> {
-        let mut guards: Vec<(&'a Arc<BufferObject>, parking_lot::RwLockReadGuard<'a, Store>)> =
-            Vec::new();
+        let mut guards: Vec<(
+            &'a Arc<BufferObject>,
+            parking_lot::RwLockReadGuard<'a, Store>,
+        )> = Vec::new();
         for a in arrays {
             if let Some(b) = &a.buffer {
                 if !guards.iter().any(|(g, _)| Arc::ptr_eq(g, b)) {
@@ -656,12 +688,7 @@ comp!(f64, 8, |x: f64| x as f32);
 /// whose missing components are (0, 0, 0, 1), and hands them to `put`
 /// with the output position.
 #[inline(always)]
-fn fetch_typed<T: Comp>(
-    v: &View,
-    idx: &Indices,
-    norm: bool,
-    mut put: impl FnMut(usize, [f32; 4]),
-) {
+fn fetch_typed<T: Comp>(v: &View, idx: &Indices, norm: bool, mut put: impl FnMut(usize, [f32; 4])) {
     let n = v.size.min(4);
     for (k, i) in idx.iter().enumerate() {
         let o = (i - v.lo) * v.stride;
@@ -849,8 +876,10 @@ mod tests {
         a.color.ty = ArrayType::UnsignedByte;
         a.color.pointer = ArrayPointer::bytes(vec![255, 0, 51, 0, 255, 102, 1, 2, 3]);
         let mut b = Batch::default();
-        let mut cur = Current::default();
-        cur.secondary_color = [0.5, 0.5, 0.5, 1.0];
+        let cur = Current {
+            secondary_color: [0.5, 0.5, 0.5, 1.0],
+            ..Default::default()
+        };
         let mask = GatherMask {
             tex_units: 1,
             fog: false,
@@ -864,7 +893,10 @@ mod tests {
         assert_eq!(b.verts[2].obj, [5.0, 6.0, 0.0, 1.0]);
         assert_eq!(b.verts[0].obj, [1.0, 2.0, 0.0, 1.0]);
         assert_eq!(b.verts[0].color, [1.0, 0.0, 0.2, 1.0]);
-        assert_eq!(b.verts[2].color, [1.0 / 255.0, 2.0 / 255.0, 3.0 / 255.0, 1.0]);
+        assert_eq!(
+            b.verts[2].color,
+            [1.0 / 255.0, 2.0 / 255.0, 3.0 / 255.0, 1.0]
+        );
         assert_eq!(b.tex[0], vec![[0.0, 0.0, 0.0, 1.0]; 3]);
         assert_eq!(b.secondary, vec![[0.5; 3]; 3]);
         // A sparse list is gathered per index.

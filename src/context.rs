@@ -2,6 +2,7 @@
 //! plumbing every command shares (errors, begin/end, derived state, flush).
 //! The commands themselves live in `api/`, one file per area of the spec.
 
+use crate::buffer::{BufferNamespace, SharedBuffers};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::Framebuffer;
@@ -13,7 +14,6 @@ use crate::raster::{self, Scene};
 use crate::state::State;
 use crate::texture::namespace::{Namespace, SharedNamespace};
 use crate::texture::object::{TexObject, TexTarget};
-use crate::buffer::{BufferNamespace, SharedBuffers};
 use crate::tnl::{ClipVert, Vertex};
 use std::sync::Arc;
 
@@ -571,8 +571,8 @@ impl Context {
             return;
         }
         for (c, s) in cv.iter_mut().zip(&self.sec_verts) {
-            for k in 0..3 {
-                c.v[slot::SECONDARY + k] = s[k].clamp(0.0, 1.0);
+            for (d, &x) in c.v[slot::SECONDARY..slot::SECONDARY + 3].iter_mut().zip(s) {
+                *d = x.clamp(0.0, 1.0);
             }
         }
     }

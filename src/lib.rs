@@ -25,12 +25,12 @@ mod texture;
 mod tnl;
 
 pub use api::{BufferFormat, Elements, GetKind};
+pub use api::{ImageTarget, PixelData};
 pub use array::{
     ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
     InterleavedFormat,
 };
 pub use buffer::{BufferAccess, BufferParam, BufferTarget, BufferUsage};
-pub use api::{ImageTarget, PixelData};
 pub use context::{Context, ContextBuilder, TextureNamespace};
 pub use enums::*;
 pub use error::{Error, GlResult};

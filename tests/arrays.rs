@@ -30,10 +30,12 @@ fn model() -> Model {
         sec: vec![],
     };
     for _ in 0..N {
-        m.pos.extend([r.f(4.0, 60.0), r.f(4.0, 60.0), r.f(-0.9, 0.9)]);
+        m.pos
+            .extend([r.f(4.0, 60.0), r.f(4.0, 60.0), r.f(-0.9, 0.9)]);
         let n = [r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0];
         m.nrm.extend(n);
-        m.col.extend([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0]);
+        m.col
+            .extend([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0]);
         m.sec.extend([r.f(0.0, 0.5), r.f(0.0, 0.5), r.f(0.0, 0.5)]);
     }
     m
@@ -99,6 +101,8 @@ fn with_arrays(lit: bool, draw: impl FnOnce(&mut Context)) -> image::RgbaImage {
     gl.read_image()
 }
 
+type Draw<'a> = dyn FnOnce(&mut Context) + 'a;
+
 #[test]
 fn every_draw_path_gives_the_immediate_mode_image() {
     for lit in [false, true] {
@@ -106,7 +110,7 @@ fn every_draw_path_gives_the_immediate_mode_image() {
         let idx: Vec<u32> = (0..N as u32).collect();
         let idx16: Vec<u16> = idx.iter().map(|&i| i as u16).collect();
         let idx8: Vec<u8> = idx.iter().map(|&i| i as u8).collect();
-        let paths: Vec<(&str, Box<dyn FnOnce(&mut Context)>)> = vec![
+        let paths: Vec<(&str, Box<Draw>)> = vec![
             (
                 "glDrawArrays",
                 Box::new(|gl| gl.draw_arrays(Primitive::Triangles, 0, N as i32).unwrap()),
@@ -170,7 +174,10 @@ fn every_draw_path_gives_the_immediate_mode_image() {
         ];
         for (what, draw) in paths {
             let got = with_arrays(lit, draw);
-            assert!(got == want, "{what} (lit {lit}) differs from immediate mode");
+            assert!(
+                got == want,
+                "{what} (lit {lit}) differs from immediate mode"
+            );
         }
     }
 }
@@ -206,7 +213,8 @@ fn buffer_objects_give_the_immediate_mode_image() {
         gl.vertex_pointer(3, ArrayType::Float, stride, off(0))
             .unwrap();
         gl.normal_pointer(ArrayType::Float, stride, off(3)).unwrap();
-        gl.color_pointer(4, ArrayType::Float, stride, off(6)).unwrap();
+        gl.color_pointer(4, ArrayType::Float, stride, off(6))
+            .unwrap();
         gl.secondary_color_pointer(3, ArrayType::Float, stride, off(10))
             .unwrap();
         for a in [
@@ -246,8 +254,13 @@ fn component_types_convert_as_table_2_9() {
     let mut b = Batch::default();
     let all = GatherMask::ALL;
     let one = Indices::Range { first: 0, count: 1 };
-    gl.vertex_pointer(2, ArrayType::Short, 0, ArrayPointer::bytes([3i16, -4].iter().flat_map(|v| v.to_ne_bytes()).collect()))
-        .unwrap();
+    gl.vertex_pointer(
+        2,
+        ArrayType::Short,
+        0,
+        ArrayPointer::bytes([3i16, -4].iter().flat_map(|v| v.to_ne_bytes()).collect()),
+    )
+    .unwrap();
     gl.enable_client_state(ClientArray::Vertex).unwrap();
     gl.enable_client_state(ClientArray::Color).unwrap();
     let cases: Vec<(ArrayType, Vec<u8>, [f32; 3])> = vec![
@@ -275,7 +288,10 @@ fn component_types_convert_as_table_2_9() {
         ),
         (
             ArrayType::UnsignedInt,
-            [u32::MAX, 0, 0].iter().flat_map(|v| v.to_ne_bytes()).collect(),
+            [u32::MAX, 0, 0]
+                .iter()
+                .flat_map(|v| v.to_ne_bytes())
+                .collect(),
             [1.0, 0.0, 0.0],
         ),
         (
@@ -288,7 +304,8 @@ fn component_types_convert_as_table_2_9() {
         ),
     ];
     for (ty, data, want) in cases {
-        gl.color_pointer(3, ty, 0, ArrayPointer::bytes(data)).unwrap();
+        gl.color_pointer(3, ty, 0, ArrayPointer::bytes(data))
+            .unwrap();
         gl.gather_arrays(one, all, &mut b).unwrap();
         let c = b.verts[0].color;
         for k in 0..3 {
@@ -311,7 +328,7 @@ fn component_types_convert_as_table_2_9() {
     assert_eq!(b.secondary[0], [0.5, 0.25, 0.125]);
     assert_eq!(b.fog[0], 7.0);
     assert_eq!(b.tex[2][0], [1.0, 2.0, 3.0, 4.0]);
-    assert_eq!(b.edge_flags[0], true);
+    assert!(b.edge_flags[0]);
     // A byte normal array is normalized.
     gl.normal_pointer(ArrayType::Byte, 0, ArrayPointer::bytes(vec![127, 0x80, 0]))
         .unwrap();
@@ -378,7 +395,10 @@ fn pointer_errors_change_nothing() {
     }
     assert_eq!(ArrayType::try_from(GL_BITMAP), Err(Error::InvalidEnum));
     assert_eq!(IndexType::try_from(GL_INT), Err(Error::InvalidEnum));
-    assert_eq!(InterleavedFormat::try_from(GL_RGBA), Err(Error::InvalidEnum));
+    assert_eq!(
+        InterleavedFormat::try_from(GL_RGBA),
+        Err(Error::InvalidEnum)
+    );
     for a in [
         GL_VERTEX_ARRAY_SIZE,
         GL_COLOR_ARRAY_SIZE,
@@ -522,33 +542,60 @@ fn client_state_queries() {
         gl.get_integers(GL_SECONDARY_COLOR_ARRAY_SIZE).unwrap(),
         vec![3]
     );
-    assert_eq!(gl.get_integers(GL_MAX_ELEMENTS_VERTICES).unwrap(), vec![3000]);
-    assert_eq!(gl.get_integers(GL_MAX_ELEMENTS_INDICES).unwrap(), vec![3000]);
+    assert_eq!(
+        gl.get_integers(GL_MAX_ELEMENTS_VERTICES).unwrap(),
+        vec![3000]
+    );
+    assert_eq!(
+        gl.get_integers(GL_MAX_ELEMENTS_INDICES).unwrap(),
+        vec![3000]
+    );
     gl.tex_coord_pointer(3, ArrayType::Short, 6, ArrayPointer::Offset(0))
         .unwrap();
     gl.client_active_texture(GL_TEXTURE3).unwrap();
     gl.enable_client_state(ClientArray::TexCoord).unwrap();
     assert!(gl.is_enabled_raw(GL_TEXTURE_COORD_ARRAY).unwrap());
-    assert_eq!(gl.get_integers(GL_TEXTURE_COORD_ARRAY_SIZE).unwrap(), vec![4]);
+    assert_eq!(
+        gl.get_integers(GL_TEXTURE_COORD_ARRAY_SIZE).unwrap(),
+        vec![4]
+    );
     gl.client_active_texture(GL_TEXTURE0).unwrap();
     assert!(!gl.is_enabled_raw(GL_TEXTURE_COORD_ARRAY).unwrap());
     assert!(!gl.get_booleans(GL_TEXTURE_COORD_ARRAY).unwrap()[0]);
-    assert_eq!(gl.get_integers(GL_TEXTURE_COORD_ARRAY_SIZE).unwrap(), vec![3]);
+    assert_eq!(
+        gl.get_integers(GL_TEXTURE_COORD_ARRAY_SIZE).unwrap(),
+        vec![3]
+    );
     assert_eq!(
         gl.get_integers(GL_TEXTURE_COORD_ARRAY_TYPE).unwrap(),
         vec![GL_SHORT as i32]
     );
-    assert_eq!(gl.get_integers(GL_TEXTURE_COORD_ARRAY_STRIDE).unwrap(), vec![6]);
+    assert_eq!(
+        gl.get_integers(GL_TEXTURE_COORD_ARRAY_STRIDE).unwrap(),
+        vec![6]
+    );
     // glInterleavedArrays, table 2.5.
-    gl.interleaved_arrays(InterleavedFormat::T4fC4fN3fV4f, 0, ArrayPointer::Offset(1000))
-        .unwrap();
+    gl.interleaved_arrays(
+        InterleavedFormat::T4fC4fN3fV4f,
+        0,
+        ArrayPointer::Offset(1000),
+    )
+    .unwrap();
     assert_eq!(gl.get_integers(GL_VERTEX_ARRAY_STRIDE).unwrap(), vec![60]);
     assert_eq!(gl.get_integers(GL_VERTEX_ARRAY_SIZE).unwrap(), vec![4]);
-    assert_eq!(gl.get_array_pointer(GL_TEXTURE_COORD_ARRAY_POINTER), Ok(1000));
+    assert_eq!(
+        gl.get_array_pointer(GL_TEXTURE_COORD_ARRAY_POINTER),
+        Ok(1000)
+    );
     assert_eq!(gl.get_array_pointer(GL_COLOR_ARRAY_POINTER), Ok(1016));
     assert_eq!(gl.get_array_pointer(GL_NORMAL_ARRAY_POINTER), Ok(1032));
     assert_eq!(gl.get_array_pointer(GL_VERTEX_ARRAY_POINTER), Ok(1044));
-    for a in [GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY] {
+    for a in [
+        GL_VERTEX_ARRAY,
+        GL_COLOR_ARRAY,
+        GL_NORMAL_ARRAY,
+        GL_TEXTURE_COORD_ARRAY,
+    ] {
         assert!(gl.is_enabled_raw(a).unwrap(), "{a:#x}");
     }
     gl.interleaved_arrays(InterleavedFormat::C4ubV2f, 0, ArrayPointer::Offset(0))
@@ -602,8 +649,14 @@ fn buffer_objects_errors_and_state() {
     assert_eq!(gl.get_buffer_sub_data(t, 0, -1), Err(Error::InvalidValue));
     gl.buffer_sub_data(t, 1, &[9]).unwrap();
     assert_eq!(gl.get_buffer_sub_data(t, 0, 4).unwrap(), vec![1, 9, 3, 4]);
-    assert_eq!(gl.get_buffer_pointer(t, GL_BUFFER_MAP_POINTER), Ok(std::ptr::null_mut()));
-    assert_eq!(gl.get_buffer_pointer(t, GL_BUFFER_SIZE), Err(Error::InvalidEnum));
+    assert_eq!(
+        gl.get_buffer_pointer(t, GL_BUFFER_MAP_POINTER),
+        Ok(std::ptr::null_mut())
+    );
+    assert_eq!(
+        gl.get_buffer_pointer(t, GL_BUFFER_SIZE),
+        Err(Error::InvalidEnum)
+    );
     assert_eq!(gl.unmap_buffer(t), Err(Error::InvalidOperation));
 
     let p = gl.map_buffer(t, BufferAccess::ReadWrite).unwrap();
@@ -615,7 +668,10 @@ fn buffer_objects_errors_and_state() {
         Err(Error::InvalidOperation)
     );
     assert_eq!(gl.buffer_sub_data(t, 0, &[0]), Err(Error::InvalidOperation));
-    assert_eq!(gl.get_buffer_sub_data(t, 0, 1), Err(Error::InvalidOperation));
+    assert_eq!(
+        gl.get_buffer_sub_data(t, 0, 1),
+        Err(Error::InvalidOperation)
+    );
     gl.with_mapped_buffer(t, |b| b[0] = 77).unwrap();
     // Drawing from a mapped buffer (§2.9.1).
     gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::Offset(0))
@@ -660,8 +716,14 @@ fn buffer_objects_errors_and_state() {
         assert_eq!(BufferTarget::try_from(v), Err(Error::InvalidEnum));
     }
     assert_eq!(BufferUsage::try_from(0x1234), Err(Error::InvalidEnum));
-    assert_eq!(BufferAccess::try_from(GL_READ_BUFFER), Err(Error::InvalidEnum));
-    assert_eq!(BufferParam::try_from(GL_BUFFER_MAP_POINTER), Err(Error::InvalidEnum));
+    assert_eq!(
+        BufferAccess::try_from(GL_READ_BUFFER),
+        Err(Error::InvalidEnum)
+    );
+    assert_eq!(
+        BufferParam::try_from(GL_BUFFER_MAP_POINTER),
+        Err(Error::InvalidEnum)
+    );
 }
 
 #[test]
@@ -669,19 +731,33 @@ fn buffers_are_shared_by_a_share_list() {
     let mut a = ctx(8, 8);
     let name = a.gen_buffers(1).unwrap()[0];
     a.bind_buffer(BufferTarget::Array, name).unwrap();
-    a.buffer_data(BufferTarget::Array, 3, Some(&[7, 8, 9]), BufferUsage::StaticDraw)
-        .unwrap();
+    a.buffer_data(
+        BufferTarget::Array,
+        3,
+        Some(&[7, 8, 9]),
+        BufferUsage::StaticDraw,
+    )
+    .unwrap();
     let mut b = Context::builder(8, 8).share_with(&a).build().unwrap();
     assert!(b.is_buffer(name).unwrap());
     b.bind_buffer(BufferTarget::Array, name).unwrap();
-    assert_eq!(b.get_buffer_sub_data(BufferTarget::Array, 0, 3).unwrap(), vec![7, 8, 9]);
+    assert_eq!(
+        b.get_buffer_sub_data(BufferTarget::Array, 0, 3).unwrap(),
+        vec![7, 8, 9]
+    );
     // A name generated in one is not generated again in the other.
     assert_ne!(b.gen_buffers(1).unwrap()[0], name);
     // Deleted in `a`: `b`'s binding still holds the object (§2.9).
     a.delete_buffers(&[name]).unwrap();
     assert!(!b.is_buffer(name).unwrap());
-    assert_eq!(b.get_integers(GL_ARRAY_BUFFER_BINDING).unwrap(), vec![name as i32]);
-    assert_eq!(b.get_buffer_sub_data(BufferTarget::Array, 0, 3).unwrap(), vec![7, 8, 9]);
+    assert_eq!(
+        b.get_integers(GL_ARRAY_BUFFER_BINDING).unwrap(),
+        vec![name as i32]
+    );
+    assert_eq!(
+        b.get_buffer_sub_data(BufferTarget::Array, 0, 3).unwrap(),
+        vec![7, 8, 9]
+    );
     let c = ctx(8, 8);
     assert!(!c.is_buffer(name).unwrap());
 }
@@ -705,8 +781,12 @@ fn draws_leave_current_values_and_array_element_sets_them() {
     assert_eq!(gl.current_color(), [0.5; 4], "as in Mesa");
     gl.array_element(1).unwrap();
     assert_eq!(gl.current_color(), [0.0, 1.0, 0.0, 1.0]);
-    gl.fog_coord_pointer(ArrayType::Double, 0, ArrayPointer::bytes(3.5f64.to_ne_bytes().to_vec()))
-        .unwrap();
+    gl.fog_coord_pointer(
+        ArrayType::Double,
+        0,
+        ArrayPointer::bytes(3.5f64.to_ne_bytes().to_vec()),
+    )
+    .unwrap();
     gl.enable_client_state(ClientArray::FogCoord).unwrap();
     gl.array_element(0).unwrap();
     assert_eq!(gl.get_floats(GL_CURRENT_FOG_COORD).unwrap(), vec![3.5]);
@@ -736,5 +816,9 @@ fn color_sum_adds_the_secondary_colour_without_lighting() {
         .unwrap();
     let lit = quad(&mut gl);
     gl.disable(Cap::ColorSum).unwrap();
-    assert_eq!(quad(&mut gl), lit, "the current secondary colour is unused when lit");
+    assert_eq!(
+        quad(&mut gl),
+        lit,
+        "the current secondary colour is unused when lit"
+    );
 }

@@ -58,16 +58,12 @@ fn pointer(p: *const GLvoid) -> ArrayPointer {
 
 #[no_mangle]
 pub extern "C" fn glEnableClientState(array: GLenum) {
-    run_outside(|c| {
-        c.enable_client_state(ClientArray::try_from(array)?)
-    })
+    run_outside(|c| c.enable_client_state(ClientArray::try_from(array)?))
 }
 
 #[no_mangle]
 pub extern "C" fn glDisableClientState(array: GLenum) {
-    run_outside(|c| {
-        c.disable_client_state(ClientArray::try_from(array)?)
-    })
+    run_outside(|c| c.disable_client_state(ClientArray::try_from(array)?))
 }
 
 #[no_mangle]
@@ -344,7 +340,11 @@ pub extern "C" fn glSecondaryColor3b(r: GLbyte, g: GLbyte, b: GLbyte) {
 pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
     // SAFETY: C caller passes 3 values (or NULL, ignored).
     if let Some(v) = unsafe { arr3(v) } {
-        sec(convert::byte(v[0]), convert::byte(v[1]), convert::byte(v[2]))
+        sec(
+            convert::byte(v[0]),
+            convert::byte(v[1]),
+            convert::byte(v[2]),
+        )
     }
 }
 
@@ -359,7 +359,11 @@ pub extern "C" fn glSecondaryColor3s(r: GLshort, g: GLshort, b: GLshort) {
 pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
     // SAFETY: C caller passes 3 values (or NULL, ignored).
     if let Some(v) = unsafe { arr3(v) } {
-        sec(convert::short(v[0]), convert::short(v[1]), convert::short(v[2]))
+        sec(
+            convert::short(v[0]),
+            convert::short(v[1]),
+            convert::short(v[2]),
+        )
     }
 }
 
@@ -419,7 +423,11 @@ pub extern "C" fn glSecondaryColor3ub(r: GLubyte, g: GLubyte, b: GLubyte) {
 pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
     // SAFETY: C caller passes 3 values (or NULL, ignored).
     if let Some(v) = unsafe { arr3(v) } {
-        sec(convert::ubyte(v[0]), convert::ubyte(v[1]), convert::ubyte(v[2]))
+        sec(
+            convert::ubyte(v[0]),
+            convert::ubyte(v[1]),
+            convert::ubyte(v[2]),
+        )
     }
 }
 
@@ -434,7 +442,11 @@ pub extern "C" fn glSecondaryColor3us(r: GLushort, g: GLushort, b: GLushort) {
 pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
     // SAFETY: C caller passes 3 values (or NULL, ignored).
     if let Some(v) = unsafe { arr3(v) } {
-        sec(convert::ushort(v[0]), convert::ushort(v[1]), convert::ushort(v[2]))
+        sec(
+            convert::ushort(v[0]),
+            convert::ushort(v[1]),
+            convert::ushort(v[2]),
+        )
     }
 }
 
@@ -449,6 +461,10 @@ pub extern "C" fn glSecondaryColor3ui(r: GLuint, g: GLuint, b: GLuint) {
 pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
     // SAFETY: C caller passes 3 values (or NULL, ignored).
     if let Some(v) = unsafe { arr3(v) } {
-        sec(convert::uint(v[0]), convert::uint(v[1]), convert::uint(v[2]))
+        sec(
+            convert::uint(v[0]),
+            convert::uint(v[1]),
+            convert::uint(v[2]),
+        )
     }
 }

@@ -66,7 +66,7 @@ pub unsafe extern "C" fn glBufferData(
         }
         // SAFETY: caller contract (size is non-negative).
         let bytes = unsafe { read_vec(data as *const u8, size as usize) };
-        c.buffer_data(target, size as isize, bytes.as_deref(), usage)
+        c.buffer_data(target, size, bytes.as_deref(), usage)
     })
 }
 
@@ -86,7 +86,7 @@ pub unsafe extern "C" fn glBufferSubData(
         }
         // SAFETY: caller contract (size is non-negative).
         match unsafe { read_vec(data as *const u8, size as usize) } {
-            Some(v) => c.buffer_sub_data(target, offset as isize, &v),
+            Some(v) => c.buffer_sub_data(target, offset, &v),
             None => Ok(()),
         }
     })
@@ -103,7 +103,7 @@ pub unsafe extern "C" fn glGetBufferSubData(
 ) {
     run_outside(|c| {
         let target = BufferTarget::try_from(target)?;
-        let v = c.get_buffer_sub_data(target, offset as isize, size as isize)?;
+        let v = c.get_buffer_sub_data(target, offset, size)?;
         // SAFETY: caller contract.
         if let Some(out) = unsafe { slice_mut(data as *mut u8, v.len()) } {
             out.copy_from_slice(&v);

@@ -87,13 +87,7 @@ fn built() -> &'static Built {
             exe
         });
         let arrays = out.join("arrays");
-        compile_c(
-            &src.join("arrays.c"),
-            &arrays,
-            LinkWith::Softgl,
-            &lib,
-            &inc,
-        );
+        compile_c(&src.join("arrays.c"), &arrays, LinkWith::Softgl, &lib, &inc);
         let arrays_mesa = system_osmesa_available().then(|| {
             let exe = out.join("arrays-mesa");
             compile_c(

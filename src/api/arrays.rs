@@ -441,9 +441,19 @@ impl Context {
             edge_flags: a.edge_flag.enabled,
         };
         let vertex_on = a.vertex.enabled;
-        let mut b = Batch::default();
+        let mut b = std::mem::take(&mut self.batch);
         let idx = [i as u32];
-        crate::array::gather_attrs(a, &self.st.current, Indices::List(&idx), mask, &mut b)?;
+        let r = crate::array::gather_attrs(a, &self.st.current, Indices::List(&idx), mask, &mut b);
+        let r = r.map(|()| self.apply_element(&b, mask, vertex_on));
+        self.batch = b;
+        r
+    }
+
+    /// The attributes of glArrayElement's one gathered element become
+    /// current (colour through glColor, for colour material), then its
+    /// vertex is specified.
+    fn apply_element(&mut self, b: &Batch, mask: GatherMask, vertex_on: bool) {
+        let a = &self.arrays;
         let v = b.verts[0];
         let (color_on, normal_on) = (a.color.enabled, a.normal.enabled);
         if color_on {
@@ -454,7 +464,7 @@ impl Context {
             self.st.current.normal = v.normal;
         }
         for u in 0..crate::texture::MAX_UNITS {
-            if tex_units & (1 << u) != 0 {
+            if mask.tex_units & (1 << u) != 0 {
                 self.st.current.texcoord[u] = b.tex[u][0];
             }
         }
@@ -472,7 +482,6 @@ impl Context {
             let o = v.obj;
             self.vertex(o[0], o[1], o[2], o[3]);
         }
-        Ok(())
     }
 
     /// glSecondaryColor3f: the current secondary colour (§2.7). Legal

@@ -93,7 +93,12 @@ impl Context {
 
     /// glBufferSubData: GL_INVALID_VALUE for a negative offset or a range
     /// past the store, GL_INVALID_OPERATION while mapped.
-    pub fn buffer_sub_data(&mut self, target: BufferTarget, offset: isize, data: &[u8]) -> GlResult {
+    pub fn buffer_sub_data(
+        &mut self,
+        target: BufferTarget,
+        offset: isize,
+        data: &[u8],
+    ) -> GlResult {
         self.outside_begin_end()?;
         if offset < 0 {
             return Err(Error::InvalidValue);
