@@ -309,6 +309,11 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
+    /* Formerly unimplemented, now real checks (arrays.c has the rest). */
+    glDrawArrays(GL_TRIANGLES, 0, -1);
+    EXPECT_ERR(GL_INVALID_VALUE, "glDrawArrays(count -1)");
+    glBindBuffer(GL_TEXTURE_2D, 1);
+    EXPECT_ERR(GL_INVALID_ENUM, "glBindBuffer(GL_TEXTURE_2D)");
     glGenQueries(4, names);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
