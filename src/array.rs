@@ -493,8 +493,7 @@ impl Iterator for IndexIter<'_> {
 /// Which attributes a gather produces beyond position, colour and normal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GatherMask {
-    /// Bit u: texture coordinates of unit u (from its array or, when the
-    /// array is disabled, the current coordinates).
+    /// Bit u: texture coordinates of unit u (when its array is enabled).
     pub tex_units: u8,
     pub fog: bool,
     pub secondary: bool,
@@ -511,18 +510,37 @@ impl GatherMask {
     };
 }
 
+/// Which attributes of a [`Batch`] came from enabled arrays. The others
+/// take their current values when the batch is drawn (§2.8: a disabled
+/// array issues no attribute command), which matters when a display list
+/// draws a batch gathered at compile time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Sourced {
+    pub color: bool,
+    pub normal: bool,
+    /// Bit u: texture coordinates of unit u.
+    pub tex_units: u8,
+    pub fog: bool,
+    pub secondary: bool,
+    pub edge_flags: bool,
+}
+
 /// Vertices gathered from arrays, owned, in the pipeline's layout.
+/// Attributes whose array is disabled are empty (colour and normal: the
+/// current values at gather time fill `verts`); see [`Sourced`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Batch {
     pub verts: Vec<Vertex>,
-    /// Per unit (empty for units not gathered).
+    /// Per unit (empty for units not from an array).
     pub tex: [Vec<[f32; 4]>; MAX_UNITS],
     pub fog: Vec<f32>,
     pub secondary: Vec<[f32; 3]>,
-    /// HOOK(edge flags): the per-vertex edge flags (§2.6.2), gathered from
-    /// the edge flag array or the current flag when the mask asks for
-    /// them. Polygon mode LINE/POINT consumes them; fill ignores them.
+    /// HOOK(edge flags): the per-vertex edge flags (§2.6.2) from the edge
+    /// flag array, when enabled and the mask asks for them (else the
+    /// current flag applies). Polygon mode LINE/POINT consumes them; fill
+    /// ignores them.
     pub edge_flags: Vec<bool>,
+    pub from_arrays: Sourced,
     /// Empty: draw `verts` in order. Else draw `verts[e]` for each `e`
     /// (a glDrawElements batch: each distinct vertex is gathered, lit and
     /// transformed once).
@@ -540,6 +558,7 @@ impl Batch {
     }
 
     pub fn clear(&mut self) {
+        self.from_arrays = Sourced::default();
         self.elements.clear();
         self.verts.clear();
         for t in &mut self.tex {
@@ -812,47 +831,32 @@ pub fn gather_attrs(
             continue;
         }
         let dst = &mut out.tex[u];
-        match t {
-            Some(v) => {
-                dst.resize(n, [0.0; 4]);
-                fetch(v, &idx, false, |k, c| dst[k] = c);
-            }
-            None => dst.resize(n, current.texcoord[u]),
+        if let Some(v) = t {
+            dst.resize(n, [0.0; 4]);
+            fetch(v, &idx, false, |k, c| dst[k] = c);
+            out.from_arrays.tex_units |= 1 << u;
         }
     }
-    if mask.fog {
-        match &fog {
-            Some(v) => {
-                out.fog.resize(n, 0.0);
-                let dst = &mut out.fog;
-                fetch(v, &idx, false, |k, c| dst[k] = c[0]);
-            }
-            None => out.fog.resize(n, current.fog_coord),
-        }
+    if let Some(v) = &fog {
+        out.fog.resize(n, 0.0);
+        let dst = &mut out.fog;
+        fetch(v, &idx, false, |k, c| dst[k] = c[0]);
     }
-    if mask.secondary {
-        match &sec {
-            Some(v) => {
-                out.secondary.resize(n, [0.0; 3]);
-                let dst = &mut out.secondary;
-                fetch(v, &idx, true, |k, c| dst[k] = [c[0], c[1], c[2]]);
-            }
-            None => {
-                let c = current.secondary_color;
-                out.secondary.resize(n, [c[0], c[1], c[2]]);
-            }
-        }
+    if let Some(v) = &sec {
+        out.secondary.resize(n, [0.0; 3]);
+        let dst = &mut out.secondary;
+        fetch(v, &idx, true, |k, c| dst[k] = [c[0], c[1], c[2]]);
     }
-    if mask.edge_flags {
-        match &edge {
-            Some(v) => {
-                out.edge_flags.resize(n, true);
-                let dst = &mut out.edge_flags;
-                fetch(v, &idx, false, |k, c| dst[k] = c[0] != 0.0);
-            }
-            None => out.edge_flags.resize(n, current.edge_flag),
-        }
+    if let Some(v) = &edge {
+        out.edge_flags.resize(n, true);
+        let dst = &mut out.edge_flags;
+        fetch(v, &idx, false, |k, c| dst[k] = c[0] != 0.0);
     }
+    out.from_arrays.color = color.is_some();
+    out.from_arrays.normal = normal.is_some();
+    out.from_arrays.fog = fog.is_some();
+    out.from_arrays.secondary = sec.is_some();
+    out.from_arrays.edge_flags = edge.is_some();
     Ok(())
 }
 
@@ -897,8 +901,15 @@ mod tests {
             b.verts[2].color,
             [1.0 / 255.0, 2.0 / 255.0, 3.0 / 255.0, 1.0]
         );
-        assert_eq!(b.tex[0], vec![[0.0, 0.0, 0.0, 1.0]; 3]);
-        assert_eq!(b.secondary, vec![[0.5; 3]; 3]);
+        // Disabled arrays gather nothing: their current values apply.
+        assert!(b.tex[0].is_empty() && b.secondary.is_empty());
+        assert_eq!(
+            b.from_arrays,
+            Sourced {
+                color: true,
+                ..Default::default()
+            }
+        );
         // A sparse list is gathered per index.
         gather(&a, &cur, Indices::List(&[2, 2]), mask, &mut b).unwrap();
         assert_eq!(b.elements, vec![0, 0]);

@@ -28,7 +28,7 @@ pub use api::{BufferFormat, Elements, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use array::{
     ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
-    InterleavedFormat,
+    InterleavedFormat, Sourced,
 };
 pub use buffer::{BufferAccess, BufferParam, BufferTarget, BufferUsage};
 pub use context::{Context, ContextBuilder, TextureNamespace};

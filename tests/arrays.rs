@@ -320,15 +320,42 @@ fn component_types_convert_as_table_2_9() {
     }
     // Vertex arrays are not normalized; missing z, w are 0, 1.
     assert_eq!(b.verts[0].obj, [3.0, -4.0, 0.0, 1.0]);
-    // Disabled arrays give the current values.
-    gl.secondary_color(0.5, 0.25, 0.125);
-    gl.fog_coord(7.0);
-    gl.multi_tex_coord(GL_TEXTURE2, 1.0, 2.0, 3.0, 4.0).unwrap();
+    // Disabled arrays gather nothing; the batch says what came from arrays.
     gl.gather_arrays(one, all, &mut b).unwrap();
-    assert_eq!(b.secondary[0], [0.5, 0.25, 0.125]);
-    assert_eq!(b.fog[0], 7.0);
-    assert_eq!(b.tex[2][0], [1.0, 2.0, 3.0, 4.0]);
-    assert!(b.edge_flags[0]);
+    assert!(b.secondary.is_empty() && b.fog.is_empty() && b.edge_flags.is_empty());
+    assert!(b.tex.iter().all(|t| t.is_empty()));
+    assert_eq!(
+        b.from_arrays,
+        Sourced {
+            color: true,
+            ..Default::default()
+        }
+    );
+    gl.fog_coord_pointer(ArrayType::Float, 0, ArrayPointer::floats(&[7.0]))
+        .unwrap();
+    gl.enable_client_state(ClientArray::FogCoord).unwrap();
+    gl.client_active_texture(GL_TEXTURE2).unwrap();
+    gl.tex_coord_pointer(
+        4,
+        ArrayType::Int,
+        0,
+        ArrayPointer::bytes(
+            [1i32, 2, 3, 4]
+                .iter()
+                .flat_map(|v| v.to_ne_bytes())
+                .collect(),
+        ),
+    )
+    .unwrap();
+    gl.enable_client_state(ClientArray::TexCoord).unwrap();
+    gl.edge_flag_pointer(0, ArrayPointer::bytes(vec![0]))
+        .unwrap();
+    gl.enable_client_state(ClientArray::EdgeFlag).unwrap();
+    gl.gather_arrays(one, all, &mut b).unwrap();
+    assert_eq!(b.fog, vec![7.0]);
+    assert_eq!(b.tex[2], vec![[1.0, 2.0, 3.0, 4.0]]);
+    assert_eq!(b.edge_flags, vec![false]);
+    assert_eq!(b.from_arrays.tex_units, 1 << 2);
     // A byte normal array is normalized.
     gl.normal_pointer(ArrayType::Byte, 0, ArrayPointer::bytes(vec![127, 0x80, 0]))
         .unwrap();
@@ -821,4 +848,46 @@ fn color_sum_adds_the_secondary_colour_without_lighting() {
         lit,
         "the current secondary colour is unused when lit"
     );
+}
+
+/// A batch gathered now and drawn later (display lists) takes the current
+/// values of the attributes whose arrays were disabled at the time it is
+/// drawn, and keeps those that came from arrays (§2.8).
+#[test]
+fn a_batch_drawn_later_takes_current_values_of_disabled_arrays() {
+    let draw = |red_array: bool, later: [f32; 4]| {
+        let mut gl = ctx(16, 16);
+        window_coords(&mut gl);
+        gl.vertex_pointer(
+            2,
+            ArrayType::Float,
+            0,
+            ArrayPointer::floats(&[0.0, 0.0, 16.0, 0.0, 0.0, 16.0, 16.0, 16.0]),
+        )
+        .unwrap();
+        gl.enable_client_state(ClientArray::Vertex).unwrap();
+        if red_array {
+            gl.color_pointer(
+                3,
+                ArrayType::UnsignedByte,
+                0,
+                ArrayPointer::bytes([255, 0, 0].repeat(4)),
+            )
+            .unwrap();
+            gl.enable_client_state(ClientArray::Color).unwrap();
+        }
+        gl.color(0.0, 0.0, 1.0, 1.0);
+        let mut b = Batch::default();
+        gl.gather_arrays(
+            Indices::Range { first: 0, count: 4 },
+            GatherMask::ALL,
+            &mut b,
+        )
+        .unwrap();
+        gl.color(later[0], later[1], later[2], later[3]);
+        gl.draw_batch(Primitive::TriangleStrip, &b).unwrap();
+        px(&gl.read_image(), 8, 8)
+    };
+    assert_eq!(draw(false, [0.0, 1.0, 0.0, 1.0]), [0, 255, 0, 255]);
+    assert_eq!(draw(true, [0.0, 1.0, 0.0, 1.0]), [255, 0, 0, 255]);
 }

@@ -251,15 +251,34 @@ impl Context {
     }
 
     /// Draws a gathered batch as `mode`: the batch's vertices go through
-    /// the same pipeline as glBegin/glEnd's. Attributes the batch lacks
-    /// (a unit it did not gather) take their current values.
+    /// the same pipeline as glBegin/glEnd's. Attributes not from arrays
+    /// (`batch.from_arrays`) take their current values now.
     pub fn draw_batch(&mut self, mode: Primitive, batch: &Batch) -> GlResult {
         self.outside_begin_end()?;
         let n = batch.verts.len();
         if n == 0 {
             return Ok(());
         }
+        let src = batch.from_arrays;
         let cur = &self.st.current;
+        // Colour and normal are in the vertices: replace stale ones (a
+        // batch gathered earlier, under another current value).
+        let (c, nrm) = (cur.color, cur.normal);
+        let stale = |v: &crate::tnl::Vertex| {
+            (!src.color && v.color != c) || (!src.normal && v.normal != nrm)
+        };
+        let mut verts = std::mem::take(&mut self.verts);
+        verts.clear();
+        let draw_verts: &[crate::tnl::Vertex] = if batch.verts.first().is_some_and(stale) {
+            verts.extend(batch.verts.iter().map(|v| crate::tnl::Vertex {
+                obj: v.obj,
+                color: if src.color { v.color } else { c },
+                normal: if src.normal { v.normal } else { nrm },
+            }));
+            &verts
+        } else {
+            &batch.verts
+        };
         self.tex_capture = self.textured_units();
         self.mat_runs.clear();
         let mut m = self.tex_capture;
@@ -268,7 +287,7 @@ impl Context {
             m &= m - 1;
             let dst = &mut self.tex_verts[u];
             dst.clear();
-            if batch.tex[u].len() == n {
+            if src.tex_units & (1 << u) != 0 && batch.tex[u].len() == n {
                 dst.extend_from_slice(&batch.tex[u]);
             } else {
                 dst.resize(n, cur.texcoord[u]);
@@ -276,7 +295,7 @@ impl Context {
         }
         self.fog_verts.clear();
         if self.st.fog.enabled && self.st.fog.coord_src {
-            if batch.fog.len() == n {
+            if src.fog && batch.fog.len() == n {
                 self.fog_verts.extend_from_slice(&batch.fog);
             } else {
                 self.fog_verts.resize(n, cur.fog_coord);
@@ -284,7 +303,7 @@ impl Context {
         }
         self.sec_verts.clear();
         if !self.st.light.enabled && self.st.enables.color_sum {
-            if batch.secondary.len() == n {
+            if src.secondary && batch.secondary.len() == n {
                 self.sec_verts.extend_from_slice(&batch.secondary);
             } else {
                 let s = cur.secondary_color;
@@ -293,7 +312,8 @@ impl Context {
         }
         // HOOK(edge flags): batch.edge_flags goes to polygon-mode assembly.
         let elements = (!batch.elements.is_empty()).then_some(&batch.elements[..]);
-        self.draw_indexed(mode, &batch.verts, elements);
+        self.draw_indexed(mode, draw_verts, elements);
+        self.verts = verts;
         self.tex_capture = 0;
         Ok(())
     }
