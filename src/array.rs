@@ -28,7 +28,7 @@
 //! list plus per-unit texture coordinates, fog coordinates and secondary
 //! colours) with one monomorphized loop per array and component type; the
 //! draw then goes through `Context::draw_vertices` like glEnd's batch.
-//! Display-list compilation can gather a batch at compile time and draw it
+//! Display-list compilation gathers a batch at compile time and draws it
 //! at replay (`Context::gather_arrays`, `Context::draw_batch`).
 
 use std::fmt;

@@ -3,6 +3,7 @@
 //! The commands themselves live in `api/`, one file per area of the spec.
 
 use crate::buffer::{BufferNamespace, SharedBuffers};
+use crate::dlist::{ListState, Lists, SharedLists};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::framebuffer::Framebuffer;
@@ -20,18 +21,33 @@ use std::sync::Arc;
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
-/// The object namespaces that several contexts can share (a share list),
-/// before or after they exist: texture objects and buffer objects.
-#[derive(Clone, Debug)]
-pub struct TextureNamespace(SharedNamespace, SharedBuffers);
+/// The objects several contexts can share (OSMesa's share list, GL 1.5
+/// §3.8.12, §5.4 and §2.9): texture objects, display lists and buffer
+/// objects, before or after the contexts exist.
+#[derive(Clone)]
+pub struct ShareGroup {
+    textures: SharedNamespace,
+    lists: SharedLists,
+    buffers: SharedBuffers,
+}
 
-impl TextureNamespace {
+impl ShareGroup {
     pub fn new() -> Self {
-        TextureNamespace(Namespace::new_shared(), BufferNamespace::new_shared())
+        ShareGroup {
+            textures: Namespace::new_shared(),
+            lists: Lists::new_shared(),
+            buffers: BufferNamespace::new_shared(),
+        }
     }
 }
 
-impl Default for TextureNamespace {
+impl std::fmt::Debug for ShareGroup {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ShareGroup")
+    }
+}
+
+impl Default for ShareGroup {
     fn default() -> Self {
         Self::new()
     }
@@ -47,22 +63,22 @@ pub struct ContextBuilder {
     accum_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
-    share: Option<TextureNamespace>,
+    share: Option<ShareGroup>,
 }
 
 impl ContextBuilder {
-    /// Shares texture and buffer objects with `other`
+    /// Shares texture objects and display lists with `other`
     /// (OSMesaCreateContextExt's `sharelist`): names and objects are common
-    /// to both (GL 1.5 §3.8.12, §2.9).
+    /// to both (GL 1.5 §3.8.12, §5.4).
     pub fn share_with(mut self, other: &Context) -> Self {
-        self.share = Some(other.texture_namespace());
+        self.share = Some(other.share_group());
         self
     }
 
-    /// Uses `ns` for texture and buffer objects, shared with every context
-    /// using it.
-    pub fn share_namespace(mut self, ns: &TextureNamespace) -> Self {
-        self.share = Some(ns.clone());
+    /// Uses `group`'s texture objects and display lists, shared with every
+    /// context using it.
+    pub fn share_group(mut self, group: &ShareGroup) -> Self {
+        self.share = Some(group.clone());
         self
     }
 
@@ -110,7 +126,7 @@ impl ContextBuilder {
             stencil_bits,
         )?;
         let threads = self.threads.unwrap_or_else(default_threads);
-        let TextureNamespace(tex_ns, buf_ns) = self.share.unwrap_or_default();
+        let share = self.share.unwrap_or_default();
         Ok(Context {
             st: State::new(self.width, self.height),
             error: None,
@@ -127,16 +143,19 @@ impl ContextBuilder {
             sec_capture: false,
             sec_verts: Vec::new(),
             arrays: Default::default(),
-            buf_ns,
             batch: Default::default(),
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
             clip_verts_untextured: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
-            tex_ns,
+            tex_ns: share.textures,
+            buf_ns: share.buffers,
+            dl: ListState::new(share.lists),
+            attrib: Default::default(),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
+            modes: Default::default(),
         })
     }
 }
@@ -203,10 +222,16 @@ pub struct Context {
     lit_back: Vec<LitColor>,
     /// Texture objects, shared with the contexts of a share list.
     pub(crate) tex_ns: SharedNamespace,
+    /// Display lists: the shared namespace and the list being built.
+    pub(crate) dl: ListState,
+    /// glPushAttrib / glPushClientAttrib stacks.
+    pub(crate) attrib: crate::api::attrib::AttribStacks,
     /// The default textures (name 0) of each target; never shared.
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).
     pub(crate) tex_proxies: [TexObject; 4],
+    /// glRenderMode, selection and feedback state (§5.2, §5.3).
+    pub(crate) modes: crate::feedback::RenderModes,
 }
 
 impl Context {
@@ -234,9 +259,13 @@ impl Context {
         self.fb.height as u32
     }
 
-    /// The texture namespace this context uses (to share it).
-    pub fn texture_namespace(&self) -> TextureNamespace {
-        TextureNamespace(self.tex_ns.clone(), self.buf_ns.clone())
+    /// The objects this context shares (to share them with another).
+    pub fn share_group(&self) -> ShareGroup {
+        ShareGroup {
+            textures: self.tex_ns.clone(),
+            lists: self.dl.ns.clone(),
+            buffers: self.buf_ns.clone(),
+        }
     }
 
     /// Rasterizer threads in use.
@@ -516,7 +545,19 @@ impl Context {
             point_size: self.st.raster.point_size,
             frag: self.frag_state(),
         };
-        if !ps.clip.is_empty() {
+        if self.modes.mode != crate::enums::RenderMode::Render {
+            // Selection and feedback: nothing is rasterized (§5.2, §5.3),
+            // and the scissor rectangle does not matter.
+            let mut sink = crate::feedback::ModeSink {
+                modes: &mut self.modes,
+                fb_h: self.fb.height as f32,
+            };
+            let mut asm = crate::prim::Assembler::with_sink(&ps, &mut self.scene, &mut sink);
+            if let Some(b) = back {
+                asm = asm.with_back_colors(b);
+            }
+            asm.run(mode, cv);
+        } else if !ps.clip.is_empty() {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
@@ -535,10 +576,19 @@ impl Context {
         let mut eye_n: Vec<[f32; 3]> = Vec::new();
         let mut gen: Vec<[f32; 4]> = Vec::new();
         let mut m = self.tex_capture;
+        let textured = self.textured_units();
         while m != 0 {
             let u = m.trailing_zeros() as usize;
             m &= m - 1;
             let mut coords: &[[f32; 4]] = &self.tex_verts[u];
+            if textured & (1 << u) == 0 {
+                // Unit 0 captured for feedback without a texture: Mesa feeds
+                // back the coordinates as given, without texgen or matrix.
+                for (c, &t) in cv.iter_mut().zip(coords) {
+                    c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+                }
+                continue;
+            }
             let g = &self.st.texture.units[u].gen;
             if g.any_enabled() {
                 if g.needs_eye() && eye.is_empty() {

@@ -10,8 +10,10 @@ mod api;
 mod array;
 mod buffer;
 mod context;
+mod dlist;
 mod enums;
 mod error;
+mod feedback;
 mod framebuffer;
 mod light;
 mod math;
@@ -20,10 +22,12 @@ mod math;
 mod pixel;
 mod prim;
 mod raster;
+mod select;
 mod state;
 mod texture;
 mod tnl;
 
+pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{BufferFormat, Elements, GetKind};
 pub use api::{ImageTarget, PixelData};
 pub use array::{
@@ -31,9 +35,11 @@ pub use array::{
     InterleavedFormat, Sourced,
 };
 pub use buffer::{BufferAccess, BufferParam, BufferTarget, BufferUsage};
-pub use context::{Context, ContextBuilder, TextureNamespace};
+pub use context::{Context, ContextBuilder, ShareGroup};
+pub use dlist::ListMode;
 pub use enums::*;
 pub use error::{Error, GlResult};
+pub use select::MAX_NAME_STACK_DEPTH;
 pub use texture::object::TexTarget;
 
 pub use pixel::transfer::{

@@ -891,3 +891,93 @@ fn a_batch_drawn_later_takes_current_values_of_disabled_arrays() {
     assert_eq!(draw(false, [0.0, 1.0, 0.0, 1.0]), [0, 255, 0, 255]);
     assert_eq!(draw(true, [0.0, 1.0, 0.0, 1.0]), [255, 0, 0, 255]);
 }
+
+/// Display lists dereference the arrays when the draw is compiled (§5.4):
+/// the list keeps drawing the data of compile time; glArrayElement
+/// compiles its attribute calls; client state and buffer commands are not
+/// compiled but executed at once.
+#[test]
+fn display_lists_capture_array_data_at_compile_time() {
+    let mut gl = ctx(16, 16);
+    window_coords(&mut gl);
+    let quad = [0.0, 0.0, 16.0, 0.0, 0.0, 16.0, 16.0, 16.0];
+    gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::floats(&quad))
+        .unwrap();
+    gl.color_pointer(
+        3,
+        ArrayType::UnsignedByte,
+        0,
+        ArrayPointer::bytes([0, 0, 255].repeat(4)),
+    )
+    .unwrap();
+    gl.new_list(1, ListMode::Compile).unwrap();
+    // Executed now, not compiled.
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
+    gl.enable_client_state(ClientArray::Color).unwrap();
+    gl.draw_arrays(Primitive::TriangleStrip, 0, 4).unwrap();
+    gl.draw_arrays(Primitive::Points, 0, -1).unwrap(); // raised at execution
+    gl.end_list().unwrap();
+    assert!(gl.is_enabled_raw(GL_COLOR_ARRAY).unwrap());
+    assert_eq!(px(&gl.read_image(), 8, 8), [0, 0, 0, 0], "compiled only");
+    // New data after compilation does not change the list.
+    gl.color_pointer(
+        3,
+        ArrayType::UnsignedByte,
+        0,
+        ArrayPointer::bytes([255, 0, 0].repeat(4)),
+    )
+    .unwrap();
+    gl.call_list(1).unwrap();
+    assert_eq!(gl.get_error(), Some(Error::InvalidValue));
+    assert_eq!(px(&gl.read_image(), 8, 8), [0, 0, 255, 255]);
+    // glArrayElement in a list: the element's attributes of compile time.
+    gl.new_list(2, ListMode::Compile).unwrap();
+    gl.begin(Primitive::TriangleStrip).unwrap();
+    for i in 0..4 {
+        gl.array_element(i).unwrap();
+    }
+    gl.end().unwrap();
+    gl.end_list().unwrap();
+    gl.disable_client_state(ClientArray::Color).unwrap();
+    gl.color(0.0, 1.0, 0.0, 1.0);
+    gl.call_list(2).unwrap();
+    assert_eq!(px(&gl.read_image(), 8, 8), [255, 0, 0, 255]);
+    assert_eq!(
+        gl.current_color(),
+        [1.0, 0.0, 0.0, 1.0],
+        "the last element's colour is current"
+    );
+    // glDrawElements from an element buffer, compiled; the buffer is
+    // deleted afterwards, the list still draws.
+    let b = gl.gen_buffers(1).unwrap()[0];
+    gl.bind_buffer(BufferTarget::ElementArray, b).unwrap();
+    let idx: Vec<u8> = [0u32, 1, 2, 3]
+        .iter()
+        .flat_map(|i| i.to_ne_bytes())
+        .collect();
+    gl.buffer_data(
+        BufferTarget::ElementArray,
+        16,
+        Some(&idx),
+        BufferUsage::StaticDraw,
+    )
+    .unwrap();
+    gl.color(1.0, 1.0, 0.0, 1.0);
+    gl.new_list(3, ListMode::Compile).unwrap();
+    gl.draw_elements(
+        Primitive::TriangleStrip,
+        Elements::Buffer {
+            ty: IndexType::UnsignedInt,
+            count: 4,
+            offset: 0,
+        },
+    )
+    .unwrap();
+    gl.end_list().unwrap();
+    gl.delete_buffers(&[b]).unwrap();
+    gl.color(0.0, 1.0, 1.0, 1.0);
+    gl.call_list(3).unwrap();
+    assert_eq!(gl.get_error(), None);
+    // The colour array was disabled: the current colour at execution.
+    assert_eq!(px(&gl.read_image(), 8, 8), [0, 255, 255, 255]);
+}

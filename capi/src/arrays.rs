@@ -11,7 +11,7 @@
 use std::ops::Range;
 use std::sync::Arc;
 
-use crate::boundary::{run, run_outside, with_ctx};
+use crate::boundary::{run, run_outside, run_outside_now, with_ctx};
 use crate::types::*;
 use sgl::*;
 
@@ -58,27 +58,27 @@ fn pointer(p: *const GLvoid) -> ArrayPointer {
 
 #[no_mangle]
 pub extern "C" fn glEnableClientState(array: GLenum) {
-    run_outside(|c| c.enable_client_state(ClientArray::try_from(array)?))
+    run_outside_now(|c| c.enable_client_state(ClientArray::try_from(array)?))
 }
 
 #[no_mangle]
 pub extern "C" fn glDisableClientState(array: GLenum) {
-    run_outside(|c| c.disable_client_state(ClientArray::try_from(array)?))
+    run_outside_now(|c| c.disable_client_state(ClientArray::try_from(array)?))
 }
 
 #[no_mangle]
 pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.vertex_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.vertex_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.normal_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.normal_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
@@ -88,45 +88,35 @@ pub extern "C" fn glSecondaryColorPointer(
     stride: GLsizei,
     p: *const GLvoid,
 ) {
-    run_outside(|c| c.secondary_color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| {
+        c.secondary_color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p))
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.index_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.index_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.fog_coord_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.fog_coord_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.tex_coord_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.tex_coord_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.edge_flag_pointer(stride, pointer(p)))
+    run_outside_now(|c| c.edge_flag_pointer(stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside(|c| c.interleaved_arrays(InterleavedFormat::try_from(format)?, stride, pointer(p)))
-}
-
-/// # Safety
-/// `params` is NULL or points to room for one pointer.
-#[no_mangle]
-pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
-    run_outside(|c| {
-        let v = c.get_pointer(pname)?;
-        if !params.is_null() {
-            // SAFETY: caller contract; the write needs no alignment.
-            unsafe { params.write_unaligned(v as *mut GLvoid) };
-        }
-        Ok(())
+    run_outside_now(|c| {
+        c.interleaved_arrays(InterleavedFormat::try_from(format)?, stride, pointer(p))
     })
 }
 

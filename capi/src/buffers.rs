@@ -1,8 +1,9 @@
 //! Buffer object entry points (GL 1.5 §2.9): thin decoders over the
-//! core's buffer commands.
+//! core's buffer commands. None is compiled into display lists (§5.4):
+//! each executes, and raises its errors, immediately.
 #![allow(non_snake_case)]
 
-use crate::boundary::{read_vec, run, run_outside, run_ret, slice_mut};
+use crate::boundary::{read_vec, run_now, run_outside_now, run_ret, slice_mut};
 use crate::types::*;
 use sgl::gl::*;
 use sgl::*;
@@ -11,7 +12,7 @@ use sgl::*;
 /// `buffers` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
-    run(|c| {
+    run_now(|c| {
         let names = c.gen_buffers(n)?;
         // SAFETY: caller contract.
         if let Some(out) = unsafe { slice_mut(buffers, names.len()) } {
@@ -25,7 +26,7 @@ pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
 /// `buffers` is NULL or holds `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         if n < 0 {
             return Err(Error::InvalidValue);
         }
@@ -39,7 +40,7 @@ pub unsafe extern "C" fn glDeleteBuffers(n: GLsizei, buffers: *const GLuint) {
 
 #[no_mangle]
 pub extern "C" fn glBindBuffer(target: GLenum, buffer: GLuint) {
-    run_outside(|c| c.bind_buffer(BufferTarget::try_from(target)?, buffer))
+    run_outside_now(|c| c.bind_buffer(BufferTarget::try_from(target)?, buffer))
 }
 
 #[no_mangle]
@@ -58,7 +59,7 @@ pub unsafe extern "C" fn glBufferData(
     data: *const GLvoid,
     usage: GLenum,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
         let usage = BufferUsage::try_from(usage)?;
         if size < 0 {
@@ -79,7 +80,7 @@ pub unsafe extern "C" fn glBufferSubData(
     size: GLsizeiptr,
     data: *const GLvoid,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
         if offset < 0 || size < 0 {
             return Err(Error::InvalidValue);
@@ -101,7 +102,7 @@ pub unsafe extern "C" fn glGetBufferSubData(
     size: GLsizeiptr,
     data: *mut GLvoid,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
         let v = c.get_buffer_sub_data(target, offset, size)?;
         // SAFETY: caller contract.
@@ -138,7 +139,7 @@ pub extern "C" fn glUnmapBuffer(target: GLenum) -> GLboolean {
 /// `params` is NULL or has room for one value.
 #[no_mangle]
 pub unsafe extern "C" fn glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
         let v = c.get_buffer_parameter(target, BufferParam::try_from(pname)?)?;
         // SAFETY: caller contract.
@@ -157,7 +158,7 @@ pub unsafe extern "C" fn glGetBufferPointerv(
     pname: GLenum,
     params: *mut *mut GLvoid,
 ) {
-    run_outside(|c| {
+    run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
         let p = c.get_buffer_pointer(target, pname)?;
         if !params.is_null() {

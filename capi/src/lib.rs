@@ -4,14 +4,17 @@
 //! panic crosses this boundary (see `boundary`).
 
 mod arrays;
+mod attrib;
 mod boundary;
 mod buffers;
 mod commands;
 mod immediate;
 mod lighting;
+mod lists;
 mod missing;
 mod multitex;
 mod osmesa;
+mod select;
 mod teximage;
 mod texture;
 mod types;

@@ -5,8 +5,8 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use crate::types::{
-    GLbitfield, GLboolean, GLdouble, GLenum, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint,
-    GLushort, GLvoid,
+    GLboolean, GLdouble, GLenum, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint, GLushort,
+    GLvoid,
 };
 
 // GL_VERSION_1_1
@@ -30,16 +30,6 @@ pub extern "C" fn glBitmap(
 }
 
 #[no_mangle]
-pub extern "C" fn glCallList(_list: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glCallLists(_n: GLsizei, _type: GLenum, _lists: *const GLvoid) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glClearAccum(_red: GLfloat, _green: GLfloat, _blue: GLfloat, _alpha: GLfloat) {
     crate::boundary::missing();
 }
@@ -57,11 +47,6 @@ pub extern "C" fn glCopyPixels(
     _height: GLsizei,
     _type: GLenum,
 ) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glDeleteLists(_list: GLuint, _range: GLsizei) {
     crate::boundary::missing();
 }
 
@@ -88,11 +73,6 @@ pub extern "C" fn glEdgeFlag(_flag: GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlagv(_flag: *const GLboolean) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glEndList() {
     crate::boundary::missing();
 }
 
@@ -154,17 +134,6 @@ pub extern "C" fn glEvalPoint1(_i: GLint) {
 #[no_mangle]
 pub extern "C" fn glEvalPoint2(_i: GLint, _j: GLint) {
     crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glFeedbackBuffer(_size: GLsizei, _type: GLenum, _buffer: *mut GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glGenLists(_range: GLsizei) -> GLuint {
-    crate::boundary::missing();
-    0
 }
 
 #[no_mangle]
@@ -248,33 +217,12 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glInitNames() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glIsList(_list: GLuint) -> GLboolean {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
 pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
     crate::boundary::missing();
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glListBase(_base: GLuint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLoadName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -369,16 +317,6 @@ pub extern "C" fn glMapGrid2f(
 }
 
 #[no_mangle]
-pub extern "C" fn glNewList(_list: GLuint, _mode: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPassThrough(_token: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glPixelZoom(_xfactor: GLfloat, _yfactor: GLfloat) {
     crate::boundary::missing();
 }
@@ -390,36 +328,6 @@ pub extern "C" fn glPolygonMode(_face: GLenum, _mode: GLenum) {
 
 #[no_mangle]
 pub extern "C" fn glPolygonStipple(_mask: *const GLubyte) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopAttrib() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopClientAttrib() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPopName() {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushAttrib(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushClientAttrib(_mask: GLbitfield) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPushName(_name: GLuint) {
     crate::boundary::missing();
 }
 
@@ -545,17 +453,6 @@ pub extern "C" fn glRasterPos4sv(_v: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glReadBuffer(_src: GLenum) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glRenderMode(_mode: GLenum) -> GLint {
-    crate::boundary::missing();
-    0
-}
-
-#[no_mangle]
-pub extern "C" fn glSelectBuffer(_size: GLsizei, _buffer: *mut GLuint) {
     crate::boundary::missing();
 }
 

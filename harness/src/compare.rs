@@ -302,10 +302,37 @@ pub fn read_png(path: &Path) -> Result<RgbaImage, String> {
 /// Runs `cmd` with `args`, stdout/stderr going to `log`, killing it after
 /// `limit`. Ok when it exited with status 0; Err with a description
 /// (exit status or signal, and the end of its output) otherwise.
-pub fn run_with_timeout(mut cmd: Command, log: &Path, limit: Duration) -> Result<(), String> {
+pub fn run_with_timeout(cmd: Command, log: &Path, limit: Duration) -> Result<(), String> {
+    run_capturing(cmd, None, log, limit)
+}
+
+/// Like [`run_with_timeout`], with the program's standard output written to
+/// `stdout` apart from its standard error (which goes to `log`), so that the
+/// printed text can be compared.
+pub fn run_with_timeout_stdout(
+    cmd: Command,
+    stdout: &Path,
+    log: &Path,
+    limit: Duration,
+) -> Result<(), String> {
+    run_capturing(cmd, Some(stdout), log, limit)
+}
+
+fn run_capturing(
+    mut cmd: Command,
+    stdout: Option<&Path>,
+    log: &Path,
+    limit: Duration,
+) -> Result<(), String> {
     let f = std::fs::File::create(log).map_err(|e| format!("creating {}: {e}", log.display()))?;
     let f2 = f.try_clone().map_err(|e| e.to_string())?;
-    cmd.stdin(Stdio::null()).stdout(f).stderr(f2);
+    let out = match stdout {
+        Some(p) => {
+            std::fs::File::create(p).map_err(|e| format!("creating {}: {e}", p.display()))?
+        }
+        None => f2.try_clone().map_err(|e| e.to_string())?,
+    };
+    cmd.stdin(Stdio::null()).stdout(out).stderr(f2);
     let mut child = cmd
         .spawn()
         .map_err(|e| format!("starting {:?}: {e}", cmd.get_program()))?;
@@ -357,6 +384,26 @@ pub fn resolved_libosmesa(mut cmd: Command) -> Option<String> {
         .find(|l| l.trim_start().starts_with("libOSMesa.so"))
         .and_then(|l| l.split("=>").nth(1))
         .map(|r| r.split(" (").next().unwrap_or("").trim().to_string())
+}
+
+/// Where two program outputs first differ, for a report line: None when
+/// they are identical.
+pub fn text_difference(expected: &str, actual: &str) -> Option<String> {
+    if expected == actual {
+        return None;
+    }
+    let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+    let n = e.len().max(a.len());
+    let i = (0..n).find(|&i| e.get(i) != a.get(i)).unwrap_or(n);
+    let show = |l: Option<&&str>| l.map_or("(no line)".to_string(), |l| format!("{l:?}"));
+    Some(format!(
+        "printed output differs at line {}: expected {}, got {} ({} vs {} lines)",
+        i + 1,
+        show(e.get(i)),
+        show(a.get(i)),
+        e.len(),
+        a.len()
+    ))
 }
 
 #[cfg(test)]
@@ -499,5 +546,17 @@ mod tests {
                                                               // no actual image: all magenta diff
         let p = side_by_side(&a, None);
         assert_eq!(p.get_pixel(2 * 6 + 1, 1).0, [255, 0, 255]);
+    }
+
+    #[test]
+    fn text_difference_names_the_first_differing_line() {
+        assert_eq!(text_difference("a\nb\n", "a\nb\n"), None);
+        let d = text_difference("a\nb\n", "a\nc\n").unwrap();
+        assert!(
+            d.contains("line 2") && d.contains("\"b\"") && d.contains("\"c\""),
+            "{d}"
+        );
+        let d = text_difference("a\n", "a\nextra\n").unwrap();
+        assert!(d.contains("line 2") && d.contains("(no line)"), "{d}");
     }
 }

@@ -8,6 +8,7 @@ use crate::array::{
     InterleavedFormat,
 };
 use crate::context::Context;
+use crate::dlist::{compile, Op};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
 use crate::gl::*;
@@ -41,6 +42,18 @@ impl Elements<'_> {
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
+}
+
+/// The values glArrayElement issues, one per enabled array.
+#[derive(Clone, Copy, Debug)]
+struct ElementValues {
+    color: Option<[f32; 4]>,
+    normal: Option<[f32; 3]>,
+    tex: [Option<[f32; 4]>; crate::texture::MAX_UNITS],
+    fog: Option<f32>,
+    secondary: Option<[f32; 3]>,
+    edge_flag: Option<bool>,
+    vertex: Option<[f32; 4]>,
 }
 
 impl Context {
@@ -235,7 +248,7 @@ impl Context {
     /// fog uses them, secondary colours when the colour sum adds them.
     fn gather_mask(&self) -> GatherMask {
         GatherMask {
-            tex_units: self.textured_units(),
+            tex_units: self.textured_units() | self.feedback_units(),
             fog: self.st.fog.enabled && self.st.fog.coord_src,
             secondary: !self.st.light.enabled && self.st.enables.color_sum,
             edge_flags: false,
@@ -248,6 +261,26 @@ impl Context {
     /// memory that does not hold the elements.
     pub fn gather_arrays(&self, idx: Indices, mask: GatherMask, out: &mut Batch) -> GlResult {
         gather(&self.arrays, &self.st.current, idx, mask, out)
+    }
+
+    /// Elements `idx` gathered now, every attribute (display-list
+    /// compilation: §5.4 dereferences array data when a command is
+    /// compiled).
+    fn gather_now(&self, idx: Indices) -> GlResult<Batch> {
+        let mut b = Batch::default();
+        self.check_draw_unmapped()?;
+        self.gather_arrays(idx, GatherMask::ALL, &mut b)?;
+        Ok(b)
+    }
+
+    /// Records the draw of a batch gathered at compile time; an error found
+    /// then is raised when the list executes (as a compiled command's is).
+    fn compile_batch(&mut self, mode: Primitive, batch: GlResult<Batch>) -> GlResult {
+        let op: Op = std::sync::Arc::new(move |c: &mut Context| match &batch {
+            Ok(b) => c.draw_batch(mode, b),
+            Err(e) => Err(*e),
+        });
+        self.dl_record(op)
     }
 
     /// Draws a gathered batch as `mode`: the batch's vertices go through
@@ -279,7 +312,7 @@ impl Context {
         } else {
             &batch.verts
         };
-        self.tex_capture = self.textured_units();
+        self.tex_capture = self.textured_units() | self.feedback_units();
         self.mat_runs.clear();
         let mut m = self.tex_capture;
         while m != 0 {
@@ -332,10 +365,20 @@ impl Context {
     /// GL_INVALID_VALUE for a negative count, and for a negative first
     /// (the error §2.8 recommends; Mesa draws without one).
     pub fn draw_arrays(&mut self, mode: Primitive, first: i32, count: i32) -> GlResult {
-        self.outside_begin_end()?;
-        if count < 0 || first < 0 {
-            return Err(Error::InvalidValue);
+        let range = if count < 0 || first < 0 {
+            Err(Error::InvalidValue)
+        } else {
+            Ok(Indices::Range {
+                first: first as usize,
+                count: count as usize,
+            })
+        };
+        if self.dl.compiling() {
+            let b = range.and_then(|idx| self.gather_now(idx));
+            return self.compile_batch(mode, b);
         }
+        self.outside_begin_end()?;
+        range?;
         self.arrays.check_unmapped()?;
         self.draw_indices(
             mode,
@@ -348,11 +391,17 @@ impl Context {
 
     /// glMultiDrawArrays: GL_INVALID_VALUE for a negative count or first.
     pub fn multi_draw_arrays(&mut self, mode: Primitive, first: &[i32], count: &[i32]) -> GlResult {
-        self.outside_begin_end()?;
-        if first.len() != count.len() || count.iter().chain(first).any(|&c| c < 0) {
-            return Err(Error::InvalidValue);
+        let valid = first.len() == count.len() && count.iter().chain(first).all(|&c| c >= 0);
+        if self.dl.compiling() && !valid {
+            return self.compile_batch(mode, Err(Error::InvalidValue));
         }
-        self.arrays.check_unmapped()?;
+        if !self.dl.compiling() {
+            self.outside_begin_end()?;
+            if !valid {
+                return Err(Error::InvalidValue);
+            }
+            self.arrays.check_unmapped()?;
+        }
         for (&f, &c) in first.iter().zip(count) {
             if c > 0 {
                 self.draw_arrays(mode, f, c)?;
@@ -402,6 +451,12 @@ impl Context {
 
     /// glDrawElements (§2.8, indices from the element buffer: §2.9.2).
     pub fn draw_elements(&mut self, mode: Primitive, e: Elements) -> GlResult {
+        if self.dl.compiling() {
+            let b = self
+                .element_indices(e)
+                .and_then(|idx| self.gather_now(Indices::List(&idx)));
+            return self.compile_batch(mode, b);
+        }
         self.outside_begin_end()?;
         self.arrays.check_unmapped()?;
         let idx = self.element_indices(e)?;
@@ -418,15 +473,26 @@ impl Context {
         end: u32,
         e: Elements,
     ) -> GlResult {
-        self.outside_begin_end()?;
-        if end < start {
-            return Err(Error::InvalidValue);
+        if self.dl.compiling() && end < start {
+            return self.compile_batch(mode, Err(Error::InvalidValue));
+        }
+        if !self.dl.compiling() {
+            self.outside_begin_end()?;
+            if end < start {
+                return Err(Error::InvalidValue);
+            }
         }
         self.draw_elements(mode, e)
     }
 
     /// glMultiDrawElements.
     pub fn multi_draw_elements(&mut self, mode: Primitive, lists: &[Elements]) -> GlResult {
+        if self.dl.compiling() {
+            for &e in lists.iter().filter(|e| !e.is_empty()) {
+                self.draw_elements(mode, e)?;
+            }
+            return Ok(());
+        }
         self.outside_begin_end()?;
         self.arrays.check_unmapped()?;
         let all = lists
@@ -443,7 +509,23 @@ impl Context {
     /// were called with element i, glVertex last (§2.8). Outside
     /// glBegin/glEnd the attributes still become current (as in Mesa).
     /// GL_INVALID_VALUE for a negative i (the error §2.8 recommends).
+    /// In a display list, the element is read at compile time and its
+    /// attribute calls are what the list replays.
     pub fn array_element(&mut self, i: i32) -> GlResult {
+        let values = self.element_values(i);
+        if self.dl.compiling() {
+            let op: Op = std::sync::Arc::new(move |c: &mut Context| {
+                c.apply_element(values?);
+                Ok(())
+            });
+            return self.dl_record(op);
+        }
+        self.apply_element(values?);
+        Ok(())
+    }
+
+    /// The attribute values of element `i` of the enabled arrays.
+    fn element_values(&mut self, i: i32) -> GlResult<ElementValues> {
         if i < 0 {
             return Err(Error::InvalidValue);
         }
@@ -460,46 +542,50 @@ impl Context {
             secondary: a.secondary.enabled,
             edge_flags: a.edge_flag.enabled,
         };
-        let vertex_on = a.vertex.enabled;
         let mut b = std::mem::take(&mut self.batch);
         let idx = [i as u32];
-        let r = crate::array::gather_attrs(a, &self.st.current, Indices::List(&idx), mask, &mut b);
-        let r = r.map(|()| self.apply_element(&b, mask, vertex_on));
+        let a = &self.arrays;
+        let r = crate::array::gather_attrs(a, &self.st.current, Indices::List(&idx), mask, &mut b)
+            .map(|()| {
+                let v = b.verts[0];
+                ElementValues {
+                    color: a.color.enabled.then_some(v.color),
+                    normal: a.normal.enabled.then_some(v.normal),
+                    tex: std::array::from_fn(|u| b.tex[u].first().copied()),
+                    fog: b.fog.first().copied(),
+                    secondary: b.secondary.first().copied(),
+                    edge_flag: b.edge_flags.first().copied(),
+                    vertex: a.vertex.enabled.then_some(v.obj),
+                }
+            });
         self.batch = b;
         r
     }
 
-    /// The attributes of glArrayElement's one gathered element become
-    /// current (colour through glColor, for colour material), then its
-    /// vertex is specified.
-    fn apply_element(&mut self, b: &Batch, mask: GatherMask, vertex_on: bool) {
-        let a = &self.arrays;
-        let v = b.verts[0];
-        let (color_on, normal_on) = (a.color.enabled, a.normal.enabled);
-        if color_on {
-            let c = v.color;
+    /// glArrayElement's attribute calls: colour through glColor (for
+    /// colour material), then the vertex.
+    fn apply_element(&mut self, v: ElementValues) {
+        if let Some(c) = v.color {
             self.color(c[0], c[1], c[2], c[3]);
         }
-        if normal_on {
-            self.st.current.normal = v.normal;
+        if let Some(n) = v.normal {
+            self.st.current.normal = n;
         }
-        for u in 0..crate::texture::MAX_UNITS {
-            if mask.tex_units & (1 << u) != 0 {
-                self.st.current.texcoord[u] = b.tex[u][0];
+        for (u, t) in v.tex.iter().enumerate() {
+            if let Some(t) = t {
+                self.st.current.texcoord[u] = *t;
             }
         }
-        if mask.fog {
-            self.st.current.fog_coord = b.fog[0];
+        if let Some(f) = v.fog {
+            self.st.current.fog_coord = f;
         }
-        if mask.secondary {
-            let s = b.secondary[0];
+        if let Some(s) = v.secondary {
             self.st.current.secondary_color = [s[0], s[1], s[2], 1.0];
         }
-        if mask.edge_flags {
-            self.st.current.edge_flag = b.edge_flags[0];
+        if let Some(e) = v.edge_flag {
+            self.st.current.edge_flag = e;
         }
-        if vertex_on {
-            let o = v.obj;
+        if let Some(o) = v.vertex {
             self.vertex(o[0], o[1], o[2], o[3]);
         }
     }
@@ -507,6 +593,7 @@ impl Context {
     /// glSecondaryColor3f: the current secondary colour (§2.7). Legal
     /// between glBegin and glEnd.
     pub fn secondary_color(&mut self, r: f32, g: f32, b: f32) {
+        compile!(self, |c| c.secondary_color(r, g, b));
         self.st.current.secondary_color = [r, g, b, 1.0];
     }
 }
@@ -572,12 +659,14 @@ impl Context {
 }
 
 impl Context {
-    /// glGetPointerv: the array pointers (§6.1.11).
+    /// glGetPointerv (§6.1.11): the selection and feedback buffers and
+    /// the array pointers.
     pub fn get_pointer(&self, pname: u32) -> GlResult<usize> {
         self.outside_begin_end()?;
-        // HOOK(selection/feedback): GL_SELECTION_BUFFER_POINTER and
-        // GL_FEEDBACK_BUFFER_POINTER belong here, answered before the arrays.
-        self.get_array_pointer(pname)
+        match self.render_mode_pointer(pname) {
+            Some(p) => Ok(p),
+            None => self.get_array_pointer(pname),
+        }
     }
 
     /// Whether a buffer is bound to GL_ELEMENT_ARRAY_BUFFER (the C layer

@@ -91,6 +91,9 @@ impl Context {
         if let Some(v) = self.get_array_state(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.render_mode_get(pname) {
+            return Ok(v);
+        }
         if pname == GL_MAX_PIXEL_MAP_TABLE {
             return Ok((Int, vec![crate::pixel::transfer::MAX_MAP as f64]));
         }
@@ -148,6 +151,15 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => (Enum, vec![e(st.light.color_material_face.gl())]),
             GL_COLOR_MATERIAL_PARAMETER => (Enum, vec![e(st.light.color_material_mode.gl())]),
             GL_MAX_LIGHTS => (Int, vec![crate::light::MAX_LIGHTS as f64]),
+            GL_LIST_BASE => (Int, vec![self.list_state().0 as f64]),
+            GL_LIST_INDEX => (Int, vec![self.list_state().1 as f64]),
+            GL_LIST_MODE => (Enum, vec![e(self.list_state().2)]),
+            GL_MAX_LIST_NESTING => (Int, vec![crate::dlist::MAX_LIST_NESTING as f64]),
+            GL_ATTRIB_STACK_DEPTH => (Int, vec![self.attrib.depths().0 as f64]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => (Int, vec![self.attrib.depths().1 as f64]),
+            GL_MAX_ATTRIB_STACK_DEPTH | GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
+                (Int, vec![crate::api::attrib::MAX_ATTRIB_STACK_DEPTH as f64])
+            }
             GL_FOG_MODE => (
                 Enum,
                 vec![e(match st.fog.params.mode {

@@ -2,6 +2,7 @@
 //! validates everything first and changes state only when it succeeds.
 
 mod arrays;
+pub(crate) mod attrib;
 mod begin_end;
 mod buffers;
 mod fog;
@@ -10,6 +11,7 @@ mod lighting;
 mod matrix;
 mod pixels;
 mod raster_state;
+pub(crate) mod render_mode;
 mod teximage;
 mod texture;
 
