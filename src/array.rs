@@ -535,10 +535,9 @@ pub struct Batch {
     pub tex: [Vec<[f32; 4]>; MAX_UNITS],
     pub fog: Vec<f32>,
     pub secondary: Vec<[f32; 3]>,
-    /// HOOK(edge flags): the per-vertex edge flags (§2.6.2) from the edge
-    /// flag array, when enabled and the mask asks for them (else the
-    /// current flag applies). Polygon mode LINE/POINT consumes them; fill
-    /// ignores them.
+    /// The per-vertex edge flags (§2.6.2) from the edge flag array, when
+    /// enabled and the mask asks for them (else the current flag applies).
+    /// Polygon mode LINE/POINT consumes them; fill ignores them.
     pub edge_flags: Vec<bool>,
     pub from_arrays: Sourced,
     /// Empty: draw `verts` in order. Else draw `verts[e]` for each `e`

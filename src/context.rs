@@ -93,8 +93,8 @@ impl ContextBuilder {
         self.stencil_bits = bits;
         self
     }
-    /// Accumulation buffer bits per channel (recorded; the accumulation
-    /// buffer itself is not implemented yet).
+    /// Accumulation buffer bits per channel: 0 for none; any other value
+    /// gives the 16-bit signed buffer Mesa's OSMesa gives.
     pub fn accum_bits(mut self, bits: u32) -> Self {
         self.accum_bits = bits;
         self
@@ -126,6 +126,7 @@ impl ContextBuilder {
             stencil_bits,
         )?;
         let threads = self.threads.unwrap_or_else(default_threads);
+        let accum = crate::api::AccumBuffer::new(self.width, self.height, self.accum_bits)?;
         let share = self.share.unwrap_or_default();
         Ok(Context {
             st: State::new(self.width, self.height),
@@ -134,6 +135,7 @@ impl ContextBuilder {
             fb,
             threads,
             accum_bits: self.accum_bits,
+            accum,
             begin: None,
             verts: Vec::new(),
             mat_runs: Vec::new(),
@@ -144,6 +146,8 @@ impl ContextBuilder {
             sec_verts: Vec::new(),
             arrays: Default::default(),
             batch: Default::default(),
+            edge_flag_capture: false,
+            edge_flag_verts: Vec::new(),
             tex_verts: Default::default(),
             clip_verts: Vec::new(),
             clip_verts_untextured: Vec::new(),
@@ -195,6 +199,8 @@ pub struct Context {
     pub(crate) scene: Scene,
     pub(crate) threads: usize,
     pub(crate) accum_bits: u32,
+    /// The accumulation buffer (§4.2.4), empty without one.
+    pub(crate) accum: crate::api::AccumBuffer,
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
     pub(crate) verts: Vec<Vertex>,
@@ -215,6 +221,10 @@ pub struct Context {
     pub(crate) buf_ns: SharedBuffers,
     /// Scratch batch of array draws.
     pub(crate) batch: crate::array::Batch,
+    /// Edge flags recorded per vertex (§2.6.2), parallel to `verts`, while
+    /// a polygon mode is LINE or POINT (they matter nowhere else).
+    pub(crate) edge_flag_capture: bool,
+    pub(crate) edge_flag_verts: Vec<bool>,
     pub(crate) tex_verts: [Vec<[f32; 4]>; crate::texture::MAX_UNITS],
     clip_verts: Vec<ClipVert>,
     clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
@@ -283,9 +293,9 @@ impl Context {
         self.fb.stencil_bits
     }
 
-    /// Accumulation bits requested at creation.
+    /// Accumulation bits per channel of the buffer (0 or 16).
     pub fn accum_bits(&self) -> u32 {
-        self.accum_bits
+        self.accum.bits()
     }
 
     /// Records `e` in the sticky error flag unless an error is already
@@ -334,8 +344,10 @@ impl Context {
             self.fb.depth_bits,
             self.fb.stencil_bits,
         )?;
+        let accum = crate::api::AccumBuffer::new(w, h, self.accum_bits)?;
         self.scene = Scene::new(&fb);
         self.fb = fb;
+        self.accum = accum;
         Ok(())
     }
 
@@ -385,10 +397,14 @@ impl Context {
     /// The per-fragment state snapshot for the current GL state.
     pub(crate) fn frag_state(&self) -> FragState {
         let c = &self.st.color;
-        let mask = (0..4).fold(
+        let mut mask = (0..4).fold(
             0u32,
             |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m },
         );
+        // glDrawBuffer(GL_NONE): no colour is written (§4.2.1).
+        if self.st.pixel_rect.draw_buffer == crate::gl::GL_NONE {
+            mask = 0;
+        }
         let has_depth = self.fb.depth_bits > 0;
         FragState {
             depth_test: self.st.enables.depth_test && has_depth,
@@ -429,6 +445,9 @@ impl Context {
             )),
             fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
+            stipple: self.st.polygon.stipple.enabled.then(|| {
+                crate::raster::stipple::StippleMask::new(&self.st.polygon.stipple, self.fb.height)
+            }),
         }
     }
 
@@ -517,7 +536,18 @@ impl Context {
         let cvx: Vec<ClipVert<N>> = e.iter().filter_map(|i| cv.get(pick(i)).copied()).collect();
         let backx: Option<Vec<LitColor>> =
             back.map(|b| e.iter().filter_map(|i| b.get(pick(i)).copied()).collect());
+        // The edge flags are per vertex too: index them alike.
+        let flags: Vec<bool> = if self.edge_flag_capture {
+            let f = &self.edge_flag_verts;
+            e.iter()
+                .map(|i| f.get(pick(i)).copied().unwrap_or(true))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let saved = std::mem::replace(&mut self.edge_flag_verts, flags);
         self.assemble(mode, &cvx, backx.as_deref());
+        self.edge_flag_verts = saved;
     }
 
     /// Assembles, clips, sets up and bins transformed vertices.
@@ -529,6 +559,22 @@ impl Context {
     ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
+        // Mesa's state tracker gives a culled face the other face's mode,
+        // so culling one face of two modes avoids the draw pipeline.
+        let mut poly_mode = p.mode;
+        if self.st.enables.cull_face {
+            use crate::enums::Face;
+            if matches!(p.cull_face, Face::Front | Face::FrontAndBack) {
+                poly_mode[0] = poly_mode[1];
+            }
+            if matches!(p.cull_face, Face::Back | Face::FrontAndBack) {
+                poly_mode[1] = poly_mode[0];
+            }
+        }
+        let unfilled = poly_mode != [crate::enums::PolygonMode::Fill; 2];
+        // llvmpipe hands unfilled and stippled polygons to Mesa's draw
+        // pipeline, which then also applies the polygon offset.
+        let pipeline = unfilled || p.stipple.enabled;
         let ps = PrimState {
             viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
             depth_range: [v.near as f32, v.far as f32],
@@ -541,7 +587,15 @@ impl Context {
             },
             front_face: p.front_face,
             flat: p.shade_model == crate::enums::ShadeModel::Flat,
-            offset: p.offset[0].then_some((p.offset_factor, p.offset_units)),
+            offset: (p.offset[0] && !pipeline).then_some((p.offset_factor, p.offset_units)),
+            poly_mode,
+            pipeline,
+            pipe_offset: (p.offset_factor, p.offset_units, p.offset),
+            user_clip: self
+                .st
+                .transform
+                .clip
+                .clip_space(self.st.transform.projection.top()),
             point_size: self.st.raster.point_size,
             frag: self.frag_state(),
         };
@@ -561,6 +615,9 @@ impl Context {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
+            }
+            if unfilled && self.edge_flag_capture && self.edge_flag_verts.len() >= cv.len() {
+                asm = asm.with_edge_flags(&self.edge_flag_verts);
             }
             asm.run(mode, cv);
         }

@@ -9,6 +9,7 @@ pub mod gl;
 mod api;
 mod array;
 mod buffer;
+mod clip_planes;
 mod context;
 mod dlist;
 mod enums;
@@ -28,7 +29,7 @@ mod texture;
 mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
-pub use api::{BufferFormat, Elements, GetKind};
+pub use api::{AccumOp, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData};
 pub use array::{
     ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,

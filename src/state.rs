@@ -78,6 +78,8 @@ pub struct Transform {
     /// One texture matrix stack per unit (the active unit's is current:
     /// `State::texture.active`).
     pub texture: Vec<MatrixStack>,
+    /// User clip planes (§2.12).
+    pub clip: crate::clip_planes::ClipPlanes,
 }
 
 impl Default for Transform {
@@ -89,6 +91,7 @@ impl Default for Transform {
             texture: (0..MAX_TEXTURE_UNITS)
                 .map(|_| MatrixStack::new(MAX_TEXTURE_DEPTH))
                 .collect(),
+            clip: Default::default(),
         }
     }
 }
@@ -141,6 +144,12 @@ pub struct Polygon {
     pub offset_factor: f32,
     pub offset_units: f32,
     pub offset: [bool; 3],
+    /// glPolygonMode of front and back faces (§3.5.4).
+    pub mode: [PolygonMode; 2],
+    /// GL_POLYGON_SMOOTH (state only: llvmpipe draws such polygons aliased).
+    pub smooth: bool,
+    /// GL_POLYGON_STIPPLE and the pattern (table 6.13, polygon stipple).
+    pub stipple: crate::raster::stipple::Stipple,
 }
 
 impl Default for Polygon {
@@ -152,6 +161,9 @@ impl Default for Polygon {
             offset_factor: 0.0,
             offset_units: 0.0,
             offset: [false; 3],
+            mode: [PolygonMode::Fill; 2],
+            smooth: false,
+            stipple: Default::default(),
         }
     }
 }
@@ -347,6 +359,12 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    /// The current raster position (§2.13).
+    pub raster_pos: crate::api::RasterPos,
+    /// glPixelZoom, glDrawBuffer, glReadBuffer.
+    pub pixel_rect: crate::api::PixelRect,
+    /// GL_ACCUM_CLEAR_VALUE.
+    pub accum_clear: [f32; 4],
 }
 
 /// The fog group (table 6.13).
@@ -409,6 +427,9 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            raster_pos: Default::default(),
+            pixel_rect: Default::default(),
+            accum_clear: [0.0; 4],
         }
     }
 }

@@ -981,3 +981,59 @@ fn display_lists_capture_array_data_at_compile_time() {
     // The colour array was disabled: the current colour at execution.
     assert_eq!(px(&gl.read_image(), 8, 8), [0, 255, 255, 255]);
 }
+
+/// Polygon mode LINE takes the per-vertex edge flags from the edge flag
+/// array (§2.6.2), through glDrawArrays, glDrawElements and
+/// glArrayElement alike, as glEdgeFlag does in immediate mode.
+#[test]
+fn edge_flag_arrays_drive_polygon_mode_line() {
+    let quad = [2.0, 2.0, 30.0, 2.0, 30.0, 30.0, 2.0, 30.0];
+    let flags = [1u8, 0, 1, 0];
+    let setup = |gl: &mut Context| {
+        window_coords(gl);
+        gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+            .unwrap();
+    };
+    let want = {
+        let mut gl = ctx(32, 32);
+        setup(&mut gl);
+        gl.begin(Primitive::Polygon).unwrap();
+        for i in 0..4 {
+            gl.edge_flag(flags[i] != 0);
+            gl.vertex(quad[2 * i], quad[2 * i + 1], 0.0, 1.0);
+        }
+        gl.end().unwrap();
+        gl.read_image()
+    };
+    let with = |draw: &dyn Fn(&mut Context)| {
+        let mut gl = ctx(32, 32);
+        setup(&mut gl);
+        gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::floats(&quad))
+            .unwrap();
+        gl.edge_flag_pointer(0, ArrayPointer::bytes(flags.to_vec()))
+            .unwrap();
+        gl.enable_client_state(ClientArray::Vertex).unwrap();
+        gl.enable_client_state(ClientArray::EdgeFlag).unwrap();
+        draw(&mut gl);
+        assert_eq!(gl.get_error(), None);
+        gl.read_image()
+    };
+    let arrays = with(&|gl| gl.draw_arrays(Primitive::Polygon, 0, 4).unwrap());
+    let elements = with(&|gl| {
+        gl.draw_elements(Primitive::Polygon, Elements::U8(&[0, 1, 2, 3]))
+            .unwrap()
+    });
+    let element = with(&|gl| {
+        gl.begin(Primitive::Polygon).unwrap();
+        for i in 0..4 {
+            gl.array_element(i).unwrap();
+        }
+        gl.end().unwrap();
+    });
+    // Two of the four edges are drawn: not all, not none.
+    let lit = want.pixels().filter(|p| p.0[0] != 0).count();
+    assert!(lit > 20 && lit < 100, "{lit} pixels on the edges");
+    assert!(arrays == want, "glDrawArrays");
+    assert!(elements == want, "glDrawElements");
+    assert!(element == want, "glArrayElement");
+}

@@ -14,6 +14,8 @@ mod lists;
 mod missing;
 mod multitex;
 mod osmesa;
+mod pixels;
+mod polygon;
 mod select;
 mod teximage;
 mod texture;

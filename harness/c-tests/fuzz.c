@@ -307,8 +307,9 @@ static void expect_missing(void)
     GLuint names[4] = {0};
     glLineStipple(1, 0xF0F0);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
+    /* Implemented: the context has no accumulation buffer. */
     glAccum(GL_ACCUM, 1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glAccum");
+    EXPECT_ERR(GL_INVALID_OPERATION, "glAccum without an accumulation buffer");
     /* Formerly unimplemented, now real checks (arrays.c has the rest). */
     glDrawArrays(GL_TRIANGLES, 0, -1);
     EXPECT_ERR(GL_INVALID_VALUE, "glDrawArrays(count -1)");
@@ -318,18 +319,11 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
-    glPolygonMode(GL_FRONT, GL_POINT);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode(GL_FRONT)");
-    glClipPlane(GL_CLIP_PLANE0, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glClipPlane");
     glLineWidth(-1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonMode");
-    glPolygonStipple(NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPolygonStipple");
     glPixelZoom(2.0f, 2.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glPixelZoom");
+    EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
+    glPixelZoom(1.0f, 1.0f);
     {
         GLuint l = glGenLists(2);
         CHECK(l != 0 && glIsList(l) && glIsList(l + 1), "glGenLists makes empty lists");
@@ -500,6 +494,17 @@ static void section_errors(void)
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
+    glEnable(GL_CLIP_PLANE0 + 8);
+    EXPECT_ERR(GL_INVALID_ENUM, "glEnable(GL_CLIP_PLANE0 + 8) (GL_MAX_CLIP_PLANES is 8)");
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FRONT);
+    EXPECT_ERR(GL_INVALID_ENUM, "glPolygonMode(bad mode)");
+    glPolygonMode(GL_FRONT_FACE, GL_LINE);
+    EXPECT_ERR(GL_INVALID_ENUM, "glPolygonMode(bad face)");
+    {
+        GLdouble eq[4];
+        glGetClipPlane(GL_LIGHT0, eq);
+        EXPECT_ERR(GL_INVALID_ENUM, "glGetClipPlane(bad plane)");
+    }
 
     /* Bad values (GL_INVALID_VALUE). */
 #define VALUE_ERR(call, what)                  \
@@ -1141,9 +1146,8 @@ static void section_fuzz(void)
                 snprintf(what, sizeof what, "glDrawArrays(0x%x, %d, %d)", e1, first, count);
                 break;
             }
-            switch (rnd() % 3) {
+            switch (rnd() % 2) {
             case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
-            case 1: glPixelZoom(rnd_float(), rnd_float()); break;
             default: glLineWidth(rnd_float());
             }
             want = GL_INVALID_OPERATION;

@@ -12,27 +12,33 @@
 
 use softgl_harness::compare::run_with_timeout;
 use softgl_harness::{build_softgl, compile_c, out_dir, root, system_osmesa_available, LinkWith};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Duration;
 
+/// The C test programs in harness/c-tests/ (`<name>.c`), and whether each
+/// also runs on the system libOSMesa (with the argument "mesa": checks where
+/// softgl follows the spec and Mesa does not are skipped there).
+const PROGRAMS: &[(&str, bool)] = &[
+    ("fuzz", false),
+    ("threads", false),
+    ("lighting", true),
+    ("texture", true),
+    ("select", true),
+    ("polygon", true),
+    ("pixels", true),
+    ("arrays", true),
+];
+
 struct Built {
-    fuzz: PathBuf,
-    threads: PathBuf,
-    lighting: PathBuf,
-    /// lighting.c linked with the system libOSMesa, where installed.
-    lighting_mesa: Option<PathBuf>,
-    texture: PathBuf,
-    texture_mesa: Option<PathBuf>,
-    arrays: PathBuf,
-    arrays_mesa: Option<PathBuf>,
-    select: PathBuf,
-    select_mesa: Option<PathBuf>,
+    /// name → (linked with softgl, linked with the system libOSMesa).
+    exes: HashMap<&'static str, (PathBuf, Option<PathBuf>)>,
     out: PathBuf,
 }
 
-/// Builds libsoftgl.so and both programs once per test process.
+/// Builds libsoftgl.so and every program once per test process.
 fn built() -> &'static Built {
     static B: OnceLock<Built> = OnceLock::new();
     B.get_or_init(|| {
@@ -40,94 +46,36 @@ fn built() -> &'static Built {
         let out = out_dir("c-tests");
         let src = root().join("harness/c-tests");
         let inc = vec![src.clone()];
-        let fuzz = out.join("fuzz");
-        let threads = out.join("threads");
-        compile_c(&src.join("fuzz.c"), &fuzz, LinkWith::Softgl, &lib, &inc);
-        compile_c(
-            &src.join("threads.c"),
-            &threads,
-            LinkWith::Softgl,
-            &lib,
-            &inc,
-        );
-        let lighting = out.join("lighting");
-        compile_c(
-            &src.join("lighting.c"),
-            &lighting,
-            LinkWith::Softgl,
-            &lib,
-            &inc,
-        );
-        let lighting_mesa = system_osmesa_available().then(|| {
-            let exe = out.join("lighting-mesa");
-            compile_c(
-                &src.join("lighting.c"),
-                &exe,
-                LinkWith::SystemOsmesa,
-                &lib,
-                &inc,
-            );
-            exe
-        });
-        let texture = out.join("texture");
-        compile_c(
-            &src.join("texture.c"),
-            &texture,
-            LinkWith::Softgl,
-            &lib,
-            &inc,
-        );
-        let texture_mesa = system_osmesa_available().then(|| {
-            let exe = out.join("texture-mesa");
-            compile_c(
-                &src.join("texture.c"),
-                &exe,
-                LinkWith::SystemOsmesa,
-                &lib,
-                &inc,
-            );
-            exe
-        });
-        let arrays = out.join("arrays");
-        compile_c(&src.join("arrays.c"), &arrays, LinkWith::Softgl, &lib, &inc);
-        let arrays_mesa = system_osmesa_available().then(|| {
-            let exe = out.join("arrays-mesa");
-            compile_c(
-                &src.join("arrays.c"),
-                &exe,
-                LinkWith::SystemOsmesa,
-                &lib,
-                &inc,
-            );
-            exe
-        });
-        let select = out.join("select");
-        compile_c(&src.join("select.c"), &select, LinkWith::Softgl, &lib, &inc);
-        let select_mesa = system_osmesa_available().then(|| {
-            let exe = out.join("select-mesa");
-            compile_c(
-                &src.join("select.c"),
-                &exe,
-                LinkWith::SystemOsmesa,
-                &lib,
-                &inc,
-            );
-            exe
-        });
-        Built {
-            arrays,
-            arrays_mesa,
-            fuzz,
-            select,
-            select_mesa,
-            threads,
-            lighting,
-            lighting_mesa,
-            texture,
-            texture_mesa,
-            out,
+        let mut exes = HashMap::new();
+        for &(name, on_mesa) in PROGRAMS {
+            let c = src.join(format!("{name}.c"));
+            let exe = out.join(name);
+            compile_c(&c, &exe, LinkWith::Softgl, &lib, &inc);
+            let mesa = (on_mesa && system_osmesa_available()).then(|| {
+                let exe = out.join(format!("{name}-mesa"));
+                compile_c(&c, &exe, LinkWith::SystemOsmesa, &lib, &inc);
+                exe
+            });
+            exes.insert(name, (exe, mesa));
         }
+        Built { exes, out }
     })
+}
+
+/// The program `name` linked with softgl.
+fn exe(name: &str) -> &'static Path {
+    &built().exes[name].0
+}
+
+/// Runs program `name` on the system libOSMesa with "mesa" and at least
+/// `min_checks` checks, where libOSMesa is installed.
+fn run_on_mesa(name: &str, min_checks: usize) {
+    match &built().exes[name].1 {
+        Some(exe) => {
+            run(exe, &["mesa"], min_checks);
+        }
+        None => eprintln!("system libOSMesa not installed: {name} checks not run on Mesa"),
+    }
 }
 
 /// Runs `exe args`, returns its output; panics unless it exited 0 with no
@@ -173,20 +121,20 @@ fn run(exe: &Path, args: &[&str], min_checks: usize) -> String {
 
 #[test]
 fn gl_calls_without_a_context_do_nothing() {
-    let out = run(&built().fuzz, &["nocontext"], 19);
+    let out = run(exe("fuzz"), &["nocontext"], 19);
     assert!(out.contains("ok glGetError without a context"));
 }
 
 #[test]
 fn osmesa_misuse_is_refused() {
-    let out = run(&built().fuzz, &["osmesa"], 60);
+    let out = run(exe("fuzz"), &["osmesa"], 60);
     assert!(out.contains("ok MakeCurrent with 2^30 x 2^30 fails"));
     assert!(out.contains("ok errors belong to their context"));
 }
 
 #[test]
 fn every_entry_point_reports_its_spec_errors() {
-    let out = run(&built().fuzz, &["errors"], 160);
+    let out = run(exe("fuzz"), &["errors"], 160);
     for want in [
         "ok glBegin(bad mode)",
         "ok the first of three errors is kept",
@@ -196,7 +144,7 @@ fn every_entry_point_reports_its_spec_errors() {
         "ok one more push on the projection stack",
         "ok one more push on the texture stack",
         "ok glReadPixels(2^30 x 2^30, NULL)",
-        "ok unimplemented glAccum",
+        "ok glAccum without an accumulation buffer",
     ] {
         assert!(out.contains(want), "missing check {want:?}");
     }
@@ -204,7 +152,7 @@ fn every_entry_point_reports_its_spec_errors() {
 
 #[test]
 fn lighting_errors_and_queries() {
-    let out = run(&built().lighting, &[], 60);
+    let out = run(exe("lighting"), &[], 60);
     assert!(out.contains("ok spot direction rotated, not translated"));
 }
 
@@ -212,34 +160,24 @@ fn lighting_errors_and_queries() {
 /// the reference pages and Mesa does not, skipped there).
 #[test]
 fn lighting_expectations_hold_on_mesa() {
-    match &built().lighting_mesa {
-        Some(exe) => {
-            run(exe, &["mesa"], 60);
-        }
-        None => eprintln!("system libOSMesa not installed: lighting checks not run on Mesa"),
-    }
+    run_on_mesa("lighting", 60);
 }
 
 #[test]
 fn texture_errors_and_queries() {
-    let out = run(&built().texture, &[], 70);
+    let out = run(exe("texture"), &[], 70);
     assert!(out.contains("ok a texture of the share list is a texture here"));
 }
 
 /// The texture expectations hold on Mesa too (minus the marked ones).
 #[test]
 fn texture_expectations_hold_on_mesa() {
-    match &built().texture_mesa {
-        Some(exe) => {
-            run(exe, &["mesa"], 70);
-        }
-        None => eprintln!("system libOSMesa not installed: texture checks not run on Mesa"),
-    }
+    run_on_mesa("texture", 70);
 }
 
 #[test]
 fn array_buffer_and_secondary_color_errors_and_queries() {
-    let out = run(&built().arrays, &[], 140);
+    let out = run(exe("arrays"), &[], 140);
     assert!(out.contains("ok a write through a READ_ONLY mapping is discarded"));
     assert!(out.contains("ok a buffer of the share list is a buffer here"));
 }
@@ -247,17 +185,12 @@ fn array_buffer_and_secondary_color_errors_and_queries() {
 /// The array expectations hold on Mesa too (minus the marked ones).
 #[test]
 fn array_expectations_hold_on_mesa() {
-    match &built().arrays_mesa {
-        Some(exe) => {
-            run(exe, &["mesa"], 135);
-        }
-        None => eprintln!("system libOSMesa not installed: array checks not run on Mesa"),
-    }
+    run_on_mesa("arrays", 135);
 }
 
 #[test]
 fn selection_and_feedback_errors_and_results() {
-    let out = run(&built().select, &[], 73);
+    let out = run(exe("select"), &[], 73);
     assert!(out.contains("ok z 0 and 1 scale to 0 and 2^32-1"));
     assert!(out.contains("ok one more glPushName"));
 }
@@ -266,22 +199,43 @@ fn selection_and_feedback_errors_and_results() {
 /// marked ones).
 #[test]
 fn selection_and_feedback_expectations_hold_on_mesa() {
-    match &built().select_mesa {
-        Some(exe) => {
-            run(exe, &["mesa"], 69);
-        }
-        None => eprintln!("system libOSMesa not installed: selection checks not run on Mesa"),
-    }
+    run_on_mesa("select", 69);
+}
+
+#[test]
+fn polygon_and_clip_plane_errors_and_queries() {
+    let out = run(exe("polygon"), &[], 46);
+    assert!(out.contains("ok glEdgeFlag(2) is true"));
+    assert!(out.contains("ok the plane is stored times the inverse modelview"));
+}
+
+/// The polygon expectations hold on Mesa too (minus the marked one).
+#[test]
+fn polygon_expectations_hold_on_mesa() {
+    run_on_mesa("polygon", 45);
+}
+
+/// Raster position, pixel rectangles, bitmaps, buffers and the
+/// accumulation buffer (harness/c-tests/pixels.c).
+#[test]
+fn pixel_rectangle_errors_and_queries() {
+    run(exe("pixels"), &[], 80);
+}
+
+/// The pixel-rectangle expectations hold on Mesa too.
+#[test]
+fn pixel_rectangle_expectations_hold_on_mesa() {
+    run_on_mesa("pixels", 80);
 }
 
 #[test]
 fn read_pixels_with_null_still_reports_errors() {
-    run(&built().fuzz, &["nullread"], 6);
+    run(exe("fuzz"), &["nullread"], 6);
 }
 
 #[test]
 fn destroying_the_current_context() {
-    run(&built().fuzz, &["destroy"], 12);
+    run(exe("fuzz"), &["destroy"], 12);
 }
 
 #[test]
@@ -292,7 +246,7 @@ fn random_call_sequences() {
         } else {
             &["fuzz", seed]
         };
-        let out = run(&built().fuzz, args, 7);
+        let out = run(exe("fuzz"), args, 7);
         let line = out
             .lines()
             .find(|l| l.starts_with("fuzz: "))
@@ -303,7 +257,7 @@ fn random_call_sequences() {
 
 #[test]
 fn two_threads_render_concurrently() {
-    let out = run(&built().threads, &[], 28);
+    let out = run(exe("threads"), &[], 28);
     assert!(
         out.contains("ok different scenes: thread 1's 25 frames equal the single-thread render")
     );

@@ -244,6 +244,11 @@ impl Context {
         })
     }
 
+    /// Whether a polygon mode is LINE or POINT (edge flags then matter).
+    fn unfilled(&self) -> bool {
+        self.st.polygon.mode != [crate::enums::PolygonMode::Fill; 2]
+    }
+
     /// What a draw gathers now: the textured units, fog coordinates when
     /// fog uses them, secondary colours when the colour sum adds them.
     fn gather_mask(&self) -> GatherMask {
@@ -251,7 +256,7 @@ impl Context {
             tex_units: self.textured_units() | self.feedback_units(),
             fog: self.st.fog.enabled && self.st.fog.coord_src,
             secondary: !self.st.light.enabled && self.st.enables.color_sum,
-            edge_flags: false,
+            edge_flags: self.unfilled(),
         }
     }
 
@@ -343,11 +348,21 @@ impl Context {
                 self.sec_verts.resize(n, [s[0], s[1], s[2]]);
             }
         }
-        // HOOK(edge flags): batch.edge_flags goes to polygon-mode assembly.
+        // Edge flags (§2.6.2) for polygon mode LINE/POINT.
+        self.edge_flag_capture = self.unfilled();
+        self.edge_flag_verts.clear();
+        if self.edge_flag_capture {
+            if src.edge_flags && batch.edge_flags.len() == n {
+                self.edge_flag_verts.extend_from_slice(&batch.edge_flags);
+            } else {
+                self.edge_flag_verts.resize(n, self.st.current.edge_flag);
+            }
+        }
         let elements = (!batch.elements.is_empty()).then_some(&batch.elements[..]);
         self.draw_indexed(mode, draw_verts, elements);
         self.verts = verts;
         self.tex_capture = 0;
+        self.edge_flag_capture = false;
         Ok(())
     }
 

@@ -203,6 +203,7 @@ impl Context {
         let st = &mut self.st;
         if m & GL_CURRENT_BIT != 0 {
             st.current = s.current.clone();
+            st.raster_pos = s.raster_pos;
         }
         if m & GL_POINT_BIT != 0 {
             st.raster.point_size = s.raster.point_size;
@@ -211,9 +212,14 @@ impl Context {
             st.raster.line_width = s.raster.line_width;
         }
         if m & GL_POLYGON_BIT != 0 {
-            let shade = st.polygon.shade_model;
+            // The shade model is lighting state, the pattern its own group.
+            let (shade, rows) = (st.polygon.shade_model, st.polygon.stipple.rows);
             st.polygon = s.polygon;
             st.polygon.shade_model = shade;
+            st.polygon.stipple.rows = rows;
+        }
+        if m & GL_POLYGON_STIPPLE_BIT != 0 {
+            st.polygon.stipple.rows = s.polygon.stipple.rows;
         }
         if m & GL_LIGHTING_BIT != 0 {
             st.light = s.light.clone();
@@ -233,9 +239,14 @@ impl Context {
         }
         if m & GL_TRANSFORM_BIT != 0 {
             st.transform.mode = s.transform.mode;
+            st.transform.clip.eye = s.transform.clip.eye;
         }
         if m & GL_COLOR_BUFFER_BIT != 0 {
             st.color = s.color;
+            st.pixel_rect.draw_buffer = s.pixel_rect.draw_buffer;
+        }
+        if m & GL_ACCUM_BUFFER_BIT != 0 {
+            st.accum_clear = s.accum_clear;
         }
         if m & GL_HINT_BIT != 0 {
             st.hints = s.hints;
@@ -245,6 +256,8 @@ impl Context {
         }
         if m & GL_PIXEL_MODE_BIT != 0 {
             st.transfer = s.transfer.clone();
+            st.pixel_rect.zoom = s.pixel_rect.zoom;
+            st.pixel_rect.read_buffer = s.pixel_rect.read_buffer;
         }
         if m & GL_LIST_BIT != 0 {
             self.dl.base = f.list_base;

@@ -22,6 +22,8 @@ impl Context {
         self.fog_verts.clear();
         self.sec_capture = !self.st.light.enabled && self.st.enables.color_sum;
         self.sec_verts.clear();
+        self.edge_flag_capture = self.st.polygon.mode != [crate::enums::PolygonMode::Fill; 2];
+        self.edge_flag_verts.clear();
         for t in &mut self.tex_verts {
             t.clear();
         }
@@ -63,6 +65,9 @@ impl Context {
                 let s = self.st.current.secondary_color;
                 self.sec_verts.push([s[0], s[1], s[2]]);
             }
+            if self.edge_flag_capture {
+                self.edge_flag_verts.push(self.st.current.edge_flag);
+            }
             let mut m = self.tex_capture;
             while m != 0 {
                 let u = m.trailing_zeros() as usize;
@@ -70,6 +75,12 @@ impl Context {
                 self.tex_verts[u].push(self.st.current.texcoord[u]);
             }
         }
+    }
+
+    /// glEdgeFlag: the current edge flag (GL 1.5 §2.6.2), legal anywhere.
+    pub fn edge_flag(&mut self, flag: bool) {
+        compile!(self, |c| c.edge_flag(flag));
+        self.st.current.edge_flag = flag;
     }
 
     /// glColor4f: the current colour (GL 1.5 §2.7).

@@ -1,22 +1,29 @@
 //! GL commands, one file per area of the specification. Each command
 //! validates everything first and changes state only when it succeeds.
 
+mod accum;
 mod arrays;
 pub(crate) mod attrib;
 mod begin_end;
 mod buffers;
+mod draw_pixels;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod polygon;
+mod raster_pos;
 mod raster_state;
 pub(crate) mod render_mode;
 mod teximage;
 mod texture;
 
+pub use accum::{AccumBuffer, AccumOp};
 pub use arrays::Elements;
 pub use begin_end::convert;
+pub use draw_pixels::PixelRect;
 pub use get::GetKind;
 pub use pixels::BufferFormat;
+pub use raster_pos::RasterPos;
 pub use teximage::{ImageTarget, PixelData};

@@ -1,5 +1,6 @@
 //! The fast fill kernel for the commonest triangle state: untextured, no
-//! fog, alpha test, stencil, logic op, blending or colour sum — only the
+//! fog, alpha test, stencil, logic op, blending, colour sum or polygon
+//! stipple — only the
 //! depth test (any function, with or without the write) and the colour
 //! mask. Each depth function gets its own instantiation, and a block of 8
 //! pixels is tested, shaded and written with whole-block selects, so the
@@ -22,6 +23,7 @@ pub(super) fn fits(st: &FragState) -> bool {
         && st.logic_op.is_none()
         && st.blend.is_none()
         && !st.varyings.color_sum
+        && st.stipple.is_none()
 }
 
 /// Rasterizes `t` within `r` (already clipped to the tile). `flat` is the
