@@ -497,6 +497,7 @@ impl Context {
             };
             lighter.shade(verts, runs, &mut front, &mut back);
         }
+        let sizes = self.point_sizes(mode, verts);
         let lit_colors = lit.then_some(&front[..]);
         let back_colors = two_side.then_some(&back[..]);
         if self.tex_capture != 0 {
@@ -505,7 +506,7 @@ impl Context {
             self.texcoords_into(verts, &mut cv);
             self.fog_into(verts, &mut cv);
             self.secondary_into(lit, &mut cv);
-            self.assemble_indexed(mode, &cv, back_colors, elements);
+            self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
@@ -513,7 +514,7 @@ impl Context {
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.fog_into(verts, &mut cv);
             self.secondary_into(lit, &mut cv);
-            self.assemble_indexed(mode, &cv, back_colors, elements);
+            self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
             self.clip_verts_untextured = cv;
         }
         self.lit_front = front;
@@ -527,15 +528,18 @@ impl Context {
         mode: Primitive,
         cv: &[ClipVert<N>],
         back: Option<&[LitColor]>,
+        sizes: Option<&[f32]>,
         elements: Option<&[u32]>,
     ) {
         let Some(e) = elements else {
-            return self.assemble(mode, cv, back);
+            return self.assemble(mode, cv, back, sizes);
         };
         let pick = |i: &u32| *i as usize;
         let cvx: Vec<ClipVert<N>> = e.iter().filter_map(|i| cv.get(pick(i)).copied()).collect();
         let backx: Option<Vec<LitColor>> =
             back.map(|b| e.iter().filter_map(|i| b.get(pick(i)).copied()).collect());
+        let sizesx: Option<Vec<f32>> =
+            sizes.map(|z| e.iter().filter_map(|i| z.get(pick(i)).copied()).collect());
         // The edge flags are per vertex too: index them alike.
         let flags: Vec<bool> = if self.edge_flag_capture {
             let f = &self.edge_flag_verts;
@@ -546,7 +550,7 @@ impl Context {
             Vec::new()
         };
         let saved = std::mem::replace(&mut self.edge_flag_verts, flags);
-        self.assemble(mode, &cvx, backx.as_deref());
+        self.assemble(mode, &cvx, backx.as_deref(), sizesx.as_deref());
         self.edge_flag_verts = saved;
     }
 
@@ -556,6 +560,7 @@ impl Context {
         mode: Primitive,
         cv: &[ClipVert<N>],
         back: Option<&[LitColor]>,
+        sizes: Option<&[f32]>,
     ) {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
@@ -575,6 +580,7 @@ impl Context {
         // llvmpipe hands unfilled and stippled polygons to Mesa's draw
         // pipeline, which then also applies the polygon offset.
         let pipeline = unfilled || p.stipple.enabled;
+        let r = &self.st.raster;
         let ps = PrimState {
             viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
             depth_range: [v.near as f32, v.far as f32],
@@ -596,7 +602,21 @@ impl Context {
                 .transform
                 .clip
                 .clip_space(self.st.transform.projection.top()),
-            point_size: self.st.raster.point_size,
+            // Sizes and widths are clamped to the implementation's ranges
+            // (Mesa clamps them in its state) before rasterization.
+            point_size: r
+                .point
+                .clamped(r.point_size)
+                .min(crate::raster::points::MAX_POINT_SIZE),
+            point_smooth: r.point_smooth,
+            line: crate::raster::lines::LineStyle {
+                width: r.line_width.min(crate::api::MAX_LINE_WIDTH),
+                smooth: r.line_smooth,
+                stipple: r.line_stipple.then_some(crate::raster::lines::Stipple {
+                    pattern: r.stipple_pattern,
+                    factor: r.stipple_factor,
+                }),
+            },
             frag: self.frag_state(),
         };
         if self.modes.mode != crate::enums::RenderMode::Render {
@@ -610,6 +630,9 @@ impl Context {
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
             }
+            if let Some(s) = sizes {
+                asm = asm.with_point_sizes(s);
+            }
             asm.run(mode, cv);
         } else if !ps.clip.is_empty() {
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
@@ -619,8 +642,37 @@ impl Context {
             if unfilled && self.edge_flag_capture && self.edge_flag_verts.len() >= cv.len() {
                 asm = asm.with_edge_flags(&self.edge_flag_verts);
             }
+            if let Some(s) = sizes {
+                asm = asm.with_point_sizes(s);
+            }
             asm.run(mode, cv);
         }
+    }
+
+    /// The derived size of each point (GL 1.5 §3.3) when glPointParameter
+    /// attenuates sizes, from the vertex's eye-space z; None when every
+    /// point has the (clamped) glPointSize.
+    fn point_sizes(&self, mode: Primitive, verts: &[Vertex]) -> Option<Vec<f32>> {
+        let r = &self.st.raster;
+        if mode != Primitive::Points || !r.point.attenuated() {
+            return None;
+        }
+        // Mesa clamps the attenuated size to the implementation's range as
+        // well (its STATE_POINT_SIZE_CLAMPED).
+        let mut p = r.point;
+        p.size_min = p.size_min.max(1.0);
+        p.size_max = p.size_max.min(crate::raster::points::MAX_POINT_SIZE);
+        let m = self.st.transform.modelview.top();
+        Some(
+            verts
+                .iter()
+                .map(|v| {
+                    let o = v.obj;
+                    let z = ((m.0[2] * o[0] + m.0[6] * o[1]) + m.0[10] * o[2]) + m.0[14] * o[3];
+                    p.derived_size(r.point_size, z)
+                })
+                .collect(),
+        )
     }
 
     /// Texture coordinates of the textured units into the vertices'

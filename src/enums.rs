@@ -172,6 +172,16 @@ pub enum Cap {
     ClipPlane(u8),
     PolygonStipple,
     PolygonSmooth,
+    /// GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE,
+    /// GL_SAMPLE_COVERAGE (§3.2.1, §4.1.3): state only, as the OSMesa
+    /// buffer has no multisample buffer (GL_SAMPLE_BUFFERS is 0).
+    Multisample,
+    SampleAlphaToCoverage,
+    SampleAlphaToOne,
+    SampleCoverage,
+    LineSmooth,
+    LineStipple,
+    PointSmooth,
 }
 
 impl TryFrom<u32> for Cap {
@@ -211,6 +221,13 @@ impl TryFrom<u32> for Cap {
             }
             GL_POLYGON_STIPPLE => Cap::PolygonStipple,
             GL_POLYGON_SMOOTH => Cap::PolygonSmooth,
+            GL_MULTISAMPLE => Cap::Multisample,
+            GL_SAMPLE_ALPHA_TO_COVERAGE => Cap::SampleAlphaToCoverage,
+            GL_SAMPLE_ALPHA_TO_ONE => Cap::SampleAlphaToOne,
+            GL_SAMPLE_COVERAGE => Cap::SampleCoverage,
+            GL_LINE_SMOOTH => Cap::LineSmooth,
+            GL_LINE_STIPPLE => Cap::LineStipple,
+            GL_POINT_SMOOTH => Cap::PointSmooth,
             _ if Cap::is_known_unimplemented(v) => return Err(Error::InvalidOperation),
             _ => return Err(Error::InvalidEnum),
         })
@@ -247,6 +264,13 @@ impl Cap {
             Cap::ClipPlane(i) => GL_CLIP_PLANE0 + i as u32,
             Cap::PolygonStipple => GL_POLYGON_STIPPLE,
             Cap::PolygonSmooth => GL_POLYGON_SMOOTH,
+            Cap::Multisample => GL_MULTISAMPLE,
+            Cap::SampleAlphaToCoverage => GL_SAMPLE_ALPHA_TO_COVERAGE,
+            Cap::SampleAlphaToOne => GL_SAMPLE_ALPHA_TO_ONE,
+            Cap::SampleCoverage => GL_SAMPLE_COVERAGE,
+            Cap::LineSmooth => GL_LINE_SMOOTH,
+            Cap::LineStipple => GL_LINE_STIPPLE,
+            Cap::PointSmooth => GL_POINT_SMOOTH,
         }
     }
 
@@ -255,16 +279,7 @@ impl Cap {
     pub fn is_known_unimplemented(v: u32) -> bool {
         matches!(
             v,
-            GL_AUTO_NORMAL
-                | GL_LINE_SMOOTH
-                | GL_LINE_STIPPLE
-                | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4
-                | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
-                | GL_MULTISAMPLE
-                | GL_POINT_SMOOTH
-                | GL_SAMPLE_ALPHA_TO_COVERAGE
-                | GL_SAMPLE_ALPHA_TO_ONE
-                | GL_SAMPLE_COVERAGE
+            GL_AUTO_NORMAL | GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4 | GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4
         )
     }
 }

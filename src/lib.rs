@@ -30,7 +30,7 @@ mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{AccumOp, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
-pub use api::{ImageTarget, PixelData};
+pub use api::{ImageTarget, PixelData, PointParam};
 pub use array::{
     ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
     InterleavedFormat, Sourced,

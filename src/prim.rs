@@ -29,8 +29,12 @@ pub struct PrimState {
     pub cull: Option<Face>,
     pub front_face: FrontFace,
     pub flat: bool,
-    /// glPointSize.
+    /// glPointSize, clamped to the glPointParameter range.
     pub point_size: f32,
+    /// GL_POINT_SMOOTH.
+    pub point_smooth: bool,
+    /// glLineWidth, GL_LINE_SMOOTH, glLineStipple.
+    pub line: crate::raster::lines::LineStyle,
     /// Polygon offset (factor, units) for filled polygons, when enabled
     /// and applied by setup (outside the draw pipeline).
     pub offset: Option<(f32, f32)>,
@@ -134,6 +138,10 @@ pub struct Assembler<'a> {
     sink: Option<&'a mut dyn PrimSink>,
     /// glEdgeFlag of each vertex (None: all true).
     edge_flags: Option<&'a [bool]>,
+    /// Derived point sizes per vertex, when attenuated (GL 1.5 §3.3).
+    point_sizes: Option<&'a [f32]>,
+    /// The line stipple counter (GL 1.5 §3.4.3).
+    stipple_counter: f32,
 }
 
 impl<'a> Assembler<'a> {
@@ -148,6 +156,8 @@ impl<'a> Assembler<'a> {
             back: None,
             sink: None,
             edge_flags: None,
+            point_sizes: None,
+            stipple_counter: 0.0,
         }
     }
 
@@ -162,6 +172,8 @@ impl<'a> Assembler<'a> {
             back: None,
             sink: Some(sink),
             edge_flags: None,
+            point_sizes: None,
+            stipple_counter: 0.0,
         }
     }
 
@@ -179,6 +191,12 @@ impl<'a> Assembler<'a> {
         } else {
             dot4(&self.ps.user_clip.planes[k - 6], c)
         }
+    }
+
+    /// Attenuated points: each vertex's derived size.
+    pub fn with_point_sizes(mut self, sizes: &'a [f32]) -> Self {
+        self.point_sizes = Some(sizes);
+        self
     }
 
     /// Two-sided lighting: polygons facing back take these colours (§2.14.1).
@@ -222,10 +240,13 @@ impl<'a> Assembler<'a> {
             }
             Primitive::Lines => {
                 for i in (0..n / 2 * 2).step_by(2) {
+                    // The stipple restarts with every segment (§3.4.3).
+                    self.stipple_counter = 0.0;
                     self.line(v, i, i + 1);
                 }
             }
             Primitive::LineStrip | Primitive::LineLoop => {
+                self.stipple_counter = 0.0;
                 if n >= 2 {
                     for i in 0..n - 1 {
                         self.line(v, i, i + 1);
@@ -311,18 +332,31 @@ impl<'a> Assembler<'a> {
             return;
         }
         let w = self.win[i];
-        self.emit_point(&w, &v[i].v);
+        let size = self.point_sizes.map_or(self.ps.point_size, |s| s[i]);
+        self.emit_point(&w, &v[i].v, size, self.point_sizes.is_some());
     }
 
-    /// Sets up and bins a point at a window-space vertex (or hands it to
-    /// the selection/feedback sink).
-    fn emit_point(&mut self, w: &WinVert, attrs: &[f32]) {
+    /// Sets up and bins a point of `size` at a window-space vertex (or
+    /// hands it to the selection/feedback sink).
+    fn emit_point(&mut self, w: &WinVert, attrs: &[f32], size: f32, attenuated: bool) {
         if let Some(s) = self.sink.as_deref_mut() {
             s.point(w, attrs);
             return;
         }
-        let (size, clip, fb_h) = (self.ps.point_size, self.ps.clip, self.ps.fb_h);
-        if let Some(p) = setup::setup_point(w, attrs, size, clip, fb_h, self.state) {
+        if self.ps.point_smooth {
+            crate::raster::points::smooth_point(
+                self.scene,
+                w,
+                attrs,
+                size,
+                attenuated,
+                &self.ps.frag.varyings,
+                self.ps.clip,
+                self.state,
+            );
+        } else if let Some(p) =
+            setup::setup_point(w, attrs, size, self.ps.clip, self.ps.fb_h, self.state)
+        {
             self.scene.add_point(p);
         }
     }
@@ -379,17 +413,23 @@ impl<'a> Assembler<'a> {
         self.emit_line(&wa, &wb, [&pa, &pb], flat.as_ref().map(|f| &f[..]));
     }
 
-    /// Sets up and bins a line between window-space vertices (or hands it
-    /// to the selection/feedback sink).
+    /// Draws a line between window-space vertices (wide, stippled, smooth
+    /// as the line state says), or hands it to the selection/feedback sink.
     fn emit_line(&mut self, wa: &WinVert, wb: &WinVert, attrs: [&[f32]; 2], flat: Option<&[f32]>) {
         if let Some(s) = self.sink.as_deref_mut() {
             s.line([wa, wb], attrs);
             return;
         }
-        let (clip, fb_h, sum) = (self.ps.clip, self.ps.fb_h, self.sum());
-        if let Some(l) = setup::setup_line(wa, wb, attrs, flat, sum, clip, fb_h, self.state) {
-            self.scene.add_line(l);
-        }
+        use crate::raster::lines::{draw_line, LineCtx, LineEnd};
+        let cx = LineCtx {
+            style: &self.ps.line,
+            var: &self.ps.frag.varyings,
+            flat,
+            clip: self.ps.clip,
+            state: self.state,
+        };
+        let (ea, eb) = (LineEnd::new(*wa, attrs[0]), LineEnd::new(*wb, attrs[1]));
+        draw_line(self.scene, &cx, &ea, &eb, &mut self.stipple_counter);
     }
 
     /// Window coordinates of a vertex made by the clipper: Mesa computes
@@ -405,10 +445,6 @@ impl<'a> Assembler<'a> {
             z: c.clip[2] * oow * ((f - n) * 0.5) + (f + n) * 0.5,
             oow,
         }
-    }
-
-    fn sum(&self) -> bool {
-        self.ps.frag.varyings.color_sum
     }
 
     /// Whether triangle `idx` faces back, for two-sided lighting: from the

@@ -323,18 +323,57 @@ impl Default for PixelStore {
     }
 }
 
-/// Point and line rasterization state that exists so far.
+/// Point and line rasterization state (tables 6.11, 6.12).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Raster {
     pub point_size: f32,
+    pub point_smooth: bool,
+    /// glPointParameter.
+    pub point: crate::raster::points::PointParams,
     pub line_width: f32,
+    pub line_smooth: bool,
+    pub line_stipple: bool,
+    /// glLineStipple: repeat factor (clamped to 1..=256) and pattern.
+    pub stipple_factor: u16,
+    pub stipple_pattern: u16,
 }
 
 impl Default for Raster {
     fn default() -> Self {
         Raster {
             point_size: 1.0,
+            point_smooth: false,
+            point: Default::default(),
             line_width: 1.0,
+            line_smooth: false,
+            line_stipple: false,
+            stipple_factor: 1,
+            stipple_pattern: 0xFFFF,
+        }
+    }
+}
+
+/// The multisample group (table 6.14). There is never a multisample
+/// buffer, so this is state only (§3.2.1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Multisample {
+    pub enabled: bool,
+    pub alpha_to_coverage: bool,
+    pub alpha_to_one: bool,
+    pub coverage: bool,
+    pub coverage_value: f32,
+    pub coverage_invert: bool,
+}
+
+impl Default for Multisample {
+    fn default() -> Self {
+        Multisample {
+            enabled: true,
+            alpha_to_coverage: false,
+            alpha_to_one: false,
+            coverage: false,
+            coverage_value: 1.0,
+            coverage_invert: false,
         }
     }
 }
@@ -359,6 +398,7 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    pub multisample: Multisample,
     /// The current raster position (§2.13).
     pub raster_pos: crate::api::RasterPos,
     /// glPixelZoom, glDrawBuffer, glReadBuffer.
@@ -427,6 +467,7 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            multisample: Multisample::default(),
             raster_pos: Default::default(),
             pixel_rect: Default::default(),
             accum_clear: [0.0; 4],

@@ -219,12 +219,15 @@ fn cap_decoding_distinguishes_unknown_from_unimplemented() {
         (GL_CLIP_PLANE0 + 7, Cap::ClipPlane(7)),
         (GL_POLYGON_STIPPLE, Cap::PolygonStipple),
         (GL_POLYGON_SMOOTH, Cap::PolygonSmooth),
+        (GL_LINE_SMOOTH, Cap::LineSmooth),
+        (GL_LINE_STIPPLE, Cap::LineStipple),
+        (GL_POINT_SMOOTH, Cap::PointSmooth),
     ];
     for (v, c) in implemented {
         assert_eq!(Cap::try_from(v), Ok(c));
     }
     // Valid GL 1.5 capabilities softgl lacks: refused, not silently ignored.
-    for v in [GL_AUTO_NORMAL, GL_LINE_STIPPLE] {
+    for v in [GL_AUTO_NORMAL, GL_MAP1_VERTEX_3] {
         assert!(Cap::is_known_unimplemented(v), "{v:#x}");
         assert_eq!(Cap::try_from(v), Err(Error::InvalidOperation), "{v:#x}");
     }
@@ -419,7 +422,7 @@ fn unimplemented_capabilities_query_as_disabled() {
     // obtained with GetBooleanv/Integerv/Floatv/Doublev. softgl cannot
     // enable these, so both queries answer false.
     let gl = ctx(4, 4);
-    for cap in [GL_LINE_STIPPLE, GL_POINT_SMOOTH, GL_AUTO_NORMAL] {
+    for cap in [GL_MAP1_VERTEX_3, GL_AUTO_NORMAL, GL_MAP2_COLOR_4] {
         assert_eq!(gl.is_enabled_raw(cap), Ok(false), "glIsEnabled({cap:#x})");
         assert_eq!(
             gl.get_booleans(cap),

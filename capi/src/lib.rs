@@ -10,6 +10,7 @@ mod buffers;
 mod commands;
 mod immediate;
 mod lighting;
+mod lines_points;
 mod lists;
 mod missing;
 mod multitex;

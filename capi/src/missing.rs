@@ -5,8 +5,7 @@
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
 use crate::types::{
-    GLboolean, GLdouble, GLenum, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint, GLushort,
-    GLvoid,
+    GLboolean, GLdouble, GLenum, GLfloat, GLint, GLshort, GLsizei, GLubyte, GLuint, GLvoid,
 };
 
 // GL_VERSION_1_1
@@ -142,16 +141,6 @@ pub extern "C" fn glIndexubv(_c: *const GLubyte) {
 }
 
 #[no_mangle]
-pub extern "C" fn glLineStipple(_factor: GLint, _pattern: GLushort) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glLineWidth(_width: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
 pub extern "C" fn glMap1d(
     _target: GLenum,
     _u1: GLdouble,
@@ -238,35 +227,6 @@ pub extern "C" fn glMapGrid2f(
     _v1: GLfloat,
     _v2: GLfloat,
 ) {
-    crate::boundary::missing();
-}
-
-// GL_VERSION_1_3
-
-#[no_mangle]
-pub extern "C" fn glSampleCoverage(_value: GLfloat, _invert: GLboolean) {
-    crate::boundary::missing();
-}
-
-// GL_VERSION_1_4
-
-#[no_mangle]
-pub extern "C" fn glPointParameterf(_pname: GLenum, _param: GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameterfv(_pname: GLenum, _params: *const GLfloat) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteri(_pname: GLenum, _param: GLint) {
-    crate::boundary::missing();
-}
-
-#[no_mangle]
-pub extern "C" fn glPointParameteriv(_pname: GLenum, _params: *const GLint) {
     crate::boundary::missing();
 }
 

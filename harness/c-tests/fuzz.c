@@ -131,7 +131,7 @@ static void section_nocontext(void)
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin,
           "OSMesaGetProcAddress(glBegin)");
     CHECK(OSMesaGetProcAddress("glLineStipple") == (OSMESAproc)glLineStipple,
-          "OSMesaGetProcAddress of an unimplemented entry point");
+          "OSMesaGetProcAddress(glLineStipple)");
     CHECK(glGetError() == GL_NO_ERROR, "still no error without a context");
     CHECK(OSMesaGetCurrentContext() == NULL, "still no context");
 }
@@ -305,8 +305,6 @@ static void section_osmesa(void)
 static void expect_missing(void)
 {
     GLuint names[4] = {0};
-    glLineStipple(1, 0xF0F0);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineStipple");
     /* Implemented: the context has no accumulation buffer. */
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "glAccum without an accumulation buffer");
@@ -319,8 +317,6 @@ static void expect_missing(void)
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
     glGenQueries(-1, NULL);
     EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
-    glLineWidth(-1.0f);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glLineWidth");
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
     glPixelZoom(1.0f, 1.0f);
@@ -488,9 +484,9 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
     /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
      * reported as disabled. */
-    glEnable(GL_LINE_STIPPLE);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_LINE_STIPPLE) (unimplemented)");
-    CHECK(glIsEnabled(GL_LINE_STIPPLE) == GL_FALSE, "glIsEnabled(GL_LINE_STIPPLE) is FALSE");
+    glEnable(GL_MAP1_VERTEX_3);
+    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_MAP1_VERTEX_3) (unimplemented)");
+    CHECK(glIsEnabled(GL_MAP1_VERTEX_3) == GL_FALSE, "glIsEnabled(GL_MAP1_VERTEX_3) is FALSE");
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -514,6 +510,9 @@ static void section_errors(void)
     } while (0)
     VALUE_ERR(glClear(0x1), "glClear(0x1)");
     VALUE_ERR(glClear(GL_COLOR_BUFFER_BIT | 0x80000000u), "glClear(COLOR | 0x80000000)");
+    VALUE_ERR(glLineWidth(-1.0f), "glLineWidth(-1)");
+    VALUE_ERR(glLineWidth(0.0f), "glLineWidth(0)");
+    VALUE_ERR(glPointParameterf(GL_POINT_SIZE_MIN, -1.0f), "glPointParameterf(GL_POINT_SIZE_MIN, -1)");
     VALUE_ERR(glViewport(0, 0, -1, 4), "glViewport(width -1)");
     VALUE_ERR(glViewport(0, 0, 4, INT_MIN), "glViewport(height INT_MIN)");
     VALUE_ERR(glScissor(0, 0, 2, -2), "glScissor(height -2)");
@@ -1136,7 +1135,28 @@ static void section_fuzz(void)
             snprintf(what, sizeof what, "glRectf");
             break;
         case 24:
-            if (rnd() % 4 == 0) {
+            want = GL_INVALID_OPERATION;
+            snprintf(what, sizeof what, "an unimplemented entry point");
+            switch (rnd() % 4) {
+            case 0:
+                glLineStipple((GLint)e1, (GLushort)e2); /* any factor: clamped */
+                want = GL_NO_ERROR;
+                snprintf(what, sizeof what, "glLineStipple");
+                break;
+            case 1:
+                glBindBuffer(GL_ARRAY_BUFFER, e2); /* any name: bound, made a buffer */
+                glBindBuffer(GL_ARRAY_BUFFER, 0);
+                want = GL_NO_ERROR;
+                snprintf(what, sizeof what, "glBindBuffer(GL_ARRAY_BUFFER, %u)", e2);
+                break;
+            case 2: {
+                float w = rnd_float();
+                glLineWidth(w);
+                want = w > 0.0f ? GL_NO_ERROR : GL_INVALID_VALUE; /* NaN too */
+                snprintf(what, sizeof what, "glLineWidth(%g)", (double)w);
+                break;
+            }
+            default: {
                 /* No array is enabled: nothing is drawn, only errors. */
                 int first = rnd_size(), count = rnd_size();
                 glDrawArrays(e1, first, count);
@@ -1144,14 +1164,8 @@ static void section_fuzz(void)
                        : count < 0 || first < 0 ? GL_INVALID_VALUE
                                                 : GL_NO_ERROR;
                 snprintf(what, sizeof what, "glDrawArrays(0x%x, %d, %d)", e1, first, count);
-                break;
             }
-            switch (rnd() % 2) {
-            case 0: glLineStipple((GLint)e1, (GLushort)e2); break;
-            default: glLineWidth(rnd_float());
             }
-            want = GL_INVALID_OPERATION;
-            snprintf(what, sizeof what, "an unimplemented entry point");
             break;
         case 25:
             if (rnd() % 2)

@@ -29,6 +29,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("select", true),
     ("polygon", true),
     ("pixels", true),
+    ("lines_points", true),
     ("arrays", true),
 ];
 
@@ -226,6 +227,18 @@ fn pixel_rectangle_errors_and_queries() {
 #[test]
 fn pixel_rectangle_expectations_hold_on_mesa() {
     run_on_mesa("pixels", 80);
+}
+
+#[test]
+fn lines_points_errors_and_queries() {
+    let out = run(exe("lines_points"), &[], 62);
+    assert!(out.contains("ok glPointParameterf(GL_POINT_DISTANCE_ATTENUATION)"));
+}
+
+/// The line and point expectations hold on Mesa too (minus the marked ones).
+#[test]
+fn lines_points_expectations_hold_on_mesa() {
+    run_on_mesa("lines_points", 60);
 }
 
 #[test]
