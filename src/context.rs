@@ -159,6 +159,7 @@ impl ContextBuilder {
             attrib: Default::default(),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
+            queries: Default::default(),
             modes: Default::default(),
         })
     }
@@ -240,6 +241,8 @@ pub struct Context {
     pub(crate) tex_defaults: [Arc<TexObject>; 4],
     /// The proxy textures of each target (sizes only, §3.8.11).
     pub(crate) tex_proxies: [TexObject; 4],
+    /// Occlusion query objects (GL 1.5 §4.1.7).
+    pub(crate) queries: crate::query::Queries,
     /// glRenderMode, selection and feedback state (§5.2, §5.3).
     pub(crate) modes: crate::feedback::RenderModes,
 }
@@ -445,6 +448,7 @@ impl Context {
             )),
             fog: self.st.fog.enabled.then_some(self.st.fog.params),
             tex: self.tex_stages(self.tex_capture),
+            samples: self.queries.active.as_ref().map(|a| a.1.clone()),
             stipple: self.st.polygon.stipple.enabled.then(|| {
                 crate::raster::stipple::StippleMask::new(&self.st.polygon.stipple, self.fb.height)
             }),

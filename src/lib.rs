@@ -14,6 +14,7 @@ mod context;
 mod dlist;
 mod enums;
 mod error;
+mod eval;
 mod feedback;
 mod framebuffer;
 mod light;
@@ -22,6 +23,7 @@ mod math;
 // and glDrawPixels.
 mod pixel;
 mod prim;
+mod query;
 mod raster;
 mod select;
 mod state;
@@ -31,6 +33,7 @@ mod tnl;
 pub use api::render_mode::{ModeValues, RenderModeResult};
 pub use api::{AccumOp, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData, PointParam};
+pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use array::{
     ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
     InterleavedFormat, Sourced,
@@ -40,6 +43,8 @@ pub use context::{Context, ContextBuilder, ShareGroup};
 pub use dlist::ListMode;
 pub use enums::*;
 pub use error::{Error, GlResult};
+pub use eval::{MapKind, MapQuery, MapTarget, MeshMode, MAX_EVAL_ORDER};
+pub use query::COUNTER_BITS as QUERY_COUNTER_BITS;
 pub use select::MAX_NAME_STACK_DEPTH;
 pub use texture::object::TexTarget;
 

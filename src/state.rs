@@ -195,6 +195,8 @@ pub struct ColorBuffer {
     pub logic_op: crate::raster::fragment::LogicOp,
     pub clear: [f32; 4],
     pub clear_index: f32,
+    /// glIndexMask (state only: no colour-index buffer).
+    pub index_mask: u32,
     pub mask: [bool; 4],
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
@@ -217,6 +219,7 @@ impl Default for ColorBuffer {
             logic_op: crate::raster::fragment::LogicOp::Copy,
             clear: [0.0; 4],
             clear_index: 0.0,
+            index_mask: !0,
             mask: [true; 4],
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
@@ -398,6 +401,8 @@ pub struct State {
     pub texture: crate::texture::Texturing,
     pub transfer: crate::pixel::transfer::PixelTransfer,
     pub fog: Fog,
+    /// Evaluator maps, grids and enables (GL 1.5 §5.1).
+    pub eval: crate::eval::EvalState,
     pub multisample: Multisample,
     /// The current raster position (§2.13).
     pub raster_pos: crate::api::RasterPos,
@@ -467,6 +472,7 @@ impl State {
             texture: crate::texture::Texturing::default(),
             transfer: Default::default(),
             fog: Fog::default(),
+            eval: Default::default(),
             multisample: Multisample::default(),
             raster_pos: Default::default(),
             pixel_rect: Default::default(),

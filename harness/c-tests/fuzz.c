@@ -314,9 +314,11 @@ static void expect_missing(void)
     glBindBuffer(GL_TEXTURE_2D, 1);
     EXPECT_ERR(GL_INVALID_ENUM, "glBindBuffer(GL_TEXTURE_2D)");
     glGenQueries(4, names);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries");
+    EXPECT_ERR(GL_NO_ERROR, "glGenQueries");
+    CHECK(names[0] != 0 && names[3] != 0, "glGenQueries wrote four names");
     glGenQueries(-1, NULL);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glGenQueries(-1, NULL)");
+    EXPECT_ERR(GL_INVALID_VALUE, "glGenQueries(-1, NULL)");
+    glDeleteQueries(4, names);
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
     glPixelZoom(1.0f, 1.0f);
@@ -482,11 +484,11 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, 0x1234, px), "glReadPixels(bad type)");
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_DOUBLE, px), "glReadPixels(type GL_DOUBLE)");
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
-    /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
-     * reported as disabled. */
-    glEnable(GL_MAP1_VERTEX_3);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_MAP1_VERTEX_3) (unimplemented)");
-    CHECK(glIsEnabled(GL_MAP1_VERTEX_3) == GL_FALSE, "glIsEnabled(GL_MAP1_VERTEX_3) is FALSE");
+    /* GL_COLOR_SUM, the last capability that was unimplemented, now works. */
+    glEnable(GL_COLOR_SUM);
+    EXPECT_ERR(GL_NO_ERROR, "glEnable(GL_COLOR_SUM)");
+    CHECK(glIsEnabled(GL_COLOR_SUM) == GL_TRUE, "glIsEnabled(GL_COLOR_SUM) is TRUE");
+    glDisable(GL_COLOR_SUM);
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");

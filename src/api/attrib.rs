@@ -259,6 +259,10 @@ impl Context {
             st.pixel_rect.zoom = s.pixel_rect.zoom;
             st.pixel_rect.read_buffer = s.pixel_rect.read_buffer;
         }
+        if m & GL_EVAL_BIT != 0 {
+            // Maps, grids and their enables (table 6.23).
+            st.eval = s.eval.clone();
+        }
         if m & GL_MULTISAMPLE_BIT != 0 {
             st.multisample = s.multisample;
         }

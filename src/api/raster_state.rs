@@ -52,6 +52,8 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled = on,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3] = on,
             Cap::StencilTest => self.st.stencil.enabled = on,
+            Cap::Map(t) => self.st.eval.set_enabled(t, on),
+            Cap::AutoNormal => self.st.eval.auto_normal = on,
             Cap::ClipPlane(i) => {
                 let c = &mut self.st.transform.clip;
                 c.enabled = (c.enabled & !(1 << i)) | ((on as u8) << i);
@@ -111,6 +113,8 @@ impl Context {
             Cap::IndexLogicOp => self.st.color.index_logic_op_enabled,
             Cap::PolygonOffset(i) => self.st.polygon.offset[i as usize % 3],
             Cap::StencilTest => self.st.stencil.enabled,
+            Cap::Map(t) => self.st.eval.is_enabled(t),
+            Cap::AutoNormal => self.st.eval.auto_normal,
             Cap::ClipPlane(i) => self.st.transform.clip.enabled & (1 << i) != 0,
             Cap::PolygonStipple => self.st.polygon.stipple.enabled,
             Cap::PolygonSmooth => self.st.polygon.smooth,
