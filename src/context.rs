@@ -2,6 +2,7 @@
 //! plumbing every command shares (errors, begin/end, derived state, flush).
 //! The commands themselves live in `api/`, one file per area of the spec.
 
+use crate::buffer::{BufferNamespace, SharedBuffers};
 use crate::dlist::{ListState, Lists, SharedLists};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
@@ -21,12 +22,13 @@ use std::sync::Arc;
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
 /// The objects several contexts can share (OSMesa's share list, GL 1.5
-/// §3.8.12 and §5.4): texture objects and display lists, before or after
-/// the contexts exist.
+/// §3.8.12, §5.4 and §2.9): texture objects, display lists and buffer
+/// objects, before or after the contexts exist.
 #[derive(Clone)]
 pub struct ShareGroup {
     textures: SharedNamespace,
     lists: SharedLists,
+    buffers: SharedBuffers,
 }
 
 impl ShareGroup {
@@ -34,6 +36,7 @@ impl ShareGroup {
         ShareGroup {
             textures: Namespace::new_shared(),
             lists: Lists::new_shared(),
+            buffers: BufferNamespace::new_shared(),
         }
     }
 }
@@ -139,6 +142,10 @@ impl ContextBuilder {
             tex_capture: 0,
             fog_capture: false,
             fog_verts: Vec::new(),
+            sec_capture: false,
+            sec_verts: Vec::new(),
+            arrays: Default::default(),
+            batch: Default::default(),
             edge_flag_capture: false,
             edge_flag_verts: Vec::new(),
             tex_verts: Default::default(),
@@ -147,6 +154,7 @@ impl ContextBuilder {
             lit_front: Vec::new(),
             lit_back: Vec::new(),
             tex_ns: share.textures,
+            buf_ns: share.buffers,
             dl: ListState::new(share.lists),
             attrib: Default::default(),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
@@ -205,6 +213,15 @@ pub struct Context {
     /// Fog coordinates recorded per vertex (fog from GL_FOG_COORD).
     pub(crate) fog_capture: bool,
     pub(crate) fog_verts: Vec<f32>,
+    /// Secondary colours recorded per vertex (GL_COLOR_SUM without lighting).
+    pub(crate) sec_capture: bool,
+    pub(crate) sec_verts: Vec<[f32; 3]>,
+    /// Vertex array client state and buffer bindings (§2.8–2.9).
+    pub(crate) arrays: crate::array::ClientArrays,
+    /// Buffer objects, shared with the contexts of a share list.
+    pub(crate) buf_ns: SharedBuffers,
+    /// Scratch batch of array draws.
+    pub(crate) batch: crate::array::Batch,
     /// Edge flags recorded per vertex (§2.6.2), parallel to `verts`, while
     /// a polygon mode is LINE or POINT (they matter nowhere else).
     pub(crate) edge_flag_capture: bool,
@@ -260,6 +277,7 @@ impl Context {
         ShareGroup {
             textures: self.tex_ns.clone(),
             lists: self.dl.ns.clone(),
+            buffers: self.buf_ns.clone(),
         }
     }
 
@@ -409,7 +427,7 @@ impl Context {
                 None
             },
             varyings: crate::raster::setup::Varyings {
-                color_sum: self.st.light.enabled && self.st.light.separate_specular,
+                color_sum: self.color_sum_active(),
                 tex_units: self.tex_capture,
                 fog: self.st.fog.enabled,
             },
@@ -437,8 +455,31 @@ impl Context {
         }
     }
 
+    /// Whether fragments add a secondary colour (§3.9): the lit specular
+    /// with SEPARATE_SPECULAR_COLOR, else the current or per-vertex
+    /// secondary colour with GL_COLOR_SUM and lighting off.
+    pub(crate) fn color_sum_active(&self) -> bool {
+        if self.st.light.enabled {
+            self.st.light.separate_specular
+        } else {
+            self.st.enables.color_sum
+        }
+    }
+
     /// Transforms, assembles, clips, sets up and bins `verts` drawn as `mode`.
     pub(crate) fn draw_vertices(&mut self, mode: Primitive, verts: &[Vertex]) {
+        self.draw_indexed(mode, verts, None)
+    }
+
+    /// [`Self::draw_vertices`] of the vertices `verts[e]` for each `e` in
+    /// `elements` (when given): each vertex is lit and transformed once,
+    /// however often the elements name it (glDrawElements).
+    pub(crate) fn draw_indexed(
+        &mut self,
+        mode: Primitive,
+        verts: &[Vertex],
+        elements: Option<&[u32]>,
+    ) {
         let t = &self.st.transform;
         let mvp = crate::prim::mvp(t.projection.top(), t.modelview.top());
         let (mut front, mut back) = (
@@ -468,19 +509,53 @@ impl Context {
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
             self.fog_into(verts, &mut cv);
-            self.assemble(mode, &cv, back_colors, sizes.as_deref());
+            self.secondary_into(lit, &mut cv);
+            self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
             let mut cv = std::mem::take(&mut self.clip_verts_untextured);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.fog_into(verts, &mut cv);
-            self.assemble(mode, &cv, back_colors, sizes.as_deref());
+            self.secondary_into(lit, &mut cv);
+            self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
             self.clip_verts_untextured = cv;
         }
         self.lit_front = front;
         self.lit_back = back;
         self.maybe_flush();
+    }
+
+    /// [`Self::assemble`] of `cv[e]` for each `e` in `elements`, if given.
+    fn assemble_indexed<const N: usize>(
+        &mut self,
+        mode: Primitive,
+        cv: &[ClipVert<N>],
+        back: Option<&[LitColor]>,
+        sizes: Option<&[f32]>,
+        elements: Option<&[u32]>,
+    ) {
+        let Some(e) = elements else {
+            return self.assemble(mode, cv, back, sizes);
+        };
+        let pick = |i: &u32| *i as usize;
+        let cvx: Vec<ClipVert<N>> = e.iter().filter_map(|i| cv.get(pick(i)).copied()).collect();
+        let backx: Option<Vec<LitColor>> =
+            back.map(|b| e.iter().filter_map(|i| b.get(pick(i)).copied()).collect());
+        let sizesx: Option<Vec<f32>> =
+            sizes.map(|z| e.iter().filter_map(|i| z.get(pick(i)).copied()).collect());
+        // The edge flags are per vertex too: index them alike.
+        let flags: Vec<bool> = if self.edge_flag_capture {
+            let f = &self.edge_flag_verts;
+            e.iter()
+                .map(|i| f.get(pick(i)).copied().unwrap_or(true))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let saved = std::mem::replace(&mut self.edge_flag_verts, flags);
+        self.assemble(mode, &cvx, backx.as_deref(), sizesx.as_deref());
+        self.edge_flag_verts = saved;
     }
 
     /// Assembles, clips, sets up and bins transformed vertices.
@@ -647,6 +722,20 @@ impl Context {
             for (c, &t) in cv.iter_mut().zip(coords) {
                 let t = if identity { t } else { tm.transform(t) };
                 c.v[slot::TEX + 4 * u..slot::TEX + 4 * u + 4].copy_from_slice(&t);
+            }
+        }
+    }
+
+    /// The recorded secondary colours, clamped (§2.14.8), into the
+    /// secondary slots when the colour sum adds them without lighting.
+    fn secondary_into<const N: usize>(&self, lit: bool, cv: &mut [ClipVert<N>]) {
+        use crate::raster::setup::slot;
+        if lit || !self.st.enables.color_sum {
+            return;
+        }
+        for (c, s) in cv.iter_mut().zip(&self.sec_verts) {
+            for (d, &x) in c.v[slot::SECONDARY..slot::SECONDARY + 3].iter_mut().zip(s) {
+                *d = x.clamp(0.0, 1.0);
             }
         }
     }

@@ -21,6 +21,8 @@ macro_rules! gl_enum {
         }
     };
 }
+/// Modules with enums of their own (buffer.rs, array.rs) use it too.
+pub(crate) use gl_enum;
 
 gl_enum!(
     /// glBegin modes (GL 1.5 §2.6.1).
@@ -147,6 +149,8 @@ pub enum Cap {
     ScissorTest,
     Blend,
     Dither,
+    /// GL_COLOR_SUM (§3.9).
+    ColorSum,
     Lighting,
     /// GL_LIGHTi, i < GL_MAX_LIGHTS.
     Light(u8),
@@ -193,6 +197,7 @@ impl TryFrom<u32> for Cap {
             GL_SCISSOR_TEST => Cap::ScissorTest,
             GL_BLEND => Cap::Blend,
             GL_DITHER => Cap::Dither,
+            GL_COLOR_SUM => Cap::ColorSum,
             GL_LIGHTING => Cap::Lighting,
             GL_LIGHT0..=GL_LIGHT7 => Cap::Light((v - GL_LIGHT0) as u8),
             GL_COLOR_MATERIAL => Cap::ColorMaterial,
@@ -246,6 +251,7 @@ impl Cap {
             Cap::ScissorTest => GL_SCISSOR_TEST,
             Cap::Blend => GL_BLEND,
             Cap::Dither => GL_DITHER,
+            Cap::ColorSum => GL_COLOR_SUM,
             Cap::Lighting => GL_LIGHTING,
             Cap::Light(i) => GL_LIGHT0 + i as u32,
             Cap::ColorMaterial => GL_COLOR_MATERIAL,
@@ -280,8 +286,10 @@ impl Cap {
 
     /// A GL 1.5 capability that softgl does not implement yet: enabling it
     /// would silently do nothing, so it is refused with GL_INVALID_OPERATION.
+    /// None is left (GL_COLOR_SUM was the last).
     pub fn is_known_unimplemented(v: u32) -> bool {
-        matches!(v, GL_COLOR_SUM)
+        let _ = v;
+        false
     }
 }
 

@@ -7,6 +7,8 @@
 pub mod gl;
 
 mod api;
+mod array;
+mod buffer;
 mod clip_planes;
 mod context;
 mod dlist;
@@ -29,9 +31,14 @@ mod texture;
 mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
-pub use api::{AccumOp, BufferFormat, GetKind, PixelRect, RasterPos};
+pub use api::{AccumOp, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData, PointParam};
 pub use api::{QueryObjectParam, QueryParam, QueryTarget};
+pub use array::{
+    ArrayPointer, ArrayType, Batch, ClientArray, ClientMemory, GatherMask, IndexType, Indices,
+    InterleavedFormat, Sourced,
+};
+pub use buffer::{BufferAccess, BufferParam, BufferTarget, BufferUsage};
 pub use context::{Context, ContextBuilder, ShareGroup};
 pub use dlist::ListMode;
 pub use enums::*;

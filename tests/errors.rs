@@ -15,7 +15,7 @@ use softgl::*;
 
 /// Valid GL 1.5 capabilities softgl does not implement yet (empty when all
 /// are): glEnable refuses them, queries report them disabled.
-const UNIMPLEMENTED_CAPS: &[u32] = &[GL_COLOR_SUM];
+const UNIMPLEMENTED_CAPS: &[u32] = &[];
 
 /// Values that are no GLenum of any decoder here.
 const JUNK: &[u32] = &[0xFFFF_FFFF, 0x7FFF_FFFF, 0xDEAD, 0x1234_5678];

@@ -3,8 +3,10 @@
 //! wrappers only: decode, fetch the current context, call the core. No
 //! panic crosses this boundary (see `boundary`).
 
+mod arrays;
 mod attrib;
 mod boundary;
+mod buffers;
 mod commands;
 mod eval;
 mod immediate;

@@ -98,16 +98,16 @@ pub extern "C" fn glPassThrough(token: GLfloat) {
     run(|c| c.pass_through(token))
 }
 
-/// glGetPointerv: GL_SELECTION_BUFFER_POINTER and
-/// GL_FEEDBACK_BUFFER_POINTER (the vertex array pnames join here when
-/// vertex arrays exist); other pnames are GL_INVALID_ENUM.
+/// glGetPointerv: GL_SELECTION_BUFFER_POINTER,
+/// GL_FEEDBACK_BUFFER_POINTER and the vertex array pointers; other pnames
+/// are GL_INVALID_ENUM.
 ///
 /// # Safety
 /// `params` is NULL or points to a writable pointer.
 #[no_mangle]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
     run_outside_now(|c| {
-        let p = c.render_mode_pointer(pname).ok_or(Error::InvalidEnum)?;
+        let p = c.get_pointer(pname)?;
         if !params.is_null() {
             // SAFETY: non-NULL, and the caller promises a writable pointer.
             unsafe { *params = p as *mut GLvoid };

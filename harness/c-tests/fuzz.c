@@ -308,8 +308,11 @@ static void expect_missing(void)
     /* Implemented: the context has no accumulation buffer. */
     glAccum(GL_ACCUM, 1.0f);
     EXPECT_ERR(GL_INVALID_OPERATION, "glAccum without an accumulation buffer");
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glDrawArrays");
+    /* Formerly unimplemented, now real checks (arrays.c has the rest). */
+    glDrawArrays(GL_TRIANGLES, 0, -1);
+    EXPECT_ERR(GL_INVALID_VALUE, "glDrawArrays(count -1)");
+    glBindBuffer(GL_TEXTURE_2D, 1);
+    EXPECT_ERR(GL_INVALID_ENUM, "glBindBuffer(GL_TEXTURE_2D)");
     glGenQueries(4, names);
     EXPECT_ERR(GL_NO_ERROR, "glGenQueries");
     CHECK(names[0] != 0 && names[3] != 0, "glGenQueries wrote four names");
@@ -319,8 +322,6 @@ static void expect_missing(void)
     glPixelZoom(2.0f, 2.0f);
     EXPECT_ERR(GL_NO_ERROR, "glPixelZoom");
     glPixelZoom(1.0f, 1.0f);
-    glBindBuffer(GL_ARRAY_BUFFER, 1);
-    EXPECT_ERR(GL_INVALID_OPERATION, "unimplemented glBindBuffer");
     {
         GLuint l = glGenLists(2);
         CHECK(l != 0 && glIsList(l) && glIsList(l + 1), "glGenLists makes empty lists");
@@ -483,11 +484,11 @@ static void section_errors(void)
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, 0x1234, px), "glReadPixels(bad type)");
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_DOUBLE, px), "glReadPixels(type GL_DOUBLE)");
     ENUM_ERR(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, px), "glReadPixels(RGBA, GL_BITMAP)");
-    /* Capabilities softgl lacks: refused with GL_INVALID_OPERATION, and
-     * reported as disabled. */
+    /* GL_COLOR_SUM, the last capability that was unimplemented, now works. */
     glEnable(GL_COLOR_SUM);
-    EXPECT_ERR(GL_INVALID_OPERATION, "glEnable(GL_COLOR_SUM) (unimplemented)");
-    CHECK(glIsEnabled(GL_COLOR_SUM) == GL_FALSE, "glIsEnabled(GL_COLOR_SUM) is FALSE");
+    EXPECT_ERR(GL_NO_ERROR, "glEnable(GL_COLOR_SUM)");
+    CHECK(glIsEnabled(GL_COLOR_SUM) == GL_TRUE, "glIsEnabled(GL_COLOR_SUM) is TRUE");
+    glDisable(GL_COLOR_SUM);
     glGetBooleanv(GL_TEXTURE_2D, bv);
     CHECK(bv[0] == GL_FALSE, "glGetBooleanv(GL_TEXTURE_2D) is FALSE");
     EXPECT_ERR(GL_NO_ERROR, "querying unimplemented capabilities is no error");
@@ -1144,7 +1145,12 @@ static void section_fuzz(void)
                 want = GL_NO_ERROR;
                 snprintf(what, sizeof what, "glLineStipple");
                 break;
-            case 1: glBindBuffer(GL_ARRAY_BUFFER, e2); break;
+            case 1:
+                glBindBuffer(GL_ARRAY_BUFFER, e2); /* any name: bound, made a buffer */
+                glBindBuffer(GL_ARRAY_BUFFER, 0);
+                want = GL_NO_ERROR;
+                snprintf(what, sizeof what, "glBindBuffer(GL_ARRAY_BUFFER, %u)", e2);
+                break;
             case 2: {
                 float w = rnd_float();
                 glLineWidth(w);
@@ -1152,7 +1158,15 @@ static void section_fuzz(void)
                 snprintf(what, sizeof what, "glLineWidth(%g)", (double)w);
                 break;
             }
-            default: glDrawArrays(e1, rnd_size(), rnd_size());
+            default: {
+                /* No array is enabled: nothing is drawn, only errors. */
+                int first = rnd_size(), count = rnd_size();
+                glDrawArrays(e1, first, count);
+                want = !(e1 <= GL_POLYGON)     ? GL_INVALID_ENUM
+                       : count < 0 || first < 0 ? GL_INVALID_VALUE
+                                                : GL_NO_ERROR;
+                snprintf(what, sizeof what, "glDrawArrays(0x%x, %d, %d)", e1, first, count);
+            }
             }
             break;
         case 25:

@@ -31,6 +31,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("eval_query", true),
     ("pixels", true),
     ("lines_points", true),
+    ("arrays", true),
 ];
 
 struct Built {
@@ -187,6 +188,19 @@ fn texture_errors_and_queries() {
 #[test]
 fn texture_expectations_hold_on_mesa() {
     run_on_mesa("texture", 70);
+}
+
+#[test]
+fn array_buffer_and_secondary_color_errors_and_queries() {
+    let out = run(exe("arrays"), &[], 140);
+    assert!(out.contains("ok a write through a READ_ONLY mapping is discarded"));
+    assert!(out.contains("ok a buffer of the share list is a buffer here"));
+}
+
+/// The array expectations hold on Mesa too (minus the marked ones).
+#[test]
+fn array_expectations_hold_on_mesa() {
+    run_on_mesa("arrays", 135);
 }
 
 #[test]

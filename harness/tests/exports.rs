@@ -85,3 +85,42 @@ fn libsoftgl_exports_every_entry_point() {
     // Mesa's name for the same library, which -lOSMesa programs load.
     check(&dir.join("osmesa/libOSMesa.so.8"));
 }
+
+/// Every GL 1.0–1.5 core entry point (all but the optional imaging subset)
+/// is implemented: none is one of capi/src/missing.rs's placeholders that
+/// only record GL_INVALID_OPERATION (softgl issue 6: 452 of 452).
+#[test]
+fn no_core_entry_point_is_a_placeholder() {
+    let root = softgl_harness::root();
+    let list = std::fs::read_to_string(root.join("registry/gl15-entry-points.txt"))
+        .expect("reading registry/gl15-entry-points.txt");
+    let core: Vec<&str> = list
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .filter_map(|l| {
+            let mut f = l.split_whitespace();
+            let (version, name) = (f.next()?, f.next()?);
+            (version != "imaging").then_some(name)
+        })
+        .collect();
+    assert_eq!(core.len(), 452, "GL 1.5 has 452 core entry points");
+    let missing = std::fs::read_to_string(root.join("capi/src/missing.rs"))
+        .expect("reading capi/src/missing.rs");
+    let stubs: BTreeSet<&str> = missing
+        .lines()
+        .filter_map(|l| l.split("extern \"C\" fn ").nth(1))
+        .filter_map(|r| r.split('(').next())
+        .collect();
+    assert!(
+        stubs.len() >= 32,
+        "missing.rs parse found {} stubs",
+        stubs.len()
+    );
+    let placeholders: Vec<&str> = core.iter().copied().filter(|n| stubs.contains(n)).collect();
+    assert!(
+        placeholders.is_empty(),
+        "core entry points still placeholders: {}",
+        placeholders.join(" ")
+    );
+}

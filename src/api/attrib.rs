@@ -146,6 +146,9 @@ pub(crate) struct ClientFrame {
     pack: crate::state::PixelStore,
     unpack: crate::state::PixelStore,
     client_active: usize,
+    /// The vertex-array group (tables 6.6–6.8): every array and the
+    /// ARRAY_BUFFER / ELEMENT_ARRAY_BUFFER bindings.
+    arrays: crate::array::ClientArrays,
 }
 
 /// The two stacks.
@@ -349,6 +352,7 @@ impl Context {
             pack: self.st.pack,
             unpack: self.st.unpack,
             client_active: self.st.texture.client_active,
+            arrays: self.arrays.clone(),
         });
         Ok(())
     }
@@ -365,6 +369,7 @@ impl Context {
         }
         if f.mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
             self.st.texture.client_active = f.client_active;
+            self.arrays = f.arrays;
         }
         Ok(())
     }

@@ -2,8 +2,10 @@
 //! validates everything first and changes state only when it succeeds.
 
 mod accum;
+mod arrays;
 pub(crate) mod attrib;
 mod begin_end;
+mod buffers;
 mod draw_pixels;
 mod eval;
 mod fog;
@@ -22,6 +24,7 @@ mod teximage;
 mod texture;
 
 pub use accum::{AccumBuffer, AccumOp};
+pub use arrays::Elements;
 pub use begin_end::convert;
 pub use draw_pixels::PixelRect;
 pub use get::GetKind;
