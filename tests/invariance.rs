@@ -452,20 +452,42 @@ fn dump_scenes() {
     }
 }
 
-/// The fast fill kernel (src/raster/fast.rs: untextured, opaque, depth test
-/// only) and the generic fragment path give the same image: blending with
-/// GL_ONE, GL_ZERO and a colour mask that keeps every channel change nothing
-/// but route every triangle through the generic path.
+/// The fast fill kernel (src/raster/fast.rs: untextured, depth test, colour
+/// mask, linear blending) and the generic fragment path give the same
+/// image: the alpha test with GL_ALWAYS changes nothing but routes every
+/// triangle through the generic path. Opaque, and blended with a
+/// translucent colour ramp.
 #[test]
 fn fast_kernel_matches_the_generic_path() {
     fn generic(gl: &mut Context) {
+        gl.enable(Cap::AlphaTest).unwrap();
+        gl.alpha_func(CompareFunc::Always, 0.0).unwrap();
+    }
+    fn blended(gl: &mut Context) {
+        smooth_depth_triangles(gl);
         gl.enable(Cap::Blend).unwrap();
-        gl.blend_func(BlendFactor::One, BlendFactor::Zero).unwrap();
+        gl.blend_func_separate(
+            BlendFactor::SrcAlpha,
+            BlendFactor::OneMinusSrcAlpha,
+            BlendFactor::One,
+            BlendFactor::DstColor,
+        )
+        .unwrap();
+        gl.disable(Cap::DepthTest).unwrap();
+        gl.color(0.2, 0.9, 0.4, 0.3);
+        gl.rect(10.0, 10.0, 150.0, 120.0).unwrap();
+        gl.begin(Primitive::Triangles).unwrap();
+        for (x, y, a) in [(5.0, 150.0, 0.0), (200.0, 140.0, 1.0), (100.0, 3.0, 0.6)] {
+            gl.color(a, 1.0 - a, 0.5, a);
+            gl.vertex(x, y, 0.0, 1.0);
+        }
+        gl.end().unwrap();
     }
     type Draw = fn(&mut Context);
-    let scenes: [(&str, Draw); 2] = [
+    let scenes: [(&str, Draw); 3] = [
         ("smooth_depth_triangles", smooth_depth_triangles),
         ("clipped_perspective", clipped_perspective),
+        ("blended", blended),
     ];
     for (name, scene) in scenes {
         for masked in [false, true] {

@@ -6,9 +6,10 @@
 //! with whole-block selects, so the loops become vector code. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs.
 
-use super::fragment::FragState;
+use super::fragment::{mul8, Blend, BlendEq, FragState};
 use super::setup::{Plane, Rect, Tri};
 use super::{unorm24_v, unorm8_v, BLOCK};
+use crate::enums::BlendFactor;
 use crate::enums::CompareFunc;
 use crate::framebuffer::Tile;
 
@@ -20,7 +21,7 @@ pub(super) fn fits(st: &FragState) -> bool {
         && st.alpha_test.is_none()
         && st.stencil.is_none()
         && st.logic_op.is_none()
-        && st.blend.is_none()
+        && st.blend.is_none_or(|b| LinearBlend::new(&b).is_some())
         && !st.varyings.color_sum
         && st.stipple.is_none()
         // An occlusion query counts in the generic path's write_color.
@@ -78,6 +79,7 @@ fn run(
     let o1: [i64; BLOCK] = std::array::from_fn(|l| e1.a * l as i64);
     let o2: [i64; BLOCK] = std::array::from_fn(|l| e2.a * l as i64);
     let flat = flat.map(u32::from_le_bytes);
+    let blend = st.blend.as_ref().and_then(LinearBlend::new);
     let step = BLOCK as i64;
     for y in r.y0..r.y1 {
         let mut v0 = e0.eval(r.x0, y);
@@ -137,6 +139,10 @@ fn run(
                 None => smooth(t, p, &fx, fy),
             };
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
+            let c = match &blend {
+                Some(b) => b.apply(&c, cb),
+                None => c,
+            };
             for l in 0..BLOCK {
                 let w = m[l] & cmask;
                 cb[l] = (c[l] & w) | (cb[l] & !w);
@@ -217,6 +223,163 @@ fn tail(
             Some(c) => c,
             None => smooth(t, p, &[fx; BLOCK], fy)[0],
         };
+        let c = match st.blend.as_ref().and_then(LinearBlend::new) {
+            Some(b) => b.apply(&[c; BLOCK], &[color[i]; BLOCK])[0],
+            None => c,
+        };
         color[i] = (c & st.color_mask) | (color[i] & !st.color_mask);
+    }
+}
+
+/// A blend whose factors are all linear in the source and destination
+/// colour and alpha (every factor but GL_SRC_ALPHA_SATURATE): per channel
+/// `k[0] + k[1]·As + k[2]·Ad + k[3]·Cs + k[4]·Cd`, so 8 lanes blend as
+/// plain integer vector code. The arithmetic is `fragment::blend`'s (each
+/// term `mul8`'d — `mul8(x, 0) = 0` and `mul8(x, 255) = x` make its
+/// shortcuts the same — then the equation, saturating).
+struct LinearBlend {
+    src: [[i32; 5]; 4],
+    dst: [[i32; 5]; 4],
+    eq: BlendEq,
+}
+
+impl LinearBlend {
+    fn new(b: &Blend) -> Option<Self> {
+        let k = |f: BlendFactor, ch: usize| -> Option<[i32; 5]> {
+            let c = b.color[ch] as i32;
+            Some(match f {
+                BlendFactor::Zero => [0, 0, 0, 0, 0],
+                BlendFactor::One => [255, 0, 0, 0, 0],
+                BlendFactor::SrcColor => [0, 0, 0, 1, 0],
+                BlendFactor::OneMinusSrcColor => [255, 0, 0, -1, 0],
+                BlendFactor::DstColor => [0, 0, 0, 0, 1],
+                BlendFactor::OneMinusDstColor => [255, 0, 0, 0, -1],
+                BlendFactor::SrcAlpha => [0, 1, 0, 0, 0],
+                BlendFactor::OneMinusSrcAlpha => [255, -1, 0, 0, 0],
+                BlendFactor::DstAlpha => [0, 0, 1, 0, 0],
+                BlendFactor::OneMinusDstAlpha => [255, 0, -1, 0, 0],
+                BlendFactor::ConstantColor => [c, 0, 0, 0, 0],
+                BlendFactor::OneMinusConstantColor => [255 - c, 0, 0, 0, 0],
+                BlendFactor::ConstantAlpha => [b.color[3] as i32, 0, 0, 0, 0],
+                BlendFactor::OneMinusConstantAlpha => [255 - b.color[3] as i32, 0, 0, 0, 0],
+                // On alpha it is 1; on colour min(As, 1 − Ad): not linear.
+                BlendFactor::SrcAlphaSaturate if ch == 3 => [255, 0, 0, 0, 0],
+                BlendFactor::SrcAlphaSaturate => return None,
+            })
+        };
+        let (mut src, mut dst) = ([[0; 5]; 4], [[0; 5]; 4]);
+        for ch in 0..4 {
+            let (sf, df) = if ch == 3 {
+                (b.src_a, b.dst_a)
+            } else {
+                (b.src_rgb, b.dst_rgb)
+            };
+            src[ch] = k(sf, ch)?;
+            dst[ch] = k(df, ch)?;
+        }
+        Some(LinearBlend { src, dst, eq: b.eq })
+    }
+
+    /// Source colours `s` blended over destination colours `d`.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn apply(&self, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
+        let mut out = [0u32; BLOCK];
+        for ch in 0..4 {
+            let sh = 8 * ch as u32;
+            let (ks, kd) = (self.src[ch], self.dst[ch]);
+            let mut o = [0u32; BLOCK];
+            for l in 0..BLOCK {
+                let (sv, dv) = ((s[l] >> sh) & 255, (d[l] >> sh) & 255);
+                let (sa, da) = ((s[l] >> 24) as i32, (d[l] >> 24) as i32);
+                let f = |k: [i32; 5]| {
+                    (k[0] + k[1] * sa + k[2] * da + k[3] * sv as i32 + k[4] * dv as i32) as u32
+                };
+                let (ts, td) = (mul8(sv, f(ks)), mul8(dv, f(kd)));
+                o[l] = match self.eq {
+                    BlendEq::Add => (ts + td).min(255),
+                    BlendEq::Subtract => ts.saturating_sub(td),
+                    BlendEq::ReverseSubtract => td.saturating_sub(ts),
+                    BlendEq::Min => sv.min(dv),
+                    BlendEq::Max => sv.max(dv),
+                };
+            }
+            for l in 0..BLOCK {
+                out[l] |= o[l] << sh;
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every factor pair and equation against `fragment::blend` on a
+    /// spread of colours.
+    #[test]
+    fn linear_blend_is_fragment_blend() {
+        use BlendFactor::*;
+        let factors = [
+            Zero,
+            One,
+            SrcColor,
+            OneMinusSrcColor,
+            DstColor,
+            OneMinusDstColor,
+            SrcAlpha,
+            OneMinusSrcAlpha,
+            DstAlpha,
+            OneMinusDstAlpha,
+            ConstantColor,
+            OneMinusConstantColor,
+            ConstantAlpha,
+            OneMinusConstantAlpha,
+            SrcAlphaSaturate,
+        ];
+        let eqs = [
+            BlendEq::Add,
+            BlendEq::Subtract,
+            BlendEq::ReverseSubtract,
+            BlendEq::Min,
+            BlendEq::Max,
+        ];
+        let mut x = 0x1234_5678u32;
+        let mut rnd = || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            x
+        };
+        for &sf in &factors {
+            for &df in &factors {
+                for &eq in &eqs {
+                    let b = Blend {
+                        src_rgb: sf,
+                        dst_rgb: df,
+                        src_a: df,
+                        dst_a: sf,
+                        eq,
+                        color: [10, 128, 250, 77],
+                    };
+                    let Some(lb) = LinearBlend::new(&b) else {
+                        assert!(sf == SrcAlphaSaturate || df == SrcAlphaSaturate);
+                        continue;
+                    };
+                    let s: [u32; BLOCK] = std::array::from_fn(|_| rnd());
+                    let d: [u32; BLOCK] = std::array::from_fn(|_| rnd());
+                    let got = lb.apply(&s, &d);
+                    for l in 0..BLOCK {
+                        let want = super::super::fragment::blend(
+                            &b,
+                            s[l].to_le_bytes(),
+                            d[l].to_le_bytes(),
+                        );
+                        assert_eq!(got[l].to_le_bytes(), want, "{sf:?} {df:?} {eq:?}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -45,6 +45,14 @@ const WORKLOADS: &[Workload] = &[
         frames: [400, 60],
     },
     Workload {
+        name: "fill_blend",
+        frames: [150, 25],
+    },
+    Workload {
+        name: "stencil_multipass",
+        frames: [150, 25],
+    },
+    Workload {
         name: "mesh_strips",
         frames: [80, 50],
     },

@@ -46,17 +46,23 @@ static void leaves_texture(void)
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
 }
 
+/* A perturbed (non-parallelogram) leaf as two explicit triangles split on
+ * the 0-2 diagonal: as GL_QUADS the split would be the implementation's
+ * choice (Mesa's differs with the batching of consecutive glBegin/glEnd
+ * pairs), and it shows in the texture coordinates. */
 static void leaf_quad(float x, float y, float z, float s)
 {
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0);
-    glVertex3f(x, y, z);
-    glTexCoord2f(1, 0);
-    glVertex3f(x + s, y + 0.07f * s, z);
-    glTexCoord2f(1, 1);
-    glVertex3f(x + s * 0.93f, y + s, z);
-    glTexCoord2f(0, 1);
-    glVertex3f(x - 0.05f * s, y + s * 0.96f, z);
+    const float v[4][5] = {{0, 0, x, y, z},
+                           {1, 0, x + s, y + 0.07f * s, z},
+                           {1, 1, x + s * 0.93f, y + s, z},
+                           {0, 1, x - 0.05f * s, y + s * 0.96f, z}};
+    static const int order[6] = {0, 1, 2, 0, 2, 3};
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < 6; k++) {
+        const float *p = v[order[k]];
+        glTexCoord2f(p[0], p[1]);
+        glVertex3f(p[2], p[3], p[4]);
+    }
     glEnd();
 }
 
