@@ -203,10 +203,15 @@ impl Context {
             st.raster_pos = s.raster_pos;
         }
         if m & GL_POINT_BIT != 0 {
+            // Table 6.12: size and the point parameters (enables below).
             st.raster.point_size = s.raster.point_size;
+            st.raster.point = s.raster.point;
         }
         if m & GL_LINE_BIT != 0 {
+            // Table 6.12: width and stipple (enables below).
             st.raster.line_width = s.raster.line_width;
+            st.raster.stipple_factor = s.raster.stipple_factor;
+            st.raster.stipple_pattern = s.raster.stipple_pattern;
         }
         if m & GL_POLYGON_BIT != 0 {
             // The shade model is lighting state, the pattern its own group.

@@ -279,6 +279,9 @@ impl Context {
             GL_ZOOM_X => (Float, vec![st.pixel_rect.zoom[0] as f64]),
             GL_ZOOM_Y => (Float, vec![st.pixel_rect.zoom[1] as f64]),
             GL_INDEX_BITS | GL_AUX_BUFFERS => (Int, vec![0.0]),
+            // Table 6.20: all ones (glIndexMask is not implemented, and
+            // colour-index mode does not exist here), as Mesa returns.
+            GL_INDEX_WRITEMASK => (Int, vec![-1.0]),
             GL_SUBPIXEL_BITS => (Int, vec![8.0]),
             GL_RGBA_MODE => (Bool, vec![1.0]),
             GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => (Bool, vec![0.0]),
