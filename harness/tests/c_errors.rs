@@ -31,6 +31,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("eval_query", true),
     ("pixels", true),
     ("lines_points", true),
+    ("dlist_fuzz", false),
 ];
 
 struct Built {
@@ -274,4 +275,14 @@ fn two_threads_render_concurrently() {
     assert!(
         out.contains("ok different scenes: thread 1's 25 frames equal the single-thread render")
     );
+}
+
+/// Pseudo-random call sequences give the same pixels, state and first
+/// error executed directly, compiled then called, and compiled with
+/// GL_COMPILE_AND_EXECUTE (not on Mesa: its glEndList crashes on some of
+/// these sequences).
+#[test]
+fn display_lists_replay_what_direct_calls_do() {
+    let out = run(exe("dlist_fuzz"), &["24", "400"], 24 * 6 + 2);
+    assert!(out.contains("seeds drew a non-uniform image"));
 }
