@@ -44,6 +44,10 @@ pub(crate) enum Item {
     /// An error found while the command was decoded at compile time
     /// (e.g. a bad enum): raised when the list executes.
     Error(Error),
+    /// The same for a command that is illegal between glBegin and glEnd:
+    /// GL_INVALID_OPERATION if a glBegin is open when the list executes
+    /// (the check a direct call makes first), else the decode error.
+    ErrorOutside(Error),
     Op(Op),
 }
 
@@ -300,8 +304,19 @@ impl Context {
     /// layer's enum checks): raised when the list executes if a list is
     /// being built (and now as well under GL_COMPILE_AND_EXECUTE), else now.
     pub fn command_error(&mut self, e: Error) {
+        self.compiled_error(Item::Error(e), e)
+    }
+
+    /// [`Context::command_error`] for a command that is illegal between
+    /// glBegin and glEnd: replayed inside an open glBegin it is
+    /// GL_INVALID_OPERATION, as the direct call is.
+    pub fn command_error_outside(&mut self, e: Error) {
+        self.compiled_error(Item::ErrorOutside(e), e)
+    }
+
+    fn compiled_error(&mut self, item: Item, e: Error) {
         if self.dl.compiling() {
-            if self.dl.push(Item::Error(e)) {
+            if self.dl.push(item) {
                 self.record_error(e);
             }
         } else {
@@ -414,6 +429,14 @@ impl Context {
                 Item::Normal([x, y, z]) => self.normal(*x, *y, *z),
                 Item::TexCoord([s, t, r, q]) => self.tex_coord(*s, *t, *r, *q),
                 Item::Error(e) => self.record_error(*e),
+                Item::ErrorOutside(e) => {
+                    let e = if self.in_begin_end() {
+                        Error::InvalidOperation
+                    } else {
+                        *e
+                    };
+                    self.record_error(e)
+                }
                 Item::Op(op) => {
                     if let Err(e) = op(self) {
                         self.record_error(e);

@@ -89,7 +89,11 @@ fn outside(
 /// [`run`] for a command that is illegal between glBegin and glEnd.
 #[inline]
 pub(crate) fn run_outside(f: impl FnOnce(&mut Context) -> Result<(), Error>) {
-    run(|c| outside(c, f))
+    with_ctx((), |c| {
+        if let Err(e) = outside(c, f) {
+            c.command_error_outside(e)
+        }
+    })
 }
 
 /// [`run_now`] for a command that is illegal between glBegin and glEnd.

@@ -5,7 +5,8 @@
  * (GL 1.5 §5.4: a list executes its commands as if they were called
  * directly; errors of compiled commands arise when the list executes).
  *
- * Usage: dlist_fuzz [SEEDS [CALLS]]   (default 24 seeds of 400 calls)
+ * Usage: dlist_fuzz [SEEDS [CALLS [FIRST]]]  (default 24 seeds of 400
+ * calls, from seed 1)
  *
  * Only commands that are compiled appear in the sequences (§5.4 lists
  * those executed immediately: glGen*, glGet*, glIs*, glPixelStore,
@@ -130,6 +131,70 @@ static void vertex_call(void)
     }
 }
 
+
+static const GLenum hints[] = {GL_FOG_HINT, GL_LINE_SMOOTH_HINT,
+                               GL_PERSPECTIVE_CORRECTION_HINT,
+                               GL_GENERATE_MIPMAP_HINT};
+static const GLenum hintmodes[] = {GL_FASTEST, GL_NICEST, GL_DONT_CARE};
+static const GLenum genmodes[] = {GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP};
+static const GLenum buffers[] = {GL_FRONT, GL_FRONT_LEFT, GL_FRONT_AND_BACK,
+                                 GL_NONE, GL_BACK, GL_AUX0};
+static const GLenum transfer[] = {GL_RED_SCALE, GL_GREEN_BIAS, GL_ALPHA_SCALE,
+                                  GL_DEPTH_SCALE, GL_INDEX_SHIFT, GL_MAP_COLOR};
+static const GLenum equations[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_MIN, GL_MAX,
+                                   GL_FUNC_REVERSE_SUBTRACT};
+
+/* The rest of the compiled commands. */
+static void more_calls(void)
+{
+    GLfloat v[4];
+    v[0] = unit(), v[1] = unit(), v[2] = unit(), v[3] = pos();
+    switch (pick(30)) {
+    case 0: glHint(CHOOSE(hints), CHOOSE(hintmodes)); break;
+    case 1: glTexGeni(pick(2) ? GL_S : GL_T, GL_TEXTURE_GEN_MODE, (GLint)CHOOSE(genmodes)); break;
+    case 2: glTexGenfv(GL_S, pick(2) ? GL_OBJECT_PLANE : GL_EYE_PLANE, v); break;
+    case 3: glActiveTexture(GL_TEXTURE0 + pick(pick(8) ? 2 : 40)); break;
+    case 4: glMultiTexCoord2f(GL_TEXTURE0 + pick(2), unit(), unit()); break;
+    case 5: glClearStencil(pick(256)); glStencilMask((GLuint)next()); break;
+    case 6: glDepthMask(pick(2)); glDepthRange(pos(), pos()); break;
+    case 7: glViewport(pick(8), pick(8), pick(12) ? W - pick(8) : -1, H - pick(8)); break;
+    case 8: glPixelZoom(unit() * 2, unit() * 2); break;
+    case 9: glPixelTransferf(CHOOSE(transfer), pos() * 2); break;
+    case 10: {
+        GLfloat m[4] = {pos(), pos(), pos(), pos()};
+        glPixelMapfv(pick(2) ? GL_PIXEL_MAP_R_TO_R : GL_PIXEL_MAP_A_TO_A, pick(8) ? 4 : 3, m);
+        break;
+    }
+    case 11: glBlendEquation(CHOOSE(equations)); glBlendColor(pos(), pos(), pos(), pos()); break;
+    case 12: glCopyPixels(pick(W), pick(H), pick(12) ? pick(9) : -1, pick(9),
+                          pick(3) ? GL_COLOR : (pick(2) ? GL_DEPTH : GL_STENCIL)); break;
+    case 13: glAccum(GL_ACCUM, 0.5f); break; /* no accumulation buffer */
+    case 14: glLoadMatrixf((const GLfloat *)data()); glLoadIdentity(); break;
+    case 15: if (pick(2)) glOrtho(-1, 1, -1, 1, -1, pick(8) ? 1 : -1);
+             else glFrustum(-1, 1, -1, 1, pick(8) ? 1 : -1, 3);
+             glLoadIdentity(); break;
+    case 16: glDrawBuffer(CHOOSE(buffers)); glReadBuffer(CHOOSE(buffers)); break;
+    case 17: glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, v);
+             glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, pos()); break;
+    case 18: glBindTexture(pick(4) ? GL_TEXTURE_2D : GL_TEXTURE_1D, 1 + pick(3)); break;
+    case 19: glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 1 << pick(4), 0, GL_RGB,
+                          GL_UNSIGNED_BYTE, data()); break;
+    case 20: glTexSubImage2D(GL_TEXTURE_2D, 0, pick(3), pick(3), 1 + pick(2), 1 + pick(2),
+                             GL_RGBA, GL_UNSIGNED_BYTE, data()); break;
+    case 21: glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, pick(W), pick(H), 1 << pick(4),
+                              1 << pick(4), 0); break;
+    case 22: glEvalPoint1(pick(6)); glEvalCoord2f(pos(), pos()); break;
+    case 23: glRectiv((const GLint *)data(), (const GLint *)data()); break;
+    case 24: glLighti(GL_LIGHT0 + pick(2), GL_SPOT_CUTOFF, pick(6) ? pick(90) : 120);
+             glLightf(GL_LIGHT1, GL_CONSTANT_ATTENUATION, pick(8) ? pos() * 2 : -1); break;
+    case 25: glSampleCoverage(pos(), pick(2)); glEdgeFlag(pick(2)); break;
+    case 26: glInitNames(); glPushName(pick(5)); glLoadName(3); glPopName(); break;
+    case 27: glBeginQuery(GL_SAMPLES_PASSED, 1 + pick(pick(4) ? 2 : 1)); break;
+    case 28: glEndQuery(GL_SAMPLES_PASSED); break;
+    default: glMultMatrixd((const GLdouble *)data()); glLoadIdentity(); break;
+    }
+}
+
 static void one_call(void)
 {
     GLfloat v[4];
@@ -143,7 +208,7 @@ static void one_call(void)
         }
         return;
     }
-    switch (pick(46)) {
+    switch (pick(72)) {
     case 0: case 1: case 2: {
         GLenum m = CHOOSE(prims);
         glBegin(m);
@@ -239,7 +304,8 @@ static void one_call(void)
     case 42: glLogicOp(CHOOSE(logicops)); glColorMask(pick(2), 1, pick(2), 1); break;
     case 43: glScissor(pick(W), pick(H), pick(10) ? W : -1, H); break;
     case 44: glPolygonStipple(data()); glPolygonOffset(unit(), unit()); break;
-    default: glClear(pick(8) ? GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT : 0x80000000u); break;
+    case 45: glClear(pick(8) ? GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT : 0x80000000u); break;
+    default: more_calls(); break;
     }
 }
 
@@ -361,7 +427,8 @@ int main(int argc, char **argv)
     int s, errors_seen = 0, drawn = 0, i;
     GLenum first_kind = GL_NO_ERROR;
     int kinds = 0;
-    for (s = 1; s <= seeds; s++) {
+    int first = argc > 3 ? atoi(argv[3]) : 1; /* to rerun one seed */
+    for (s = first; s < first + seeds; s++) {
         run(DIRECT, (uint32_t)s, calls, &direct);
         run(COMPILE, (uint32_t)s, calls, &compiled);
         run(COMPILE_AND_EXECUTE, (uint32_t)s, calls, &both);

@@ -277,12 +277,12 @@ fn two_threads_render_concurrently() {
     );
 }
 
-/// Pseudo-random call sequences give the same pixels, state and first
+/// Pseudo-random call sequences (300 seeds of 600 calls) give the same pixels, state and first
 /// error executed directly, compiled then called, and compiled with
 /// GL_COMPILE_AND_EXECUTE (not on Mesa: its glEndList crashes on some of
 /// these sequences).
 #[test]
 fn display_lists_replay_what_direct_calls_do() {
-    let out = run(exe("dlist_fuzz"), &["24", "400"], 24 * 6 + 2);
+    let out = run(exe("dlist_fuzz"), &["300", "600"], 300 * 6 + 2);
     assert!(out.contains("seeds drew a non-uniform image"));
 }
