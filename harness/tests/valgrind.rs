@@ -38,7 +38,7 @@ fn memcheck(name: &str, args: &[&str]) {
         &exe,
         LinkWith::Softgl,
         &lib,
-        &[src.clone()],
+        std::slice::from_ref(&src),
     );
     let log = out.join(format!("{name}-{}.log", args.join("-")));
     let mut cmd = Command::new("valgrind");
