@@ -591,7 +591,14 @@ fn mutate(gl: &mut Context) {
     on(gl, GL_POLYGON_STIPPLE);
     gl.shade_model(ShadeModel::Flat).unwrap(); // lighting
     on(gl, GL_LIGHTING);
-    on(gl, GL_LIGHT3);
+    for l in GL_LIGHT0..=GL_LIGHT7 {
+        on(gl, l);
+    }
+    gl.light_model(
+        LightModelParam::ColorControl,
+        &[GL_SEPARATE_SPECULAR_COLOR as f32],
+    )
+    .unwrap();
     on(gl, GL_COLOR_MATERIAL);
     gl.color_material(Face::Back, ColorMaterialMode::Specular)
         .unwrap();
@@ -624,13 +631,15 @@ fn mutate(gl: &mut Context) {
     on(gl, GL_NORMALIZE);
     on(gl, GL_RESCALE_NORMAL);
     gl.clip_plane(GL_CLIP_PLANE2, [1.0, 0.0, 0.0, 0.5]).unwrap();
-    on(gl, GL_CLIP_PLANE2);
+    for p in GL_CLIP_PLANE0..=GL_CLIP_PLANE5 {
+        on(gl, p);
+    }
     gl.alpha_func(CompareFunc::Less, 0.5).unwrap(); // colour buffer
     gl.blend_func_separate(
         BlendFactor::SrcAlpha,
         BlendFactor::One,
         BlendFactor::DstColor,
-        BlendFactor::Zero,
+        BlendFactor::One,
     )
     .unwrap();
     gl.blend_equation(GL_MAX).unwrap();
@@ -645,7 +654,15 @@ fn mutate(gl: &mut Context) {
     }
     gl.disable(Cap::Dither).unwrap();
     gl.clear_accum(0.5, 0.25, -0.5, 1.0).unwrap(); // accumulation buffer
-    for t in [HintTarget::Fog, HintTarget::PerspectiveCorrection] {
+    for t in [
+        HintTarget::Fog,
+        HintTarget::PerspectiveCorrection,
+        HintTarget::PointSmooth,
+        HintTarget::LineSmooth,
+        HintTarget::PolygonSmooth,
+        HintTarget::GenerateMipmap,
+        HintTarget::TextureCompression,
+    ] {
         gl.hint(t, HintMode::Nicest).unwrap(); // hint
     }
     gl.scissor(3, 4, 5, 6).unwrap(); // scissor
@@ -653,21 +670,37 @@ fn mutate(gl: &mut Context) {
     gl.pixel_transfer(GL_RED_SCALE, 2.0).unwrap(); // pixel mode
     gl.pixel_transfer(GL_MAP_COLOR, 1.0).unwrap();
     gl.pixel_transfer(GL_INDEX_SHIFT, 2.0).unwrap();
+    gl.pixel_transfer(GL_INDEX_OFFSET, -3.0).unwrap();
+    gl.pixel_transfer(GL_MAP_STENCIL, 1.0).unwrap();
     gl.pixel_zoom(2.0, -3.0).unwrap();
     gl.read_buffer(GL_FRONT).unwrap();
     gl.map_grid1(5, 0.5, 2.0).unwrap(); // eval
     gl.map_grid2(3, 0.0, 0.5, 7, 0.25, 1.0).unwrap();
     on(gl, GL_AUTO_NORMAL);
-    on(gl, GL_MAP1_VERTEX_3);
-    on(gl, GL_MAP2_TEXTURE_COORD_2);
+    for m in (GL_MAP1_COLOR_4..=GL_MAP1_VERTEX_4).chain(GL_MAP2_COLOR_4..=GL_MAP2_VERTEX_4) {
+        on(gl, m);
+    }
     gl.sample_coverage(0.5, true).unwrap(); // multisample
     gl.disable(Cap::Multisample).unwrap();
     on(gl, GL_SAMPLE_COVERAGE);
     on(gl, GL_SAMPLE_ALPHA_TO_ONE);
+    on(gl, GL_SAMPLE_ALPHA_TO_COVERAGE);
     gl.list_base(40).unwrap(); // list
     gl.active_texture(GL_TEXTURE1).unwrap(); // texture
     on(gl, GL_TEXTURE_2D);
-    on(gl, GL_TEXTURE_GEN_S);
+    for c in [
+        GL_TEXTURE_1D,
+        GL_TEXTURE_3D,
+        GL_TEXTURE_CUBE_MAP,
+        GL_TEXTURE_GEN_S,
+        GL_TEXTURE_GEN_T,
+        GL_TEXTURE_GEN_R,
+        GL_TEXTURE_GEN_Q,
+    ] {
+        on(gl, c);
+    }
+    gl.bind_texture(TexTarget::T1D, 5).unwrap();
+    gl.bind_texture(TexTarget::T3D, 6).unwrap();
     gl.bind_texture(TexTarget::T2D, 9).unwrap();
     gl.bind_texture(TexTarget::CubeMap, 4).unwrap();
     for (p, v) in [
@@ -677,6 +710,16 @@ fn mutate(gl: &mut Context) {
         (GL_PACK_SKIP_ROWS, 3.0),
         (GL_PACK_LSB_FIRST, 1.0),
         (GL_PACK_IMAGE_HEIGHT, 4.0),
+        (GL_UNPACK_LSB_FIRST, 1.0),
+        (GL_UNPACK_IMAGE_HEIGHT, 2.0),
+        (GL_UNPACK_SKIP_IMAGES, 1.0),
+        (GL_UNPACK_SKIP_ROWS, 2.0),
+        (GL_UNPACK_SKIP_PIXELS, 3.0),
+        (GL_PACK_SWAP_BYTES, 1.0),
+        (GL_PACK_SKIP_IMAGES, 1.0),
+        (GL_PACK_ROW_LENGTH, 9.0),
+        (GL_PACK_SKIP_PIXELS, 2.0),
+        (GL_PACK_ALIGNMENT, 8.0),
     ] {
         gl.pixel_store(p, v).unwrap(); // pixel store (client)
     }
@@ -717,15 +760,16 @@ fn pop_attrib_restores_every_grouped_entry() {
         "not restored by glPopAttrib/glPopClientAttrib:\n{}",
         not_restored.join("\n")
     );
-    // mutate() leaves some entries alone (the other lights, planes, maps,
-    // hints and texture targets, most pixel-store values, colour-index
-    // state); at least 110 of the grouped entries are exercised.
+    // mutate() changes 172 of the 180 grouped entries; it leaves alone the
+    // colour-index state (no colour-index mode), GL_COLOR_SUM (not yet
+    // implemented), the raster texture coordinates and validity, and the
+    // draw/read buffers (GL_FRONT is the only buffer).
     let grouped = TABLE
         .iter()
         .filter(|e| e.group != NONE && e.group != CLIENT_VERTEX_ARRAY)
         .count();
     assert!(
-        grouped - unchanged.len() >= 110,
+        grouped - unchanged.len() >= 172,
         "only {} of {grouped} grouped entries changed; unchanged: {unchanged:?}",
         grouped - unchanged.len()
     );
