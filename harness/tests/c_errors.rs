@@ -32,6 +32,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("pixels", true),
     ("lines_points", true),
     ("arrays", true),
+    ("dlist_fuzz", false),
 ];
 
 struct Built {
@@ -288,4 +289,14 @@ fn two_threads_render_concurrently() {
     assert!(
         out.contains("ok different scenes: thread 1's 25 frames equal the single-thread render")
     );
+}
+
+/// Pseudo-random call sequences (300 seeds of 600 calls) give the same pixels, state and first
+/// error executed directly, compiled then called, and compiled with
+/// GL_COMPILE_AND_EXECUTE (not on Mesa: its glEndList crashes on some of
+/// these sequences).
+#[test]
+fn display_lists_replay_what_direct_calls_do() {
+    let out = run(exe("dlist_fuzz"), &["300", "600"], 300 * 6 + 2);
+    assert!(out.contains("seeds drew a non-uniform image"));
 }
