@@ -483,17 +483,32 @@ fn fast_kernel_matches_the_generic_path() {
         }
         gl.end().unwrap();
     }
+    fn stenciled(gl: &mut Context) {
+        gl.enable(Cap::StencilTest).unwrap();
+        gl.clear_stencil(1).unwrap();
+        gl.clear(GL_STENCIL_BUFFER_BIT).unwrap();
+        gl.stencil_func(CompareFunc::Lequal, 1, 0x3).unwrap();
+        gl.stencil_op(GL_DECR, GL_INCR_WRAP, GL_INCR).unwrap();
+        smooth_depth_triangles(gl);
+        gl.stencil_func(CompareFunc::Equal, 2, 0xff).unwrap();
+        gl.stencil_op(GL_KEEP, GL_KEEP, GL_INVERT).unwrap();
+        gl.disable(Cap::DepthTest).unwrap();
+        gl.color(1.0, 1.0, 0.0, 1.0);
+        gl.rect(0.0, 0.0, W as f32, H as f32).unwrap();
+    }
     type Draw = fn(&mut Context);
-    let scenes: [(&str, Draw); 3] = [
+    let scenes: [(&str, Draw); 4] = [
         ("smooth_depth_triangles", smooth_depth_triangles),
         ("clipped_perspective", clipped_perspective),
         ("blended", blended),
+        ("stenciled", stenciled),
     ];
     for (name, scene) in scenes {
         for masked in [false, true] {
             let run = |route: fn(&mut Context)| {
                 let mut gl = Context::builder(W, H)
                     .depth_bits(24)
+                    .stencil_bits(8)
                     .threads(2)
                     .tile_size(16)
                     .build()

@@ -1,10 +1,12 @@
 //! The fast fill kernel for the commonest triangle state: untextured, no
-//! fog, alpha test, stencil, logic op, blending, colour sum, polygon
-//! stipple or occlusion query — only the depth test (any function, with
-//! or without the write) and the colour mask. Each depth function gets its
-//! own instantiation, and a block of 8 pixels is tested, shaded and written
-//! with whole-block selects, so the loops become vector code. The arithmetic is the generic path's
-//! (`raster_tri` in mod.rs), so images are bit-identical whichever runs.
+//! fog, alpha test, logic op, colour sum, polygon stipple or occlusion
+//! query — the depth test (any function, with or without the write), the
+//! stencil test, linear blending and the colour mask. Each depth function
+//! gets its own instantiation, and a block of 8 pixels is tested, shaded,
+//! blended and written with whole-block selects, so the loops become vector
+//! code (the stencil test runs per fragment). The arithmetic is the generic
+//! path's (`raster_tri` in mod.rs), so images are bit-identical whichever
+//! runs (tests/invariance.rs).
 
 use super::fragment::{mul8, Blend, BlendEq, FragState};
 use super::setup::{Plane, Rect, Tri};
@@ -19,7 +21,6 @@ pub(super) fn fits(st: &FragState) -> bool {
     st.tex.is_none()
         && st.fog.is_none()
         && st.alpha_test.is_none()
-        && st.stencil.is_none()
         && st.logic_op.is_none()
         && st.blend.is_none_or(|b| LinearBlend::new(&b).is_some())
         && !st.varyings.color_sum
@@ -70,7 +71,12 @@ fn run(
 ) {
     let [e0, e1, e2] = t.edges;
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
-    let Tile { color, depth, .. } = tile;
+    let Tile {
+        color,
+        depth,
+        stencil,
+        ..
+    } = tile;
     let depth_on = st.depth_test;
     let cmask = st.color_mask;
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
@@ -109,14 +115,30 @@ fn run(
             // lanes past the span's end are written back unchanged (they
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
-                tail(t, p, st, color, depth, i0, bx, fy, &m, flat, write_z, test);
+                let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
+                tail(t, p, st, bufs, i0, bx, fy, &m, flat, write_z, test);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
             for l in 0..BLOCK {
                 fx[l] = bx as f32 + lanes[l];
             }
-            if depth_on {
+            if st.stencil.is_some() {
+                // The stencil test and its operations with the depth
+                // result (§4.1.5–4.1.6), one fragment at a time as the
+                // generic path runs them.
+                for l in 0..BLOCK {
+                    if m[l] != 0 {
+                        let z = unorm24_v(t.z.eval(fx[l], fy));
+                        if !st.depth_pass(depth, stencil, i0 + l, z) {
+                            m[l] = 0;
+                        }
+                    }
+                }
+                if !any(&m) {
+                    continue;
+                }
+            } else if depth_on {
                 let mut z = [0u32; BLOCK];
                 for l in 0..BLOCK {
                     z[l] = unorm24_v(t.z.eval(fx[l], fy));
@@ -194,8 +216,7 @@ fn tail(
     t: &Tri,
     p: &[Plane],
     st: &FragState,
-    color: &mut [u32],
-    depth: &mut [u32],
+    (color, depth, stencil): (&mut [u32], &mut [u32], &mut [u8]),
     i0: usize,
     x: i32,
     fy: f32,
@@ -210,7 +231,12 @@ fn tail(
         }
         let i = i0 + l;
         let fx = (x + l as i32) as f32;
-        if st.depth_test {
+        if st.stencil.is_some() {
+            let z = unorm24_v(t.z.eval(fx, fy));
+            if !st.depth_pass(depth, stencil, i, z) {
+                continue;
+            }
+        } else if st.depth_test {
             let z = unorm24_v(t.z.eval(fx, fy));
             if !test(z, depth[i]) {
                 continue;
