@@ -267,9 +267,10 @@ static void one_call(void)
     case 30: glPointSize(pick(10) ? 1 + pos() * 4 : -1); glLineWidth(1 + pos() * 3); break;
     case 31: glLineStipple(1 + pick(3), (GLushort)next()); break;
     case 32: {
-        GLfloat pts[9];
+        /* Up to order 3 with stride 4 of 4 components: 12 values read. */
+        GLfloat pts[12];
         int i;
-        for (i = 0; i < 9; i++) pts[i] = unit();
+        for (i = 0; i < 12; i++) pts[i] = unit();
         glMap1f(pick(2) ? GL_MAP1_VERTEX_3 : GL_MAP1_COLOR_4, 0, 1, pick(2) ? 3 : 4,
                 pick(10) ? 2 + pick(2) : 0, pts);
         break;
