@@ -11,6 +11,8 @@ use super::setup::Plane;
 use crate::texture::sample::{Coord, Sampler};
 use crate::texture::{Stage, MAX_UNITS};
 
+mod fast;
+
 /// Everything a textured triangle's pixels need besides the planes.
 pub struct TexShader<'a> {
     stages: &'a [Stage],
@@ -21,6 +23,8 @@ pub struct TexShader<'a> {
     flat: bool,
     /// Fog and the fog distance's plane.
     fog: Option<(super::fragment::Fog, usize)>,
+    /// The 8-lane kernel, when the state is one it handles.
+    fast: Option<fast::Fast<'a>>,
 }
 
 impl<'a> TexShader<'a> {
@@ -37,13 +41,16 @@ impl<'a> TexShader<'a> {
                 .get(i)
                 .map(|s| Sampler::new(&s.obj, s.target, s.env.lod_bias))
         });
+        let color_sum = st.varyings.color_sum;
+        let fog = st.fog.zip(st.varyings.fog_plane());
         Some(TexShader {
             stages,
             samplers,
             first,
-            color_sum: st.varyings.color_sum,
+            color_sum,
             flat,
-            fog: st.fog.zip(st.varyings.fog_plane()),
+            fog,
+            fast: fast::Fast::new(stages, first[0], flat, color_sum, fog.is_some()),
         })
     }
 
@@ -75,6 +82,12 @@ impl<'a> TexShader<'a> {
         mask: u32,
         out: &mut [[u8; 4]; BLOCK],
     ) {
+        if let (Some(f), Ok(out8)) = (
+            &self.fast,
+            <&mut [[u8; 4]; fast::N]>::try_from(&mut out[..]),
+        ) {
+            return f.shade(p, oow, x, y, out8);
+        }
         let qy = (y & !1) as f32;
         let q0 = x & !1;
         let mut lod = [[0.0f32; MAX_UNITS]; BLOCK];

@@ -1,0 +1,526 @@
+//! The 8-lane textured shading kernel for the commonest textured state:
+//! one 2D texture of RGBA8 texels without border, GL_REPEAT (power-of-two
+//! sizes) or GL_CLAMP_TO_EDGE, any of the six filters, GL_MODULATE,
+//! GL_REPLACE or GL_DECAL, no colour sum and no fog. The level of detail,
+//! the level choice, the texel addresses and weights, the filtering and
+//! the environment each run as one loop over the 8 lanes of a block (only
+//! the texel loads are per lane), with the same operations in the same
+//! order as the general path (`Sampler::lambda`, `Sampler::sample`,
+//! `TexEnv::apply`, `fragment_color`), so the images are bit-identical
+//! whichever path runs (tests/textured_fast.rs).
+
+use super::super::setup::Plane;
+use super::super::unorm8_v;
+use crate::texture::env::EnvMode;
+use crate::texture::format::BaseFormat;
+use crate::texture::object::{Filter, TexTarget, Texels, Wrap, MAX_LEVELS};
+use crate::texture::sample::MAX_LOD_BIAS;
+use crate::texture::Stage;
+
+/// Lanes of a block (the rasterizer's `BLOCK`).
+pub const N: usize = 8;
+
+/// Level-table entries: every level index a lane can hold (masked to it).
+const LEVELS: usize = 16;
+const _: () = assert!(MAX_LEVELS <= LEVELS);
+
+/// How the minification filter picks levels (§3.8.8).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mip {
+    None,
+    Nearest,
+    Linear,
+}
+
+/// A triangle's texturing, prepared once for all its blocks.
+pub struct Fast<'a> {
+    /// Plane index of s (t follows; q is `first + 3`).
+    first: usize,
+    flat: bool,
+    /// The level of detail matters (the filters differ).
+    need_lod: bool,
+    /// Base image size (for ρ).
+    size: [f32; 2],
+    bias: f32,
+    min_lod: f32,
+    max_lod: f32,
+    c_switch: f32,
+    mag_lin: u32,
+    min_lin: u32,
+    mip: Mip,
+    base: f32,
+    q: f32,
+    repeat: [bool; 2],
+    /// Per level: width, height (as integers and floats), texels.
+    w: [i32; LEVELS],
+    h: [i32; LEVELS],
+    wf: [f32; LEVELS],
+    hf: [f32; LEVELS],
+    texels: [&'a [[u8; 4]]; LEVELS],
+    mode: EnvMode,
+    base_format: BaseFormat,
+}
+
+impl<'a> Fast<'a> {
+    /// The kernel for `stages` (with `first` the plane of the first
+    /// stage's s), or None if the state is not one it handles.
+    pub fn new(
+        stages: &'a [Stage],
+        first: usize,
+        flat: bool,
+        color_sum: bool,
+        fog: bool,
+    ) -> Option<Self> {
+        let [s] = stages else { return None };
+        if color_sum || fog || s.target != TexTarget::T2D {
+            return None;
+        }
+        if !matches!(
+            s.env.mode,
+            EnvMode::Modulate | EnvMode::Replace | EnvMode::Decal
+        ) {
+            return None;
+        }
+        let obj = &*s.obj;
+        let p = &obj.params;
+        let repeat = [p.wrap[0] == Wrap::Repeat, p.wrap[1] == Wrap::Repeat];
+        if !p.wrap[..2]
+            .iter()
+            .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge))
+        {
+            return None;
+        }
+        let base = p.base_level.max(0) as usize;
+        let q = obj.last_level().unwrap_or(base);
+        let mip = match p.min_filter {
+            Filter::Nearest | Filter::Linear => Mip::None,
+            Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => Mip::Nearest,
+            Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => Mip::Linear,
+        };
+        let last = if mip == Mip::None { base } else { q };
+        if base != p.base_level as usize || last >= LEVELS || base > last {
+            return None;
+        }
+        let mut w = [1; LEVELS];
+        let mut h = [1; LEVELS];
+        let mut texels: [&[[u8; 4]]; LEVELS] = [&[]; LEVELS];
+        for d in base..=last {
+            let img = obj.image(0, d)?;
+            let Texels::Rgba8(t) = &img.texels else {
+                return None;
+            };
+            let (iw, ih) = (img.size[0], img.size[1]);
+            let pot = |n: i32| n > 0 && n & (n - 1) == 0;
+            if img.border != 0 || !pot(iw) && repeat[0] || !pot(ih) && repeat[1] {
+                return None;
+            }
+            if iw <= 0 || ih <= 0 || t.len() < (iw * ih) as usize {
+                return None;
+            }
+            w[d] = iw;
+            h[d] = ih;
+            texels[d] = t;
+        }
+        // Unused entries repeat the nearest used level, so that any index
+        // a lane holds addresses real texels.
+        for d in 0..LEVELS {
+            let k = d.clamp(base, last);
+            (w[d], h[d], texels[d]) = (w[k], h[k], texels[k]);
+        }
+        let lin = |f: Filter| {
+            if matches!(
+                f,
+                Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
+            ) {
+                !0
+            } else {
+                0
+            }
+        };
+        let c_switch = if p.mag_filter == Filter::Linear
+            && matches!(
+                p.min_filter,
+                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
+            ) {
+            0.5
+        } else {
+            0.0
+        };
+        let img = obj.image(0, base)?;
+        Some(Fast {
+            first,
+            flat,
+            need_lod: p.min_filter != p.mag_filter,
+            size: [img.size[0] as f32, img.size[1] as f32],
+            bias: (p.lod_bias + s.env.lod_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
+            min_lod: p.min_lod,
+            max_lod: p.max_lod,
+            c_switch,
+            mag_lin: lin(p.mag_filter),
+            min_lin: lin(p.min_filter),
+            mip,
+            base: base as f32,
+            q: q as f32,
+            repeat,
+            w,
+            h,
+            wf: w.map(|v| v as f32),
+            hf: h.map(|v| v as f32),
+            texels,
+            mode: s.env.mode,
+            base_format: s.base,
+        })
+    }
+
+    /// s and t at (x, y), divided by q (`TexShader::coord`).
+    #[inline(always)]
+    fn coord(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32) {
+        let w = 1.0 / oow.eval(x, y);
+        let b = self.first;
+        let q = p[b + 3].eval(x, y) * w;
+        let iq = 1.0 / q;
+        (p[b].eval(x, y) * w * iq, p[b + 1].eval(x, y) * w * iq)
+    }
+
+    /// The fragment colours of the 8 pixels of row `y` from `x` (every
+    /// lane computed; the caller keeps the covered ones).
+    // Lane loops index several per-lane arrays at once.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
+        let fy = y as f32;
+        let mut fx = [0.0f32; N];
+        for l in 0..N {
+            fx[l] = (x + l as i32) as f32;
+        }
+        // The level of detail of each lane's quad (FINDINGS §6.3).
+        let mut lambda = [0.0f32; N];
+        if self.need_lod {
+            let qy = (y & !1) as f32;
+            for l in 0..N {
+                let qx = ((x + l as i32) & !1) as f32;
+                let c00 = self.coord(p, oow, qx, qy);
+                let c10 = self.coord(p, oow, qx + 1.0, qy);
+                let c01 = self.coord(p, oow, qx, qy + 1.0);
+                let dx0 = (c10.0 - c00.0) * self.size[0];
+                let dy0 = (c01.0 - c00.0) * self.size[0];
+                let dx1 = (c10.1 - c00.1) * self.size[1];
+                let dy1 = (c01.1 - c00.1) * self.size[1];
+                let mut rx = 0.0f32;
+                let mut ry = 0.0f32;
+                rx += dx0 * dx0;
+                ry += dy0 * dy0;
+                rx += dx1 * dx1;
+                ry += dy1 * dy1;
+                let v = 0.5 * fast_log2(rx.max(ry)) + self.bias;
+                lambda[l] = v.max(self.min_lod).min(self.max_lod);
+            }
+        }
+        // Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
+        let mut d1 = [0i32; N];
+        let mut d2 = [0i32; N];
+        let mut wm = [0u32; N];
+        let mut lin = [0u32; N];
+        let base = self.base;
+        let q = self.q;
+        for l in 0..N {
+            let lm = lambda[l];
+            let (a, b, w) = match self.mip {
+                Mip::None => (base, base, 0),
+                Mip::Nearest => {
+                    let d = ((base + lm + 0.5).ceil() - 1.0).max(base).min(q);
+                    let d = if lm <= 0.5 { base } else { d };
+                    (d, d, 0)
+                }
+                Mip::Linear => {
+                    let lb = base + lm;
+                    let a = lb.floor().max(base);
+                    let b = (a + 1.0).min(q);
+                    let w = weight8(lm - lm.floor());
+                    let top = lb >= q;
+                    (
+                        if top { q } else { a },
+                        if top { q } else { b },
+                        if top { 0 } else { w },
+                    )
+                }
+            };
+            let mag = lm <= self.c_switch;
+            d1[l] = if mag { base as i32 } else { a as i32 };
+            d2[l] = if mag { base as i32 } else { b as i32 };
+            wm[l] = if mag { 0 } else { w };
+            lin[l] = if mag { self.mag_lin } else { self.min_lin };
+        }
+        let mut st = [(0.0f32, 0.0f32); N];
+        for l in 0..N {
+            st[l] = self.coord(p, oow, fx[l], fy);
+        }
+        let t1 = self.filter(&st, &d1, &lin);
+        let two = wm.iter().fold(0, |a, &b| a | b) != 0;
+        let mut t = t1;
+        if two {
+            let t2 = self.filter(&st, &d2, &lin);
+            for l in 0..N {
+                t[l] = lerp_px(t1[l], t2[l], wm[l]);
+            }
+        }
+        self.env(p, oow, &fx, fy, &t, out);
+    }
+
+    /// The (bi)linear or nearest texel of every lane at its level `d`
+    /// (`Fetch::linear` / `Fetch::nearest`: a nearest texel is a bilinear
+    /// one with equal corners and zero weights).
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn filter(&self, st: &[(f32, f32); N], d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+        let mut i0 = [0i32; N];
+        let mut i1 = [0i32; N];
+        let mut j0 = [0i32; N];
+        let mut j1 = [0i32; N];
+        let mut ws = [0u32; N];
+        let mut wt = [0u32; N];
+        let mut row = [0i32; N];
+        for l in 0..N {
+            let k = d[l] as usize & (LEVELS - 1);
+            let lin = lin[l] != 0;
+            let (a0, a1, w0) = axis(st[l].0, self.w[k], self.wf[k], self.repeat[0], lin);
+            let (b0, b1, w1) = axis(st[l].1, self.h[k], self.hf[k], self.repeat[1], lin);
+            (i0[l], i1[l], ws[l]) = (a0, a1, w0);
+            (j0[l], j1[l], wt[l]) = (b0, b1, w1);
+            row[l] = self.w[k];
+        }
+        let mut out = [0u32; N];
+        for l in 0..N {
+            let t = self.texels[d[l] as usize & (LEVELS - 1)];
+            let at = |i: i32, j: i32| u32::from_le_bytes(t[(j * row[l] + i) as usize]);
+            let a = at(i0[l], j0[l]);
+            let b = at(i1[l], j0[l]);
+            let c = at(i0[l], j1[l]);
+            let e = at(i1[l], j1[l]);
+            out[l] = lerp_px(lerp_px(a, b, ws[l]), lerp_px(c, e, ws[l]), wt[l]);
+        }
+        out
+    }
+
+    /// The texture environment (`TexEnv::apply` for one stage) and the
+    /// conversion of the fragment colour (`fragment_color` without colour
+    /// sum or fog).
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn env(
+        &self,
+        p: &[Plane],
+        oow: &Plane,
+        fx: &[f32; N],
+        fy: f32,
+        t: &[u32; N],
+        out: &mut [[u8; 4]; N],
+    ) {
+        let mut cf = [[0.0f32; N]; 4];
+        for l in 0..N {
+            let w = 1.0 / oow.eval(fx[l], fy);
+            for k in 0..4 {
+                cf[k][l] = if self.flat {
+                    p[k].a0
+                } else {
+                    p[k].eval(fx[l], fy) * w
+                };
+            }
+        }
+        let mut ct = [[0.0f32; N]; 4];
+        for l in 0..N {
+            for k in 0..4 {
+                ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as f32 * (1.0 / 255.0);
+            }
+        }
+        let base = if self.base_format == BaseFormat::Depth {
+            BaseFormat::Luminance
+        } else {
+            self.base_format
+        };
+        let has_color = base != BaseFormat::Alpha;
+        let has_alpha = !matches!(base, BaseFormat::Luminance | BaseFormat::Rgb);
+        let mut c = [[0.0f32; N]; 4];
+        match self.mode {
+            EnvMode::Modulate => {
+                for l in 0..N {
+                    for k in 0..3 {
+                        c[k][l] = if has_color {
+                            ct[k][l] * cf[k][l]
+                        } else {
+                            cf[k][l]
+                        };
+                    }
+                    c[3][l] = if has_alpha {
+                        ct[3][l] * cf[3][l]
+                    } else {
+                        cf[3][l]
+                    };
+                }
+            }
+            EnvMode::Replace => {
+                for l in 0..N {
+                    for k in 0..3 {
+                        c[k][l] = if has_color { ct[k][l] } else { cf[k][l] };
+                    }
+                    c[3][l] = if has_alpha { ct[3][l] } else { cf[3][l] };
+                }
+            }
+            _ => match self.base_format {
+                // DECAL (table 3.22; other formats pass the fragment on).
+                BaseFormat::Rgb => {
+                    for l in 0..N {
+                        for k in 0..3 {
+                            c[k][l] = ct[k][l];
+                        }
+                        c[3][l] = cf[3][l];
+                    }
+                }
+                BaseFormat::Rgba => {
+                    for l in 0..N {
+                        let at = ct[3][l];
+                        for k in 0..3 {
+                            c[k][l] = ct[k][l] * at + cf[k][l] * (1.0 - at);
+                        }
+                        c[3][l] = cf[3][l];
+                    }
+                }
+                _ => c = cf,
+            },
+        }
+        let mut u = [[0u32; N]; 4];
+        for k in 0..4 {
+            for l in 0..N {
+                u[k][l] = unorm8_v(c[k][l]);
+            }
+        }
+        for l in 0..N {
+            out[l] = [u[0][l] as u8, u[1][l] as u8, u[2][l] as u8, u[3][l] as u8];
+        }
+    }
+}
+
+/// `fast_log2` of sample.rs without branches.
+#[inline(always)]
+fn fast_log2(x: f32) -> f32 {
+    let bits = x.to_bits();
+    let e = ((bits >> 23) & 0xff) as i32 - 127;
+    let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let v = e as f32 + (m - 1.0);
+    let v = if x == f32::INFINITY { 1000.0 } else { v };
+    // x ≤ 0 or NaN.
+    if x > 0.0 {
+        v
+    } else {
+        -1000.0
+    }
+}
+
+/// `weight8` of sample.rs: rne(f·256) clamped to [0, 256] (NaN → 0).
+#[allow(clippy::manual_clamp)]
+#[inline(always)]
+fn weight8(f: f32) -> u32 {
+    (f * 256.0).round_ties_even().max(0.0).min(256.0) as u32
+}
+
+/// `floor_i` of sample.rs (release arithmetic: the saturated minimum
+/// minus one wraps).
+#[inline(always)]
+fn floor_i(x: f32) -> i32 {
+    let t = x as i32;
+    if (t as f32) > x {
+        t.wrapping_sub(1)
+    } else {
+        t
+    }
+}
+
+/// The two texel indices and the weight of the second along one axis of
+/// `n` texels (`Fetch::linear_index`, or `Fetch::nearest_index` with both
+/// indices equal and weight 0 when `!lin`), for REPEAT (`n` a power of
+/// two) or CLAMP_TO_EDGE.
+#[inline(always)]
+fn axis(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u32) {
+    let s = if repeat { s } else { s.clamp(0.0, 1.0) };
+    let u = s * nf;
+    let ul = u - 0.5;
+    let ul = if repeat {
+        ul
+    } else {
+        ul.clamp(0.0, (n - 1) as f32)
+    };
+    let u = if lin { ul } else { u };
+    let i0 = floor_i(u);
+    let w = if lin { weight8(u - i0 as f32) } else { 0 };
+    let i1 = if lin { i0.wrapping_add(1) } else { i0 };
+    let wrap = |i: i32| {
+        if repeat {
+            i & (n - 1)
+        } else {
+            i.clamp(0, n - 1)
+        }
+    };
+    (wrap(i0), wrap(i1), w)
+}
+
+/// `lerp8` of sample.rs on the four channels of a packed texel at once:
+/// each channel's `a·(256 − w) + b·w + 128` is at most 65 408, so two
+/// channels share a 32-bit word without carries.
+#[inline(always)]
+fn lerp_px(a: u32, b: u32, w: u32) -> u32 {
+    let iw = 256 - w;
+    let lo = (((a & 0x00ff_00ff) * iw + (b & 0x00ff_00ff) * w + 0x0080_0080) >> 8) & 0x00ff_00ff;
+    let hi =
+        (((a >> 8) & 0x00ff_00ff) * iw + ((b >> 8) & 0x00ff_00ff) * w + 0x0080_0080) & 0xff00_ff00;
+    lo | hi
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn packed_lerp_is_lerp8_per_channel() {
+        let lerp8 = |a: u32, b: u32, w: u32| (a * (256 - w) + b * w + 128) >> 8;
+        let mut r = 12345u32;
+        for _ in 0..20000 {
+            r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+            let a = r;
+            r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+            let b = r;
+            let w = (r >> 7) % 257;
+            let got = lerp_px(a, b, w);
+            for k in 0..4 {
+                let (x, y) = ((a >> (8 * k)) & 0xff, (b >> (8 * k)) & 0xff);
+                assert_eq!((got >> (8 * k)) & 0xff, lerp8(x, y, w), "{a:x} {b:x} {w}");
+            }
+        }
+        assert_eq!(lerp_px(0xffff_ffff, 0xffff_ffff, 0), 0xffff_ffff);
+        assert_eq!(lerp_px(0, 0xffff_ffff, 256), 0xffff_ffff);
+    }
+
+    #[test]
+    fn branchless_helpers_match_the_sampler() {
+        use crate::texture::sample::fast_log2 as log2;
+        for x in [
+            0.0f32,
+            -0.0,
+            -1.0,
+            1.0,
+            3.0,
+            1.5625,
+            1e-40,
+            f32::MIN_POSITIVE,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ] {
+            assert_eq!(fast_log2(x).to_bits(), log2(x).to_bits(), "{x}");
+        }
+        for f in [0.0f32, 0.5 / 256.0, 1.5 / 256.0, 0.999, -0.1, 1.2, f32::NAN] {
+            let want = crate::math::rne(f * 256.0).clamp(0.0, 256.0) as u32;
+            assert_eq!(weight8(f), want, "{f}");
+        }
+    }
+}
