@@ -175,11 +175,18 @@ impl<'a> Fast<'a> {
     /// s and t at (x, y), divided by q (`TexShader::coord`).
     #[inline(always)]
     fn coord(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32) {
+        let (s, t, _) = self.coord_w(p, oow, x, y);
+        (s, t)
+    }
+
+    /// [`Fast::coord`] and w (the 1/(1/w) colours are divided by).
+    #[inline(always)]
+    fn coord_w(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32, f32) {
         let w = 1.0 / oow.eval(x, y);
         let b = self.first;
         let q = p[b + 3].eval(x, y) * w;
         let iq = 1.0 / q;
-        (p[b].eval(x, y) * w * iq, p[b + 1].eval(x, y) * w * iq)
+        (p[b].eval(x, y) * w * iq, p[b + 1].eval(x, y) * w * iq, w)
     }
 
     /// The fragment colours of the 8 pixels of row `y` from `x` (every
@@ -193,15 +200,40 @@ impl<'a> Fast<'a> {
         for l in 0..N {
             fx[l] = (x + l as i32) as f32;
         }
-        // The level of detail of each lane's quad (FINDINGS §6.3).
+        // Each lane's coordinates, and 1/w for its colour.
+        let mut st = [(0.0f32, 0.0f32); N];
+        let mut pw = [0.0f32; N];
+        for l in 0..N {
+            let (s, t, w) = self.coord_w(p, oow, fx[l], fy);
+            (st[l], pw[l]) = ((s, t), w);
+        }
+        // The level of detail of each lane's quad (FINDINGS §6.3), from its
+        // top-left pixel and that pixel's right and lower neighbours.
         let mut lambda = [0.0f32; N];
         if self.need_lod {
             let qy = (y & !1) as f32;
+            let mut c00 = [(0.0f32, 0.0f32); N];
+            let mut c10 = [(0.0f32, 0.0f32); N];
+            let mut c01 = [(0.0f32, 0.0f32); N];
             for l in 0..N {
                 let qx = ((x + l as i32) & !1) as f32;
-                let c00 = self.coord(p, oow, qx, qy);
-                let c10 = self.coord(p, oow, qx + 1.0, qy);
-                let c01 = self.coord(p, oow, qx, qy + 1.0);
+                c01[l] = self.coord(p, oow, qx, qy + 1.0);
+            }
+            if x & 1 == 0 && y & 1 == 0 {
+                // The quads' top rows are this block's pixels.
+                for l in 0..N {
+                    c00[l] = st[l & !1];
+                    c10[l] = st[l | 1];
+                }
+            } else {
+                for l in 0..N {
+                    let qx = ((x + l as i32) & !1) as f32;
+                    c00[l] = self.coord(p, oow, qx, qy);
+                    c10[l] = self.coord(p, oow, qx + 1.0, qy);
+                }
+            }
+            for l in 0..N {
+                let (c00, c10, c01) = (c00[l], c10[l], c01[l]);
                 let dx0 = (c10.0 - c00.0) * self.size[0];
                 let dy0 = (c01.0 - c00.0) * self.size[0];
                 let dx1 = (c10.1 - c00.1) * self.size[1];
@@ -246,14 +278,11 @@ impl<'a> Fast<'a> {
                 }
             };
             let mag = lm <= self.c_switch;
-            d1[l] = if mag { base as i32 } else { a as i32 };
-            d2[l] = if mag { base as i32 } else { b as i32 };
+            // Selected levels are integers in [base, q] ⊂ [0, 15].
+            d1[l] = small_int(if mag { base } else { a });
+            d2[l] = small_int(if mag { base } else { b });
             wm[l] = if mag { 0 } else { w };
             lin[l] = if mag { self.mag_lin } else { self.min_lin };
-        }
-        let mut st = [(0.0f32, 0.0f32); N];
-        for l in 0..N {
-            st[l] = self.coord(p, oow, fx[l], fy);
         }
         let t1 = self.filter(&st, &d1, &lin);
         let two = wm.iter().fold(0, |a, &b| a | b) != 0;
@@ -264,7 +293,7 @@ impl<'a> Fast<'a> {
                 t[l] = lerp_px(t1[l], t2[l], wm[l]);
             }
         }
-        self.env(p, oow, &fx, fy, &t, out);
+        self.env(p, &pw, &fx, fy, &t, out);
     }
 
     /// The (bi)linear or nearest texel of every lane at its level `d`
@@ -273,6 +302,22 @@ impl<'a> Fast<'a> {
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn filter(&self, st: &[(f32, f32); N], d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+        // Usually every lane of a block reads the same level with the same
+        // filter: then the sizes and wrap modes are constants of the loops.
+        let same = (1..N).all(|l| d[l] == d[0] && lin[l] == lin[0]);
+        if same {
+            let k = d[0] as usize & (LEVELS - 1);
+            return match (self.repeat, lin[0] != 0) {
+                ([true, true], true) => self.filter_at::<true, true, true>(st, k),
+                ([true, true], false) => self.filter_at::<true, true, false>(st, k),
+                ([true, false], true) => self.filter_at::<true, false, true>(st, k),
+                ([true, false], false) => self.filter_at::<true, false, false>(st, k),
+                ([false, true], true) => self.filter_at::<false, true, true>(st, k),
+                ([false, true], false) => self.filter_at::<false, true, false>(st, k),
+                ([false, false], true) => self.filter_at::<false, false, true>(st, k),
+                ([false, false], false) => self.filter_at::<false, false, false>(st, k),
+            };
+        }
         let mut i0 = [0i32; N];
         let mut i1 = [0i32; N];
         let mut j0 = [0i32; N];
@@ -302,6 +347,78 @@ impl<'a> Fast<'a> {
         out
     }
 
+    /// [`Fast::filter`] with every lane at level `k`, REPEAT along s
+    /// (`RS`) and t (`RT`), linear filtering (`LIN`) or nearest (one
+    /// texel: the bilinear blend of four equal texels with zero weights).
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn filter_at<const RS: bool, const RT: bool, const LIN: bool>(
+        &self,
+        st: &[(f32, f32); N],
+        k: usize,
+    ) -> [u32; N] {
+        let (w, wf, h, hf) = (self.w[k], self.wf[k], self.h[k], self.hf[k]);
+        let t = self.texels[k];
+        let mut a0 = [0i32; N];
+        let mut a1 = [0i32; N];
+        let mut b0 = [0i32; N];
+        let mut b1 = [0i32; N];
+        let mut ws = [0u32; N];
+        let mut wt = [0u32; N];
+        // Coordinates of moderate size (not NaN) take the float floor.
+        let lim = 2_097_152.0;
+        let small = (0..N).fold(true, |a, l| {
+            a & ((st[l].0 * wf).abs() < lim) & ((st[l].1 * hf).abs() < lim)
+        });
+        if small {
+            for l in 0..N {
+                (a0[l], a1[l], ws[l]) = axis_small(st[l].0, w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis_small(st[l].1, h, hf, RT, LIN);
+            }
+        } else {
+            for l in 0..N {
+                (a0[l], a1[l], ws[l]) = axis(st[l].0, w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis(st[l].1, h, hf, RT, LIN);
+            }
+        }
+        // Texel indices (j·w + i is below w·h: the indices are wrapped).
+        let mut i00 = [0usize; N];
+        let mut i10 = [0usize; N];
+        let mut i01 = [0usize; N];
+        let mut i11 = [0usize; N];
+        for l in 0..N {
+            i00[l] = (b0[l] * w + a0[l]) as usize;
+            i10[l] = (b0[l] * w + a1[l]) as usize;
+            i01[l] = (b1[l] * w + a0[l]) as usize;
+            i11[l] = (b1[l] * w + a1[l]) as usize;
+        }
+        let mut out = [0u32; N];
+        if !LIN {
+            for l in 0..N {
+                out[l] = u32::from_le_bytes(t[i00[l]]);
+            }
+            return out;
+        }
+        let mut ta = [0u32; N];
+        let mut tb = [0u32; N];
+        let mut tc = [0u32; N];
+        let mut te = [0u32; N];
+        for l in 0..N {
+            ta[l] = u32::from_le_bytes(t[i00[l]]);
+            tb[l] = u32::from_le_bytes(t[i10[l]]);
+            tc[l] = u32::from_le_bytes(t[i01[l]]);
+            te[l] = u32::from_le_bytes(t[i11[l]]);
+        }
+        for l in 0..N {
+            out[l] = lerp_px(
+                lerp_px(ta[l], tb[l], ws[l]),
+                lerp_px(tc[l], te[l], ws[l]),
+                wt[l],
+            );
+        }
+        out
+    }
+
     /// The texture environment (`TexEnv::apply` for one stage) and the
     /// conversion of the fragment colour (`fragment_color` without colour
     /// sum or fog).
@@ -310,7 +427,7 @@ impl<'a> Fast<'a> {
     fn env(
         &self,
         p: &[Plane],
-        oow: &Plane,
+        pw: &[f32; N],
         fx: &[f32; N],
         fy: f32,
         t: &[u32; N],
@@ -318,7 +435,7 @@ impl<'a> Fast<'a> {
     ) {
         let mut cf = [[0.0f32; N]; 4];
         for l in 0..N {
-            let w = 1.0 / oow.eval(fx[l], fy);
+            let w = pw[l];
             for k in 0..4 {
                 cf[k][l] = if self.flat {
                     p[k].a0
@@ -330,7 +447,7 @@ impl<'a> Fast<'a> {
         let mut ct = [[0.0f32; N]; 4];
         for l in 0..N {
             for k in 0..4 {
-                ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as f32 * (1.0 / 255.0);
+                ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0);
             }
         }
         let base = if self.base_format == BaseFormat::Depth {
@@ -388,14 +505,15 @@ impl<'a> Fast<'a> {
                 _ => c = cf,
             },
         }
-        let mut u = [[0u32; N]; 4];
-        for k in 0..4 {
-            for l in 0..N {
-                u[k][l] = unorm8_v(c[k][l]);
-            }
+        let mut u = [0u32; N];
+        for l in 0..N {
+            u[l] = unorm8_v(c[0][l])
+                | unorm8_v(c[1][l]) << 8
+                | unorm8_v(c[2][l]) << 16
+                | unorm8_v(c[3][l]) << 24;
         }
         for l in 0..N {
-            out[l] = [u[0][l] as u8, u[1][l] as u8, u[2][l] as u8, u[3][l] as u8];
+            out[l] = u[l].to_le_bytes();
         }
     }
 }
@@ -416,11 +534,20 @@ fn fast_log2(x: f32) -> f32 {
     }
 }
 
-/// `weight8` of sample.rs: rne(f·256) clamped to [0, 256] (NaN → 0).
+/// `weight8` of sample.rs: rne(f·256) clamped to [0, 256] (NaN → 0);
+/// clamping first is the same (the bounds are integers), and adding 2²³
+/// rounds to the nearest integer, ties to even, into the low mantissa bits.
 #[allow(clippy::manual_clamp)]
 #[inline(always)]
 fn weight8(f: f32) -> u32 {
-    (f * 256.0).round_ties_even().max(0.0).min(256.0) as u32
+    ((f * 256.0).max(0.0).min(256.0) + 8_388_608.0).to_bits() - 0x4B00_0000
+}
+
+/// An integer-valued `v` with |v| < 2²² as an i32 (without the saturating
+/// conversion, which does not vectorize).
+#[inline(always)]
+fn small_int(v: f32) -> i32 {
+    (v + 12_582_912.0).to_bits() as i32 - 0x4B40_0000
 }
 
 /// `floor_i` of sample.rs (release arithmetic: the saturated minimum
@@ -453,6 +580,33 @@ fn axis(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u32) {
     let i0 = floor_i(u);
     let w = if lin { weight8(u - i0 as f32) } else { 0 };
     let i1 = if lin { i0.wrapping_add(1) } else { i0 };
+    let wrap = |i: i32| {
+        if repeat {
+            i & (n - 1)
+        } else {
+            i.clamp(0, n - 1)
+        }
+    };
+    (wrap(i0), wrap(i1), w)
+}
+
+/// [`axis`] for coordinates with |s·n| < 2²¹ (so the floor is a small
+/// integer and `floor_i` is the float floor).
+#[inline(always)]
+fn axis_small(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u32) {
+    let s = if repeat { s } else { s.clamp(0.0, 1.0) };
+    let u = s * nf;
+    let ul = u - 0.5;
+    let ul = if repeat {
+        ul
+    } else {
+        ul.clamp(0.0, (n - 1) as f32)
+    };
+    let u = if lin { ul } else { u };
+    let f = u.floor();
+    let i0 = small_int(f);
+    let w = if lin { weight8(u - f) } else { 0 };
+    let i1 = if lin { i0 + 1 } else { i0 };
     let wrap = |i: i32| {
         if repeat {
             i & (n - 1)
@@ -521,6 +675,14 @@ mod tests {
         for f in [0.0f32, 0.5 / 256.0, 1.5 / 256.0, 0.999, -0.1, 1.2, f32::NAN] {
             let want = crate::math::rne(f * 256.0).clamp(0.0, 256.0) as u32;
             assert_eq!(weight8(f), want, "{f}");
+        }
+        for k in 0..=300_000 {
+            let f = k as f32 / 262_144.0 - 0.1;
+            let want = crate::math::rne(f * 256.0).clamp(0.0, 256.0) as u32;
+            assert_eq!(weight8(f), want, "{f}");
+        }
+        for v in [0.0f32, -0.0, 1.0, -1.0, 15.0, 4_194_303.0, -4_194_303.0] {
+            assert_eq!(small_int(v), v as i32, "{v}");
         }
     }
 }
