@@ -3,7 +3,9 @@
 //! stipple or occlusion query — only the depth test (any function, with
 //! or without the write) and the colour mask. Each depth function gets its
 //! own instantiation, and a block of 8 pixels is tested, shaded and written
-//! with whole-block selects, so the loops become vector code. The arithmetic is the generic path's
+//! with whole-block selects, so the loops become vector code. Textured
+//! triangles the 8-lane textured kernel handles (textured/fast.rs) run
+//! through the same loop with that kernel as their shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs.
 
 use super::fragment::FragState;
@@ -15,8 +17,15 @@ use crate::framebuffer::Tile;
 /// Whether the fast kernel handles triangles drawn with `st`.
 #[inline]
 pub(super) fn fits(st: &FragState) -> bool {
-    st.tex.is_none()
-        && st.fog.is_none()
+    st.tex.is_none() && fits_ops(st)
+}
+
+/// Whether the kernel's per-fragment operations (depth test, colour mask)
+/// are all that `st` needs after shading (textured triangles then shade
+/// with the textured kernel, textured/fast.rs).
+#[inline]
+pub(super) fn fits_ops(st: &FragState) -> bool {
+    st.fog.is_none()
         && st.alpha_test.is_none()
         && st.stencil.is_none()
         && st.logic_op.is_none()
@@ -38,19 +47,82 @@ pub(super) fn raster_tri(
     r: Rect,
     flat: Option<[u8; 4]>,
 ) {
+    let flat = flat.map(u32::from_le_bytes);
+    by_depth_func(t, st, tile, r, Plain { t, p, flat })
+}
+
+/// The colours of a block of 8 pixels from `x` in row `fy` (`fx`: the
+/// pixels' x as floats). A trait with always-inlined methods rather than
+/// a closure, so that the shading is compiled with the tile loop's target
+/// features.
+pub(super) trait Shade: Copy {
+    fn shade(&self, x: i32, fy: f32, fx: &[f32; BLOCK]) -> [u32; BLOCK];
+}
+
+/// Untextured: the flat colour or the smooth one.
+#[derive(Clone, Copy)]
+struct Plain<'a> {
+    t: &'a Tri,
+    p: &'a [Plane],
+    flat: Option<u32>,
+}
+
+impl Shade for Plain<'_> {
+    #[inline(always)]
+    fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK]) -> [u32; BLOCK] {
+        match self.flat {
+            Some(c) => [c; BLOCK],
+            None => smooth(self.t, self.p, fx, fy),
+        }
+    }
+}
+
+/// Textured, by the textured kernel.
+#[derive(Clone, Copy)]
+struct Textured<'a, 'b> {
+    t: &'a Tri,
+    p: &'a [Plane],
+    tex: &'a super::textured::Fast<'b>,
+}
+
+impl Shade for Textured<'_, '_> {
+    #[inline(always)]
+    fn shade(&self, x: i32, fy: f32, _: &[f32; BLOCK]) -> [u32; BLOCK] {
+        let mut o = [[0u8; 4]; BLOCK];
+        self.tex.shade(self.p, &self.t.oow, x, fy as i32, &mut o);
+        o.map(u32::from_le_bytes)
+    }
+}
+
+/// [`raster_tri`] for a textured triangle, shaded by `tex`.
+#[inline(always)]
+pub(super) fn raster_tri_tex(
+    t: &Tri,
+    p: &[Plane],
+    st: &FragState,
+    tile: &mut Tile,
+    r: Rect,
+    tex: &super::textured::Fast,
+) {
+    by_depth_func(t, st, tile, r, Textured { t, p, tex })
+}
+
+/// [`run`] instantiated for the depth function.
+#[inline(always)]
+fn by_depth_func(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
     if !st.depth_test {
-        return run(t, p, st, tile, r, flat, false, |_, _| true);
+        return run(t, st, tile, r, shade, false, |_, _| true);
     }
     let w = st.depth_write;
     match st.depth_func {
         CompareFunc::Never => {}
-        CompareFunc::Less => run(t, p, st, tile, r, flat, w, |z, d| z < d),
-        CompareFunc::Equal => run(t, p, st, tile, r, flat, w, |z, d| z == d),
-        CompareFunc::Lequal => run(t, p, st, tile, r, flat, w, |z, d| z <= d),
-        CompareFunc::Greater => run(t, p, st, tile, r, flat, w, |z, d| z > d),
-        CompareFunc::Notequal => run(t, p, st, tile, r, flat, w, |z, d| z != d),
-        CompareFunc::Gequal => run(t, p, st, tile, r, flat, w, |z, d| z >= d),
-        CompareFunc::Always => run(t, p, st, tile, r, flat, w, |_, _| true),
+        CompareFunc::Less => run(t, st, tile, r, shade, w, |z, d| z < d),
+        CompareFunc::Equal => run(t, st, tile, r, shade, w, |z, d| z == d),
+        CompareFunc::Lequal => run(t, st, tile, r, shade, w, |z, d| z <= d),
+        CompareFunc::Greater => run(t, st, tile, r, shade, w, |z, d| z > d),
+        CompareFunc::Notequal => run(t, st, tile, r, shade, w, |z, d| z != d),
+        CompareFunc::Gequal => run(t, st, tile, r, shade, w, |z, d| z >= d),
+        CompareFunc::Always => run(t, st, tile, r, shade, w, |_, _| true),
     }
 }
 
@@ -59,11 +131,10 @@ pub(super) fn raster_tri(
 #[inline(always)]
 fn run(
     t: &Tri,
-    p: &[Plane],
     st: &FragState,
     tile: &mut Tile,
     r: Rect,
-    flat: Option<[u8; 4]>,
+    shade: impl Shade,
     write_z: bool,
     test: impl Fn(u32, u32) -> bool + Copy,
 ) {
@@ -77,7 +148,6 @@ fn run(
     let o0: [i64; BLOCK] = std::array::from_fn(|l| e0.a * l as i64);
     let o1: [i64; BLOCK] = std::array::from_fn(|l| e1.a * l as i64);
     let o2: [i64; BLOCK] = std::array::from_fn(|l| e2.a * l as i64);
-    let flat = flat.map(u32::from_le_bytes);
     let step = BLOCK as i64;
     for y in r.y0..r.y1 {
         let mut v0 = e0.eval(r.x0, y);
@@ -107,7 +177,7 @@ fn run(
             // lanes past the span's end are written back unchanged (they
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
-                tail(t, p, st, color, depth, i0, bx, fy, &m, flat, write_z, test);
+                tail(t, st, color, depth, i0, bx, fy, &m, shade, write_z, test);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
@@ -132,10 +202,7 @@ fn run(
                     continue;
                 }
             }
-            let c: [u32; BLOCK] = match flat {
-                Some(c) => [c; BLOCK],
-                None => smooth(t, p, &fx, fy),
-            };
+            let c = shade.shade(bx, fy, &fx);
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
             for l in 0..BLOCK {
                 let w = m[l] & cmask;
@@ -186,7 +253,6 @@ fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
 #[inline(never)]
 fn tail(
     t: &Tri,
-    p: &[Plane],
     st: &FragState,
     color: &mut [u32],
     depth: &mut [u32],
@@ -194,10 +260,12 @@ fn tail(
     x: i32,
     fy: f32,
     inside: &[u32; BLOCK],
-    flat: Option<u32>,
+    shade: impl Shade,
     write_z: bool,
     test: impl Fn(u32, u32) -> bool,
 ) {
+    let fxs: [f32; BLOCK] = std::array::from_fn(|l| (x + l as i32) as f32);
+    let cs = shade.shade(x, fy, &fxs);
     for (l, &inl) in inside.iter().enumerate() {
         if inl == 0 {
             continue;
@@ -213,10 +281,7 @@ fn tail(
                 depth[i] = z;
             }
         }
-        let c = match flat {
-            Some(c) => c,
-            None => smooth(t, p, &[fx; BLOCK], fy)[0],
-        };
+        let c = cs[l];
         color[i] = (c & st.color_mask) | (color[i] & !st.color_mask);
     }
 }

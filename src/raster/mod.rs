@@ -333,10 +333,14 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    if tex.is_none() && t.aa.is_none() && fast::fits(st) {
+    if t.aa.is_none() && fast::fits_ops(st) {
         // Triangles only (lines keep the row cut below).
         if let Some(t3) = (t as &dyn std::any::Any).downcast_ref::<setup::Tri>() {
-            return fast::raster_tri(t3, p, st, tile, r, flat);
+            match tex.as_ref().map(|sh| sh.fast()) {
+                None if fast::fits(st) => return fast::raster_tri(t3, p, st, tile, r, flat),
+                Some(Some(f)) => return fast::raster_tri_tex(t3, p, st, tile, r, f),
+                _ => {}
+            }
         }
     }
     let edges = t.edges;

@@ -12,6 +12,7 @@ use crate::texture::sample::{Coord, Sampler};
 use crate::texture::{Stage, MAX_UNITS};
 
 mod fast;
+pub use fast::Fast;
 
 /// Everything a textured triangle's pixels need besides the planes.
 pub struct TexShader<'a> {
@@ -52,6 +53,11 @@ impl<'a> TexShader<'a> {
             fog,
             fast: fast::Fast::new(stages, first[0], flat, color_sum, fog.is_some()),
         })
+    }
+
+    /// The 8-lane kernel, when the state is one it handles.
+    pub fn fast(&self) -> Option<&Fast<'a>> {
+        self.fast.as_ref()
     }
 
     /// Texture coordinates of stage `i` at pixel (x, y), divided by q.
