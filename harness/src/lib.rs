@@ -40,7 +40,15 @@ pub fn out_dir(name: &str) -> PathBuf {
 /// Builds softgl's C library in release mode and returns the folder that
 /// holds `libsoftgl.so`; `osmesa/libOSMesa.so.8` inside it is the same
 /// library under Mesa's name (what `make` also lays out).
+///
+/// Built once per process: tests of one binary run on several threads, and
+/// two concurrent builds would race on the copies below.
 pub fn build_softgl() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT.get_or_init(build_softgl_now).clone()
+}
+
+fn build_softgl_now() -> PathBuf {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let st = Command::new(cargo)
         .args(["build", "--release", "-p", "softgl-capi"])
