@@ -224,16 +224,7 @@ impl BufferNamespace {
 
     /// glGenBuffers: `n` names unused so far.
     pub fn gen(&mut self, n: usize) -> Vec<u32> {
-        let mut out = Vec::with_capacity(n);
-        while out.len() < n {
-            let name = self.next.max(1);
-            self.next = name.wrapping_add(1);
-            if let std::collections::hash_map::Entry::Vacant(e) = self.objects.entry(name) {
-                e.insert(None);
-                out.push(name);
-            }
-        }
-        out
+        crate::names::reserve(&mut self.objects, &mut self.next, n)
     }
 
     /// glIsBuffer: a name that names an object.

@@ -19,6 +19,7 @@ mod feedback;
 mod framebuffer;
 mod light;
 mod math;
+mod names;
 // glReadPixels uses pack; unpack and the float paths wait for glTexImage*
 // and glDrawPixels.
 mod pixel;
