@@ -14,6 +14,12 @@
  * clear colour, a cheap check that the library really drew something
  * (the runner compares it between libraries).
  *
+ * A workload whose size is a count of things (triangles) may define
+ * BENCH_COUNT_DEFAULT before including this header: it then also accepts
+ * `width height frames count` and reads the count from `bench_count`
+ * (BENCH_COUNT_DEFAULT when the argument is absent, so the three-argument
+ * run is unchanged). The scaling bench sweeps it (10k .. 1M triangles).
+ *
  * Exit status: 0 on success, 2 on bad arguments, 3 when the context cannot
  * be created or made current.
  */
@@ -35,6 +41,13 @@
 
 static void setup(int w, int h);
 static void frame(int i, int w, int h);
+
+#ifdef BENCH_COUNT_DEFAULT
+/* The largest count accepted: keeps count * (bytes per item) far from
+ * overflowing size_t and the run within memory. */
+#define BENCH_COUNT_MAX 10000000
+static int bench_count = BENCH_COUNT_DEFAULT;
+#endif
 
 /* Deterministic xorshift32: the same sequence on every run and library. */
 static uint32_t bench_rng_state = 2463534242u;
@@ -102,10 +115,24 @@ static inline double bench_nonbg(const unsigned char *buf, int w, int h)
 
 static inline int bench_main(int argc, char **argv)
 {
+#ifdef BENCH_COUNT_DEFAULT
+    if (argc != 4 && argc != 5) {
+        fprintf(stderr, "usage: %s width height frames [count]\n", argv[0]);
+        return 2;
+    }
+    if (argc == 5) {
+        bench_count = atoi(argv[4]);
+        if (bench_count <= 0 || bench_count > BENCH_COUNT_MAX) {
+            fprintf(stderr, "bad arguments: count must be in 1..%d\n", BENCH_COUNT_MAX);
+            return 2;
+        }
+    }
+#else
     if (argc != 4) {
         fprintf(stderr, "usage: %s width height frames\n", argv[0]);
         return 2;
     }
+#endif
     int w = atoi(argv[1]), h = atoi(argv[2]), frames = atoi(argv[3]);
     if (w <= 0 || h <= 0 || frames <= 0 || w > 16384 || h > 16384) {
         fprintf(stderr, "bad arguments: width height frames must be positive\n");

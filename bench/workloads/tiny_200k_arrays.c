@@ -5,19 +5,22 @@
  * the vertex array path with tiny_200k's immediate mode; each frame
  * shifts the scene by a few pixels with glTranslatef.
  */
+/* Triangles per frame: 200 000, or the fourth argument (see bench.h). */
+#define BENCH_COUNT_DEFAULT 200000
 #include "bench.h"
 #include <math.h>
 
-#define NTRI 200000
+static int ntri;
 
-static float *pos; /* NTRI * 3 * (x, y) */
-static float *col; /* NTRI * 3 * (r, g, b) */
+static float *pos; /* ntri * 3 * (x, y) */
+static float *col; /* ntri * 3 * (r, g, b) */
 
 static void setup(int w, int h)
 {
-    pos = bench_alloc(sizeof(float) * NTRI * 6);
-    col = bench_alloc(sizeof(float) * NTRI * 9);
-    for (int t = 0; t < NTRI; t++) {
+    ntri = bench_count;
+    pos = bench_alloc(sizeof(float) * (size_t)ntri * 6);
+    col = bench_alloc(sizeof(float) * (size_t)ntri * 9);
+    for (int t = 0; t < ntri; t++) {
         float cx = bench_frange(0.0f, (float)w), cy = bench_frange(0.0f, (float)h);
         float a0 = bench_frange(0.0f, 6.2831853f);
         for (int v = 0; v < 3; v++) {
@@ -47,7 +50,7 @@ static void frame(int i, int w, int h)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glLoadIdentity();
     glTranslatef((float)(i % 7) - 3.0f, (float)(i % 5) - 2.0f, 0.0f);
-    glDrawArrays(GL_TRIANGLES, 0, NTRI * 3);
+    glDrawArrays(GL_TRIANGLES, 0, ntri * 3);
 }
 
 int main(int argc, char **argv) { return bench_main(argc, argv); }

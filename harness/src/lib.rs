@@ -3,6 +3,8 @@
 //! system's libOSMesa, compile C programs, run them on either library.
 
 pub mod compare;
+pub mod font;
+pub mod plot;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

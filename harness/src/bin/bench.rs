@@ -1,10 +1,14 @@
 //! The softgl bench: runs the C workloads of `bench/workloads/` on softgl
 //! and on the system's OSMesa (llvmpipe), alternating, and prints a Markdown
 //! table of median fps and the ratio softgl/Mesa; also writes it to
-//! `target/bench/results.md`. See `bench/README.md`.
+//! `target/bench/results.md`. With `--scaling` it measures instead how
+//! frame time grows with pixels and triangles and how the fill workloads
+//! scale from 1 to 2 threads (`scaling.rs`), writing
+//! `target/bench/scaling.md` and the plot `target/bench/scaling.png`.
+//! See `bench/README.md`.
 //!
-//! `cargo run --release -p softgl-harness --bin bench -- [--quick] [--runs N]
-//! [--filter NAME] [--timeout SECONDS]`
+//! `cargo run --release -p softgl-harness --bin bench -- [--scaling]
+//! [--quick] [--runs N] [--filter NAME] [--timeout SECONDS] [--no-mesa]`
 
 use softgl_harness::{
     build_softgl, command, compile_c, out_dir, root, system_osmesa_available, target_dir, LinkWith,
@@ -14,6 +18,10 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
+
+// In a folder of its own: a file directly in src/bin/ would be a binary.
+#[path = "bench/scaling.rs"]
+mod scaling;
 
 /// One workload: the C file `bench/workloads/<name>.c` and its frame count
 /// at each of `SIZES` (chosen so that one Mesa run takes about a second on
@@ -82,6 +90,8 @@ const SIZES: [(u32, u32); 2] = [(640, 480), (1920, 1080)];
 
 struct Options {
     runs: usize,
+    quick: bool,
+    scaling: bool,
     filter: Option<String>,
     timeout: Duration,
     no_mesa: bool,
@@ -89,8 +99,18 @@ struct Options {
 
 fn usage() -> ! {
     eprintln!(
-        "usage: bench [--quick] [--runs N] [--filter NAME] [--timeout SECONDS] [--no-mesa]\n\
-         \x20 --quick          3 runs per (workload, size, library) instead of 5\n\
+        "usage: bench [--scaling] [--quick] [--runs N] [--filter NAME] [--timeout SECONDS] [--no-mesa]\n\
+         \x20 (default)        the table: every workload at 640x480 and 1920x1080 on Mesa and\n\
+         \x20                  softgl, alternating; writes target/bench/results.md\n\
+         \x20 --scaling        scaling instead (about 5 min): frame time against pixels\n\
+         \x20                  (fill_blend, textured at 320x240 .. 3840x2160), against\n\
+         \x20                  triangles (tiny_200k, tiny_200k_arrays with 10k .. 1M at\n\
+         \x20                  640x480), and the speed-up from 1 to 2 threads (SOFTGL_THREADS,\n\
+         \x20                  LP_NUM_THREADS) of fill_blend and textured at 640x480 and\n\
+         \x20                  1920x1080; writes target/bench/scaling.md and scaling.png\n\
+         \x20 --quick          table: 3 runs per (workload, size, library) instead of 5;\n\
+         \x20                  --scaling: 1 run instead of 3, the 3 smallest sizes and counts,\n\
+         \x20                  threads at 640x480 only, a quarter of the frames (a test run)\n\
          \x20 --runs N         N runs each (overrides --quick)\n\
          \x20 --filter NAME    only workloads whose name contains NAME (repeatable)\n\
          \x20 --timeout S      cap on one run, seconds (default 120)\n\
@@ -102,6 +122,7 @@ fn usage() -> ! {
 fn parse_args() -> Options {
     let mut runs = None;
     let mut quick = false;
+    let mut scaling = false;
     let mut no_mesa = false;
     let mut filter: Option<String> = None;
     let mut timeout = Duration::from_secs(120);
@@ -115,6 +136,7 @@ fn parse_args() -> Options {
         };
         match a.as_str() {
             "--quick" => quick = true,
+            "--scaling" => scaling = true,
             "--no-mesa" => no_mesa = true,
             "--runs" => {
                 let v = value("a number");
@@ -148,8 +170,16 @@ fn parse_args() -> Options {
             }
         }
     }
+    let default_runs = match (scaling, quick) {
+        (false, false) => 5,
+        (false, true) => 3,
+        (true, false) => 3,
+        (true, true) => 1,
+    };
     Options {
-        runs: runs.unwrap_or(if quick { 3 } else { 5 }),
+        runs: runs.unwrap_or(default_runs),
+        quick,
+        scaling,
         filter,
         timeout,
         no_mesa,
@@ -251,7 +281,19 @@ struct Sample {
     nonbg: Option<f64>,
 }
 
+/// What a run sets beyond `width height frames`; the default is nothing
+/// (the table's runs).
+#[derive(Clone, Copy, Default)]
+struct Extra {
+    /// The workload's fourth argument (triangles; see `bench.h`).
+    count: Option<u32>,
+    /// Threads for both libraries (`SOFTGL_THREADS`, `LP_NUM_THREADS`);
+    /// `None` leaves the environment as it is.
+    threads: Option<u32>,
+}
+
 /// Runs one workload once, capped at `timeout`.
+#[allow(clippy::too_many_arguments)]
 fn run_once(
     exe: &Path,
     on: RunOn,
@@ -259,12 +301,20 @@ fn run_once(
     w: u32,
     h: u32,
     frames: u32,
+    extra: Extra,
     timeout: Duration,
 ) -> Result<Sample, String> {
     let mut cmd = command(exe, on, softgl_dir);
     cmd.arg(w.to_string())
         .arg(h.to_string())
         .arg(frames.to_string());
+    if let Some(n) = extra.count {
+        cmd.arg(n.to_string());
+    }
+    if let Some(t) = extra.threads {
+        cmd.env("SOFTGL_THREADS", t.to_string())
+            .env("LP_NUM_THREADS", t.to_string());
+    }
     cmd.stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());
@@ -430,13 +480,113 @@ fn lib_name(on: RunOn) -> &'static str {
     }
 }
 
+/// What both modes share: where things are, which libraries can run.
+struct Setup {
+    have_mesa: bool,
+    bench_dir: PathBuf,
+    bin_dir: PathBuf,
+    src_dir: PathBuf,
+    softgl_dir: PathBuf,
+    /// Why softgl cannot run (its build failed), if so.
+    softgl_err: Option<String>,
+}
+
+impl Setup {
+    /// Builds softgl and finds Mesa.
+    fn prepare(opts: &Options) -> Setup {
+        let have_mesa = !opts.no_mesa && system_osmesa_available();
+        let bench_dir = out_dir("bench");
+        let bin_dir = bench_dir.join("bin");
+        std::fs::create_dir_all(&bin_dir).unwrap();
+        let src_dir = root().join("bench").join("workloads");
+        eprintln!("bench: building softgl (cargo build --release -p softgl-capi)");
+        let (softgl_dir, softgl_err) = match catch(build_softgl) {
+            Ok(d) => (d, None),
+            Err(e) => {
+                eprintln!("bench: softgl build failed: {e}");
+                (
+                    target_dir().join("release"),
+                    Some(format!("softgl build failed: {e}")),
+                )
+            }
+        };
+        if opts.no_mesa {
+            eprintln!("bench: --no-mesa: running softgl alone");
+        } else if !have_mesa {
+            eprintln!("bench: system libOSMesa not found (Debian: apt-get install libosmesa6-dev); running softgl alone");
+        }
+        Setup {
+            have_mesa,
+            bench_dir,
+            bin_dir,
+            src_dir,
+            softgl_dir,
+            softgl_err,
+        }
+    }
+
+    /// Why a run on `on` of a program that compiled cannot happen, if so.
+    fn unavailable(&self, on: RunOn) -> Option<String> {
+        match on {
+            RunOn::Mesa if !self.have_mesa => Some("libOSMesa missing".into()),
+            RunOn::Softgl => self.softgl_err.clone(),
+            _ => None,
+        }
+    }
+
+    /// Compiles each workload once: against the system -lOSMesa when
+    /// present (runs on both libraries), else against -lsoftgl.
+    fn compile_workloads(&self, names: &[&str]) -> Vec<Result<PathBuf, String>> {
+        let link = if self.have_mesa {
+            LinkWith::SystemOsmesa
+        } else {
+            LinkWith::Softgl
+        };
+        let mut exes = Vec::new();
+        for name in names {
+            let src = self.src_dir.join(format!("{name}.c"));
+            let exe = self.bin_dir.join(name);
+            let r = if !self.have_mesa && self.softgl_err.is_some() {
+                Err("nothing to link against".to_string())
+            } else {
+                let _ = std::fs::remove_file(&exe);
+                catch(|| {
+                    compile_c(
+                        &src,
+                        &exe,
+                        link,
+                        &self.softgl_dir,
+                        std::slice::from_ref(&self.src_dir),
+                    )
+                })
+                .map(|_| exe)
+            };
+            if let Err(e) = &r {
+                eprintln!("bench: {name}: compile failed: {e}");
+            }
+            exes.push(r.map_err(|e| {
+                // The first compiler or linker error line, if any.
+                let first = e
+                    .lines()
+                    .skip(1)
+                    .find(|l| l.contains("error") || l.contains("undefined reference"))
+                    .unwrap_or("")
+                    .trim()
+                    .to_string();
+                format!("compile failed: {first}")
+            }));
+        }
+        exes
+    }
+}
+
 fn main() {
     let opts = parse_args();
-    let have_mesa = !opts.no_mesa && system_osmesa_available();
-    let bench_dir = out_dir("bench");
-    let bin_dir = bench_dir.join("bin");
-    std::fs::create_dir_all(&bin_dir).unwrap();
-    let src_dir = root().join("bench").join("workloads");
+    if opts.scaling {
+        let setup = Setup::prepare(&opts);
+        scaling::run(&opts, &setup);
+        return;
+    }
 
     let workloads: Vec<&Workload> = WORKLOADS
         .iter()
@@ -454,66 +604,10 @@ fn main() {
         );
         std::process::exit(2);
     }
-
-    // softgl
-    eprintln!("bench: building softgl (cargo build --release -p softgl-capi)");
-    let (softgl_dir, softgl_err) = match catch(build_softgl) {
-        Ok(d) => (d, None),
-        Err(e) => {
-            eprintln!("bench: softgl build failed: {e}");
-            (
-                target_dir().join("release"),
-                Some(format!("softgl build failed: {e}")),
-            )
-        }
-    };
-    if opts.no_mesa {
-        eprintln!("bench: --no-mesa: running softgl alone");
-    } else if !have_mesa {
-        eprintln!("bench: system libOSMesa not found (Debian: apt-get install libosmesa6-dev); running softgl alone");
-    }
-
-    // Compile each workload once: against the system -lOSMesa when present
-    // (runs on both libraries), else against -lsoftgl.
-    let link = if have_mesa {
-        LinkWith::SystemOsmesa
-    } else {
-        LinkWith::Softgl
-    };
-    let mut exes: Vec<Result<PathBuf, String>> = Vec::new();
-    for w in &workloads {
-        let src = src_dir.join(format!("{}.c", w.name));
-        let exe = bin_dir.join(w.name);
-        let r = if !have_mesa && softgl_err.is_some() {
-            Err("nothing to link against".to_string())
-        } else {
-            let _ = std::fs::remove_file(&exe);
-            catch(|| {
-                compile_c(
-                    &src,
-                    &exe,
-                    link,
-                    &softgl_dir,
-                    std::slice::from_ref(&src_dir),
-                )
-            })
-            .map(|_| exe)
-        };
-        if let Err(e) = &r {
-            eprintln!("bench: {}: compile failed: {e}", w.name);
-        }
-        exes.push(r.map_err(|e| {
-            // The first compiler or linker error line, if any.
-            let first = e
-                .lines()
-                .skip(1)
-                .find(|l| l.contains("error") || l.contains("undefined reference"))
-                .unwrap_or("")
-                .trim()
-                .to_string();
-            format!("compile failed: {first}")
-        }));
-    }
+    let setup = Setup::prepare(&opts);
+    let names: Vec<&str> = workloads.iter().map(|w| w.name).collect();
+    let exes = setup.compile_workloads(&names);
+    let (have_mesa, softgl_err) = (setup.have_mesa, &setup.softgl_err);
 
     let t_all = Instant::now();
     let mut rows = Vec::new();
@@ -523,13 +617,9 @@ fn main() {
             let mut samples: [Vec<Sample>; 2] = [Vec::new(), Vec::new()];
             let mut fail: [Option<String>; 2] = [None, None];
             let skip = |on: RunOn| -> Option<String> {
-                if let Err(e) = exe {
-                    return Some(e.clone());
-                }
-                match on {
-                    RunOn::Mesa if !have_mesa => Some("libOSMesa missing".into()),
-                    RunOn::Softgl => softgl_err.clone(),
-                    _ => None,
+                match exe {
+                    Err(e) => Some(e.clone()),
+                    Ok(_) => setup.unavailable(on),
                 }
             };
             let skipped = [skip(RunOn::Mesa), skip(RunOn::Softgl)];
@@ -547,7 +637,16 @@ fn main() {
                         if skipped[k].is_some() || fail[k].is_some() {
                             continue;
                         }
-                        let r = run_once(exe, on, &softgl_dir, width, height, frames, opts.timeout);
+                        let r = run_once(
+                            exe,
+                            on,
+                            &setup.softgl_dir,
+                            width,
+                            height,
+                            frames,
+                            Extra::default(),
+                            opts.timeout,
+                        );
                         let msg = match &r {
                             Ok(s) => format!("{} fps", fmt_fps(s.fps)),
                             Err(e) => format!("FAILED: {e}"),
@@ -585,26 +684,21 @@ fn main() {
         }
     }
 
-    let report = render(&rows, &opts, have_mesa, &softgl_err, t_all.elapsed());
+    let report = render(&rows, &opts, have_mesa, softgl_err, t_all.elapsed());
     println!("{report}");
-    let path = bench_dir.join("results.md");
+    let path = setup.bench_dir.join("results.md");
     match std::fs::write(&path, &report) {
         Ok(()) => eprintln!("bench: wrote {}", path.display()),
         Err(e) => eprintln!("bench: cannot write {}: {e}", path.display()),
     }
 }
 
-fn render(
-    rows: &[Row],
-    opts: &Options,
-    have_mesa: bool,
-    softgl_err: &Option<String>,
-    took: Duration,
-) -> String {
+/// The report lines that say what ran where: machine, softgl revision,
+/// Mesa version, threads (Markdown list items).
+fn machine_lines(opts: &Options, have_mesa: bool, softgl_err: &Option<String>) -> String {
     use std::fmt::Write;
     let mut s = String::new();
     let nproc = cpuinfo_processors();
-    let _ = writeln!(s, "# softgl bench\n");
     let _ = writeln!(
         s,
         "- machine: {} — {} cores available{}",
@@ -646,6 +740,20 @@ fn render(
     if let Some(e) = softgl_err {
         let _ = writeln!(s, "- softgl: **{}**", e.lines().next().unwrap_or(""));
     }
+    s
+}
+
+fn render(
+    rows: &[Row],
+    opts: &Options,
+    have_mesa: bool,
+    softgl_err: &Option<String>,
+    took: Duration,
+) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(s, "# softgl bench\n");
+    s.push_str(&machine_lines(opts, have_mesa, softgl_err));
     let _ = writeln!(
         s,
         "- {} run{} per (workload, size, library), libraries alternating; median fps (min–max); run cap {:.0} s; took {:.0} s\n",
