@@ -102,7 +102,7 @@ fn usage() -> ! {
         "usage: bench [--scaling] [--quick] [--runs N] [--filter NAME] [--timeout SECONDS] [--no-mesa]\n\
          \x20 (default)        the table: every workload at 640x480 and 1920x1080 on Mesa and\n\
          \x20                  softgl, alternating; writes target/bench/results.md\n\
-         \x20 --scaling        scaling instead (about 5 min): frame time against pixels\n\
+         \x20 --scaling        scaling instead (~3 min idle): frame time against pixels\n\
          \x20                  (fill_blend, textured at 320x240 .. 3840x2160), against\n\
          \x20                  triangles (tiny_200k, tiny_200k_arrays with 10k .. 1M at\n\
          \x20                  640x480), and the speed-up from 1 to 2 threads (SOFTGL_THREADS,\n\

@@ -12,8 +12,9 @@
 //!    1 and 2 threads (`SOFTGL_THREADS` / `LP_NUM_THREADS`), the speed-up.
 //!
 //! Frame counts follow from a work budget per run (megapixels or triangles
-//! drawn), so that every point takes a similar time and the whole run about
-//! five minutes on 2 cores. Writes `target/bench/scaling.md` (the tables,
+//! drawn), so that every point takes a similar time and the whole run
+//! about 3 minutes on an idle 2-core machine (~7 with other jobs keeping
+//! both cores busy). Writes `target/bench/scaling.md` (the tables,
 //! least-squares lines) and `target/bench/scaling.png` (the two curves).
 
 use super::{
@@ -30,7 +31,7 @@ use std::time::{Duration, Instant};
 /// (frames × window pixels) for the fill sweeps, triangles for the geometry
 /// sweep. Budgets are set so one softgl run takes ~0.5 s on 2 cores
 /// (idle: fill_blend ~25 Mpixel/s, textured ~14 Mpixel/s, tiny triangles
-/// ~2.3 M/s) and the whole `--scaling` run about 2.5 minutes when the
+/// ~2.3 M/s) and the whole `--scaling` run about 3 minutes when the
 /// machine is idle.
 struct Swept {
     name: &'static str,
@@ -345,10 +346,16 @@ pub fn run(opts: &Options, setup: &Setup) {
     let (fill_exes, geo_exes) = exes.split_at(fill.len());
 
     let tconfigs = thread_configs(&plan);
+    // Runs planned, for the progress count (libraries that cannot run left out).
+    let runnable = |cs: &[Config]| {
+        cs.iter()
+            .filter(|c| setup.unavailable(c.on).is_none())
+            .count()
+    };
     let total = opts.runs
-        * (fill.len() * plan.fill_sizes.len() * SWEEP_CONFIGS.len()
-            + geometry.len() * plan.tri_counts.len() * SWEEP_CONFIGS.len()
-            + fill.len() * plan.thread_sizes.len() * tconfigs.len());
+        * (fill.len() * plan.fill_sizes.len() * runnable(&SWEEP_CONFIGS)
+            + geometry.len() * plan.tri_counts.len() * runnable(&SWEEP_CONFIGS)
+            + fill.len() * plan.thread_sizes.len() * runnable(&tconfigs));
     let mut runner = Runner {
         opts,
         setup,
@@ -554,12 +561,13 @@ fn render(
         took.as_secs_f64(),
         if opts.quick { " (`--quick`: fewer sizes and frames)" } else { "" }
     );
+    let args: Vec<String> = std::env::args().skip(1).collect();
     let _ = writeln!(
         s,
-        "Reproduce: `cargo run --release -p softgl-harness --bin bench -- --scaling{}`; \
+        "Reproduce: `cargo run --release -p softgl-harness --bin bench -- {}`; \
          the plot of the two sweeps is `target/bench/scaling.png`. \
          ms/frame = 1000 / median fps.\n",
-        if opts.quick { " --quick" } else { "" }
+        args.join(" ")
     );
 
     let mut notes = Vec::new();
