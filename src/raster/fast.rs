@@ -10,7 +10,7 @@
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
 //! (tests/invariance.rs, tests/textured_fast.rs).
 
-use super::fragment::{mul8, Blend, BlendEq, FragState};
+use super::fragment::{mul8, Blend, BlendEq, FragState, StencilOp, StencilState};
 use super::setup::{Plane, Rect, Tri};
 use super::{unorm24_v, unorm8_v, BLOCK};
 use crate::enums::BlendFactor;
@@ -50,7 +50,8 @@ pub(super) fn raster_tri(
     flat: Option<[u8; 4]>,
 ) {
     let flat = flat.map(u32::from_le_bytes);
-    by_depth_func(t, st, tile, r, Plain { t, p, flat })
+    let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
+    run(t, st, tile, r, Plain { t, p, flat, w })
 }
 
 /// The colours of a block of 8 pixels from `x` in row `fy` (`fx`: the
@@ -67,6 +68,8 @@ struct Plain<'a> {
     t: &'a Tri,
     p: &'a [Plane],
     flat: Option<u32>,
+    /// The constant 1/w, if it is constant.
+    w: Option<f32>,
 }
 
 impl Shade for Plain<'_> {
@@ -74,7 +77,7 @@ impl Shade for Plain<'_> {
     fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK]) -> [u32; BLOCK] {
         match self.flat {
             Some(c) => [c; BLOCK],
-            None => smooth(self.t, self.p, fx, fy),
+            None => smooth(self.t, self.p, fx, fy, self.w),
         }
     }
 }
@@ -106,41 +109,17 @@ pub(super) fn raster_tri_tex(
     r: Rect,
     tex: &super::textured::Fast,
 ) {
-    by_depth_func(t, st, tile, r, Textured { t, p, tex })
+    run(t, st, tile, r, Textured { t, p, tex })
 }
 
-/// [`run`] instantiated for the depth function.
-#[inline(always)]
-fn by_depth_func(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
-    if !st.depth_test {
-        return run(t, st, tile, r, shade, false, |_, _| true);
-    }
-    let w = st.depth_write;
-    match st.depth_func {
-        CompareFunc::Never => {}
-        CompareFunc::Less => run(t, st, tile, r, shade, w, |z, d| z < d),
-        CompareFunc::Equal => run(t, st, tile, r, shade, w, |z, d| z == d),
-        CompareFunc::Lequal => run(t, st, tile, r, shade, w, |z, d| z <= d),
-        CompareFunc::Greater => run(t, st, tile, r, shade, w, |z, d| z > d),
-        CompareFunc::Notequal => run(t, st, tile, r, shade, w, |z, d| z != d),
-        CompareFunc::Gequal => run(t, st, tile, r, shade, w, |z, d| z >= d),
-        CompareFunc::Always => run(t, st, tile, r, shade, w, |_, _| true),
-    }
-}
-
+/// Rasterizes `t` within `r` with the per-fragment operations of `st`,
+/// 8 pixels at a time. The uniform state (depth function, stencil
+/// function and operations, blend) is matched once per block, so each arm
+/// is straight-line lane code the compiler turns into vector instructions.
 // Lane loops index several per-lane arrays at once.
-#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn run(
-    t: &Tri,
-    st: &FragState,
-    tile: &mut Tile,
-    r: Rect,
-    shade: impl Shade,
-    write_z: bool,
-    test: impl Fn(u32, u32) -> bool + Copy,
-) {
-    let [e0, e1, e2] = t.edges;
+fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
     let Tile {
         color,
@@ -148,33 +127,23 @@ fn run(
         stencil,
         ..
     } = tile;
-    let depth_on = st.depth_test;
+    let ztest = st.depth_test.then_some(st.depth_func);
+    let write_z = st.depth_test && st.depth_write;
+    let sten = st.stencil.as_ref().map(StencilBlock::new);
     let cmask = st.color_mask;
+    let blend = st.blend.as_ref().and_then(Blender::new);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
-    // The edge functions' per-lane offsets (no 64-bit multiply per pixel).
-    let o0: [i64; BLOCK] = std::array::from_fn(|l| e0.a * l as i64);
-    let o1: [i64; BLOCK] = std::array::from_fn(|l| e1.a * l as i64);
-    let o2: [i64; BLOCK] = std::array::from_fn(|l| e2.a * l as i64);
-    let blend = st.blend.as_ref().and_then(LinearBlend::new);
-    let step = BLOCK as i64;
+    let Some(cover) = Cover::new(&t.edges, &r) else {
+        return;
+    };
     for y in r.y0..r.y1 {
-        let mut v0 = e0.eval(r.x0, y);
-        let mut v1 = e1.eval(r.x0, y);
-        let mut v2 = e2.eval(r.x0, y);
+        let mut v = cover.row(&t.edges, r.x0, y);
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
         let mut x = r.x0;
         while x < r.x1 {
             let n = ((r.x1 - x) as usize).min(BLOCK);
-            // Lane masks are all-ones or zero, so every step is a select.
-            let mut m = [0u32; BLOCK];
-            for l in 0..BLOCK {
-                let s = (v0 + o0[l]) | (v1 + o1[l]) | (v2 + o2[l]);
-                m[l] = (((!s as u64) >> 63) as u32).wrapping_neg() & LANES_BELOW[n][l];
-            }
-            v0 += e0.a * step;
-            v1 += e1.a * step;
-            v2 += e2.a * step;
+            let mut m = cover.block(&mut v, n);
             let bx = x;
             let i0 = (row + x as isize) as usize;
             x += BLOCK as i32;
@@ -186,45 +155,46 @@ fn run(
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
                 let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
-                tail(t, st, bufs, i0, bx, fy, &m, shade, write_z, test);
+                tail(t, st, bufs, i0, bx, fy, &m, shade);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
             for l in 0..BLOCK {
                 fx[l] = bx as f32 + lanes[l];
             }
-            if st.stencil.is_some() {
-                // The stencil test and its operations with the depth
-                // result (§4.1.5–4.1.6), one fragment at a time as the
-                // generic path runs them.
-                for l in 0..BLOCK {
-                    if m[l] != 0 {
-                        let z = unorm24_v(t.z.eval(fx[l], fy));
-                        if !st.depth_pass(depth, stencil, i0 + l, z) {
-                            m[l] = 0;
-                        }
-                    }
-                }
-                if !any(&m) {
-                    continue;
-                }
-            } else if depth_on {
-                let mut z = [0u32; BLOCK];
+            let mut z = [0u32; BLOCK];
+            if ztest.is_some() {
                 for l in 0..BLOCK {
                     z[l] = unorm24_v(t.z.eval(fx[l], fy));
                 }
+            }
+            if let Some(s) = &sten {
+                // The stencil test and its operations with the depth
+                // result (§4.1.5–4.1.6).
+                let sb: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
+                let d = match ztest {
+                    Some(_) => {
+                        Some(<&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap())
+                    }
+                    None => None,
+                };
+                s.run(sb, d, ztest, write_z, &z, &mut m);
+            } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
+                let pass = compare(f, &z, d);
                 for l in 0..BLOCK {
-                    m[l] &= (test(z[l], d[l]) as u32).wrapping_neg();
+                    m[l] &= pass[l];
                 }
                 if write_z {
                     for l in 0..BLOCK {
                         d[l] = (z[l] & m[l]) | (d[l] & !m[l]);
                     }
                 }
-                if !any(&m) {
-                    continue;
-                }
+            }
+            // No colour to write (a stencil or depth-only pass): no
+            // shading either.
+            if cmask == 0 || !any(&m) {
+                continue;
             }
             let c = shade.shade(bx, fy, &fx);
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
@@ -237,6 +207,111 @@ fn run(
                 cb[l] = (c[l] & w) | (cb[l] & !w);
             }
         }
+    }
+}
+
+/// The edge tests of a triangle over one rectangle (its bounding box in a
+/// tile). An edge that the whole rectangle is inside of is dropped (its
+/// lanes all pass); the others are evaluated in 32 bits when their values
+/// over the rectangle fit (an edge crossing a tile spans at most
+/// |a|·w + |b|·h), else in 64 bits as set up. Signs, and so coverage, are
+/// the set-up edge functions' exactly.
+struct Cover {
+    /// Per-lane offsets a·l of each edge (0 for dropped edges).
+    o32: [[i32; BLOCK]; 3],
+    o64: [[i64; BLOCK]; 3],
+    /// a·BLOCK of each edge.
+    step: [i64; 3],
+    active: [bool; 3],
+    narrow: bool,
+}
+
+/// An edge's values along a row: 32-bit or 64-bit.
+#[derive(Clone, Copy)]
+enum RowVals {
+    Narrow([i32; 3]),
+    Wide([i64; 3]),
+}
+
+impl Cover {
+    /// None when the rectangle is wholly outside an edge.
+    fn new(edges: &[super::setup::Edge; 3], r: &Rect) -> Option<Self> {
+        let mut active = [true; 3];
+        let mut narrow = true;
+        for (i, e) in edges.iter().enumerate() {
+            let c = [
+                e.eval(r.x0, r.y0),
+                e.eval(r.x1 - 1, r.y0),
+                e.eval(r.x0, r.y1 - 1),
+                e.eval(r.x1 - 1, r.y1 - 1),
+            ];
+            let (lo, hi) = (c.iter().min().unwrap(), c.iter().max().unwrap());
+            if *lo >= 0 {
+                active[i] = false;
+            } else if *hi < 0 {
+                return None;
+            } else if lo.abs().max(hi.abs()) + e.a.abs() * 2 * BLOCK as i64 >= 1 << 31 {
+                narrow = false;
+            }
+        }
+        let a = |i: usize| if active[i] { edges[i].a } else { 0 };
+        Some(Cover {
+            o32: std::array::from_fn(|i| std::array::from_fn(|l| (a(i) * l as i64) as i32)),
+            o64: std::array::from_fn(|i| std::array::from_fn(|l| a(i) * l as i64)),
+            step: std::array::from_fn(|i| a(i) * BLOCK as i64),
+            active,
+            narrow,
+        })
+    }
+
+    /// The edge values at (x, y), the start of a row.
+    #[inline(always)]
+    fn row(&self, edges: &[super::setup::Edge; 3], x: i32, y: i32) -> RowVals {
+        let v: [i64; 3] = std::array::from_fn(|i| {
+            if self.active[i] {
+                edges[i].eval(x, y)
+            } else {
+                0
+            }
+        });
+        if self.narrow {
+            RowVals::Narrow(v.map(|v| v as i32))
+        } else {
+            RowVals::Wide(v)
+        }
+    }
+
+    /// The coverage masks of the block at `v` (its first `n` lanes in the
+    /// rectangle), stepping `v` to the next block.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn block(&self, v: &mut RowVals, n: usize) -> [u32; BLOCK] {
+        let mut m = [0u32; BLOCK];
+        match v {
+            RowVals::Narrow(v) => {
+                let o = &self.o32;
+                for l in 0..BLOCK {
+                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
+                }
+                // The step past the rectangle's last block may leave the
+                // range; that value is never used.
+                for i in 0..3 {
+                    v[i] = v[i].wrapping_add(self.step[i] as i32);
+                }
+            }
+            RowVals::Wide(v) => {
+                let o = &self.o64;
+                for l in 0..BLOCK {
+                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    m[l] = (((!s as u64) >> 63) as u32).wrapping_neg() & LANES_BELOW[n][l];
+                }
+                for i in 0..3 {
+                    v[i] += self.step[i];
+                }
+            }
+        }
+        m
     }
 }
 
@@ -260,20 +335,189 @@ fn any(m: &[u32; BLOCK]) -> bool {
     m.iter().fold(0, |a, &b| a | b) != 0
 }
 
-/// The smooth colour of 8 lanes: each plane divided by 1/w, then unorm8.
+/// Lane masks of `f(a, b)` (a incoming, b stored). Depth values are 24-bit
+/// and stencil values 8-bit, so the signed compare (which AVX2 has) gives
+/// the unsigned result.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
+fn compare(f: CompareFunc, a: &[u32; BLOCK], b: &[u32; BLOCK]) -> [u32; BLOCK] {
+    let mut o = [0u32; BLOCK];
+    macro_rules! lanes {
+        ($op:tt) => {
+            for l in 0..BLOCK {
+                o[l] = (((a[l] as i32) $op (b[l] as i32)) as u32).wrapping_neg();
+            }
+        };
+    }
+    match f {
+        CompareFunc::Never => {}
+        CompareFunc::Less => lanes!(<),
+        CompareFunc::Equal => lanes!(==),
+        CompareFunc::Lequal => lanes!(<=),
+        CompareFunc::Greater => lanes!(>),
+        CompareFunc::Notequal => lanes!(!=),
+        CompareFunc::Gequal => lanes!(>=),
+        CompareFunc::Always => o = [!0; BLOCK],
+    }
+    o
+}
+
+/// The stencil test and operations of a block (§4.1.5), the operations'
+/// results computed for all lanes and selected by the outcome, as
+/// `FragState::depth_pass` computes them one fragment at a time.
+struct StencilBlock {
+    s: StencilState,
+    /// Whether any operation can change the buffer.
+    writes: bool,
+}
+
+impl StencilBlock {
+    fn new(s: &StencilState) -> Self {
+        let writes = s.write_mask != 0 && s.ops.iter().any(|&o| o != StencilOp::Keep);
+        StencilBlock { s: *s, writes }
+    }
+
+    /// Tests the covered lanes `m` (cleared where the stencil or depth test
+    /// fails), updates the stencil and, with `write_z`, the depth values.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn run(
+        &self,
+        sb: &mut [u8; BLOCK],
+        d: Option<&mut [u32; BLOCK]>,
+        ztest: Option<CompareFunc>,
+        write_z: bool,
+        z: &[u32; BLOCK],
+        m: &mut [u32; BLOCK],
+    ) {
+        let s = &self.s;
+        let v: [u32; BLOCK] = std::array::from_fn(|l| sb[l] as u32);
+        let vm = s.value_mask as u32;
+        let r = [(s.reference & s.value_mask) as u32; BLOCK];
+        let vv: [u32; BLOCK] = std::array::from_fn(|l| v[l] & vm);
+        let spass = compare(s.func, &r, &vv);
+        let zpass = match (ztest, &d) {
+            (Some(f), Some(d)) => compare(f, z, d),
+            _ => [!0; BLOCK],
+        };
+        if self.writes {
+            let reference = s.reference as u32;
+            let [n0, n1, n2] = s.ops.map(|op| stencil_op(op, &v, reference));
+            let wm = s.write_mask as u32;
+            for l in 0..BLOCK {
+                let nz = (n2[l] & zpass[l]) | (n1[l] & !zpass[l]);
+                let n = (nz & spass[l]) | (n0[l] & !spass[l]);
+                let w = ((n & wm) | (v[l] & !wm)) & m[l] | (v[l] & !m[l]);
+                sb[l] = w as u8;
+            }
+        }
+        for l in 0..BLOCK {
+            m[l] &= spass[l] & zpass[l];
+        }
+        if let (true, Some(d)) = (write_z, d) {
+            for l in 0..BLOCK {
+                d[l] = (z[l] & m[l]) | (d[l] & !m[l]);
+            }
+        }
+    }
+}
+
+/// `StencilOp::apply` on 8 lanes of 8-bit values.
+#[inline(always)]
+fn stencil_op(op: StencilOp, v: &[u32; BLOCK], reference: u32) -> [u32; BLOCK] {
+    match op {
+        StencilOp::Keep => *v,
+        StencilOp::Zero => [0; BLOCK],
+        StencilOp::Replace => [reference; BLOCK],
+        StencilOp::Incr => v.map(|x| (x + 1).min(255)),
+        StencilOp::Decr => v.map(|x| x.max(1) - 1),
+        StencilOp::Invert => v.map(|x| !x & 255),
+        StencilOp::IncrWrap => v.map(|x| (x + 1) & 255),
+        StencilOp::DecrWrap => v.map(|x| x.wrapping_sub(1) & 255),
+    }
+}
+
+/// The smooth colour of 8 lanes: each plane divided by 1/w, then unorm8.
+/// `w`: 1/w when it is the same for the whole triangle (its plane has no
+/// slope, so every pixel would compute exactly this).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32, w: Option<f32>) -> [u32; BLOCK] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
+        return unsafe { avx2::smooth(t, p, fx, fy, w) };
+    }
+    // One loop per quantity over the lanes (not one pixel's four channels
+    // at a time), so each becomes a single 8-lane vector operation.
+    let w: [f32; BLOCK] = match w {
+        Some(w) => [w; BLOCK],
+        None => std::array::from_fn(|l| 1.0f32 / t.oow.eval(fx[l], fy)),
+    };
     let mut c = [0u32; BLOCK];
-    for l in 0..BLOCK {
-        let w = 1.0f32 / t.oow.eval(fx[l], fy);
-        let r = unorm8_v(p[0].eval(fx[l], fy) * w);
-        let g = unorm8_v(p[1].eval(fx[l], fy) * w);
-        let b = unorm8_v(p[2].eval(fx[l], fy) * w);
-        let a = unorm8_v(p[3].eval(fx[l], fy) * w);
-        c[l] = r | (g << 8) | (b << 16) | (a << 24);
+    for k in 0..4 {
+        let pk = p[k];
+        let mut ch = [0u32; BLOCK];
+        for l in 0..BLOCK {
+            ch[l] = unorm8_v(pk.eval(fx[l], fy) * w[l]);
+        }
+        for l in 0..BLOCK {
+            c[l] |= ch[l] << (8 * k);
+        }
     }
     c
+}
+
+/// Explicit 8-lane code for the shading the compiler vectorizes across a
+/// pixel's channels instead of across pixels. Each intrinsic is the
+/// operation the portable code does, lane for lane: `mul_add` is a fused
+/// multiply-add, the division is IEEE, `max`/`min` with the constant
+/// second operand map NaN to it as `f32::max`/`min` do, and rounding is to
+/// nearest even; so the results are identical.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{Plane, Tri, BLOCK};
+    use std::arch::x86_64::*;
+
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn smooth(
+        t: &Tri,
+        p: &[Plane],
+        fx: &[f32; BLOCK],
+        fy: f32,
+        w: Option<f32>,
+    ) -> [u32; BLOCK] {
+        // SAFETY: `fx` is 8 floats, read unaligned.
+        let x = unsafe { _mm256_loadu_ps(fx.as_ptr()) };
+        let y = _mm256_set1_ps(fy);
+        let eval = |pl: &Plane| {
+            let v = _mm256_fmadd_ps(_mm256_set1_ps(pl.dadx), x, _mm256_set1_ps(pl.a0));
+            _mm256_fmadd_ps(_mm256_set1_ps(pl.dady), y, v)
+        };
+        let w = match w {
+            Some(w) => _mm256_set1_ps(w),
+            None => _mm256_div_ps(_mm256_set1_ps(1.0), eval(&t.oow)),
+        };
+        let (zero, one, s255) = (
+            _mm256_setzero_ps(),
+            _mm256_set1_ps(1.0),
+            _mm256_set1_ps(255.0),
+        );
+        let mut c = _mm256_setzero_si256();
+        for (k, pl) in p[..4].iter().enumerate() {
+            let v = _mm256_mul_ps(eval(pl), w);
+            let v = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(v, zero), one), s255);
+            let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
+            let i = _mm256_cvtps_epi32(v);
+            let sh = _mm256_sllv_epi32(i, _mm256_set1_epi32(8 * k as i32));
+            c = _mm256_or_si256(c, sh);
+        }
+        let mut out = [0u32; BLOCK];
+        // SAFETY: `out` is 8 u32s, written unaligned.
+        unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, c) };
+        out
+    }
 }
 
 /// A block at the very end of the tile buffer, one pixel at a time.
@@ -288,37 +532,104 @@ fn tail(
     fy: f32,
     inside: &[u32; BLOCK],
     shade: impl Shade,
-    write_z: bool,
-    test: impl Fn(u32, u32) -> bool,
 ) {
     let fxs: [f32; BLOCK] = std::array::from_fn(|l| (x + l as i32) as f32);
     let cs = shade.shade(x, fy, &fxs);
+    let blend = st.blend.as_ref().and_then(Blender::new);
     for (l, &inl) in inside.iter().enumerate() {
         if inl == 0 {
             continue;
         }
         let i = i0 + l;
-        let fx = (x + l as i32) as f32;
-        if st.stencil.is_some() {
-            let z = unorm24_v(t.z.eval(fx, fy));
-            if !st.depth_pass(depth, stencil, i, z) {
-                continue;
-            }
-        } else if st.depth_test {
-            let z = unorm24_v(t.z.eval(fx, fy));
-            if !test(z, depth[i]) {
-                continue;
-            }
-            if write_z {
-                depth[i] = z;
-            }
+        let z = unorm24_v(t.z.eval(fxs[l], fy));
+        if !st.depth_pass(depth, stencil, i, z) {
+            continue;
         }
-        let c = match st.blend.as_ref().and_then(LinearBlend::new) {
+        let c = match &blend {
             Some(b) => b.apply(&[cs[l]; BLOCK], &[color[i]; BLOCK])[0],
             None => cs[l],
         };
         color[i] = (c & st.color_mask) | (color[i] & !st.color_mask);
     }
+}
+
+/// The blend of a block, by kind: the two commonest as their own byte
+/// arithmetic, every other linear one through [`LinearBlend`].
+enum Blender {
+    /// GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA on colour and alpha, GL_FUNC_ADD.
+    Over,
+    /// GL_ONE, GL_ONE on colour and alpha, GL_FUNC_ADD.
+    Additive,
+    Linear(LinearBlend),
+}
+
+impl Blender {
+    fn new(b: &Blend) -> Option<Self> {
+        use BlendFactor::*;
+        let lb = LinearBlend::new(b)?;
+        let same = |s, d| b.src_rgb == s && b.src_a == s && b.dst_rgb == d && b.dst_a == d;
+        Some(match b.eq {
+            BlendEq::Add if same(SrcAlpha, OneMinusSrcAlpha) => Blender::Over,
+            BlendEq::Add if same(One, One) => Blender::Additive,
+            _ => Blender::Linear(lb),
+        })
+    }
+
+    /// Source colours `s` blended over destination colours `d`.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn apply(&self, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
+        match self {
+            Blender::Linear(lb) => lb.apply(s, d),
+            Blender::Additive => {
+                // mul8(x, 255) = x: the sum of the two, saturated.
+                let (sb, db) = (bytes(s), bytes(d));
+                let mut o = [0u8; 4 * BLOCK];
+                for i in 0..4 * BLOCK {
+                    o[i] = sb[i].saturating_add(db[i]);
+                }
+                words(&o)
+            }
+            Blender::Over => {
+                // mul8(Cs, As) + mul8(Cd, 255 − As), saturated, in 16-bit
+                // lanes (x·y + (x·y >> 8) + 128 < 65536 for bytes).
+                let (sb, db) = (bytes(s), bytes(d));
+                let mut o = [0u8; 4 * BLOCK];
+                for i in 0..4 * BLOCK {
+                    let (sv, dv, sa) = (sb[i] as u16, db[i] as u16, sb[i | 3] as u16);
+                    let ts = mul8_16(sv, sa);
+                    let td = mul8_16(dv, 255 - sa);
+                    o[i] = (ts + td).min(255) as u8;
+                }
+                words(&o)
+            }
+        }
+    }
+}
+
+/// `fragment::mul8` in 16 bits.
+#[inline(always)]
+fn mul8_16(x: u16, y: u16) -> u16 {
+    let t = x * y;
+    (t + (t >> 8) + 128) >> 8
+}
+
+/// The block's RGBA8 words as their 32 bytes in memory order.
+#[inline(always)]
+fn bytes(w: &[u32; BLOCK]) -> [u8; 4 * BLOCK] {
+    let mut o = [0u8; 4 * BLOCK];
+    for (l, v) in w.iter().enumerate() {
+        o[4 * l..4 * l + 4].copy_from_slice(&v.to_le_bytes());
+    }
+    o
+}
+
+/// The inverse of [`bytes`].
+#[inline(always)]
+fn words(b: &[u8; 4 * BLOCK]) -> [u32; BLOCK] {
+    std::array::from_fn(|l| {
+        u32::from_le_bytes([b[4 * l], b[4 * l + 1], b[4 * l + 2], b[4 * l + 3]])
+    })
 }
 
 /// A blend whose factors are all linear in the source and destination
