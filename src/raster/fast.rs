@@ -172,12 +172,8 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 // The stencil test and its operations with the depth
                 // result (§4.1.5–4.1.6).
                 let sb: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
-                let d = match ztest {
-                    Some(_) => {
-                        Some(<&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap())
-                    }
-                    None => None,
-                };
+                let d = ztest
+                    .map(|_| <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap());
                 s.run(sb, d, ztest, write_z, &z, &mut m);
             } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
