@@ -74,13 +74,13 @@ fn coin(r: &mut Rng) -> bool {
 /// One random per-fragment state (and the common blends often, as
 /// programs use them).
 fn random_state(gl: &mut Context, r: &mut Rng) {
-    if r.next_u64() % 4 != 0 {
+    if !r.next_u64().is_multiple_of(4) {
         gl.enable(Cap::DepthTest).unwrap();
     } else {
         gl.disable(Cap::DepthTest).unwrap();
     }
     gl.depth_func(pick(r, &FUNCS)).unwrap();
-    gl.depth_mask(r.next_u64() % 3 != 0).unwrap();
+    gl.depth_mask(!r.next_u64().is_multiple_of(3)).unwrap();
     if coin(r) {
         gl.enable(Cap::StencilTest).unwrap();
     } else {
@@ -97,7 +97,7 @@ fn random_state(gl: &mut Context, r: &mut Rng) {
     gl.stencil_op(ops[0], ops[1], ops[2]).unwrap();
     let wmask = mask(r);
     gl.stencil_mask(wmask).unwrap();
-    if r.next_u64() % 3 != 0 {
+    if !r.next_u64().is_multiple_of(3) {
         gl.enable(Cap::Blend).unwrap();
     } else {
         gl.disable(Cap::Blend).unwrap();
@@ -116,7 +116,7 @@ fn random_state(gl: &mut Context, r: &mut Rng) {
             )
             .unwrap(),
     }
-    gl.blend_equation(if r.next_u64() % 3 == 0 {
+    gl.blend_equation(if r.next_u64().is_multiple_of(3) {
         pick(r, &EQUATIONS)
     } else {
         GL_FUNC_ADD
@@ -124,7 +124,7 @@ fn random_state(gl: &mut Context, r: &mut Rng) {
     .unwrap();
     gl.blend_color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0))
         .unwrap();
-    let m = if r.next_u64() % 4 == 0 {
+    let m = if r.next_u64().is_multiple_of(4) {
         r.next_u64()
     } else {
         !0
