@@ -57,3 +57,11 @@ pub use pixel::transfer::{
 pub mod convert {
     pub use crate::api::convert::*;
 }
+
+/// Turns the explicit AVX2 forms of the fill kernel off (`false`) or back
+/// on, for the whole process, so that tests can check the portable forms
+/// give the same images on a machine that has AVX2. Not for applications.
+#[doc(hidden)]
+pub fn set_simd_kernels(on: bool) {
+    raster::SIMD_OFF.store(!on, std::sync::atomic::Ordering::Relaxed);
+}

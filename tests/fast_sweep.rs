@@ -230,6 +230,25 @@ fn render(seed: u64, generic: bool) -> Buffers {
 
 #[test]
 fn fast_kernel_matches_the_generic_path_over_random_states() {
+    let _guard = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
+    sweep();
+}
+
+/// The same with the kernel's portable forms (the AVX2 ones turned off), as
+/// a machine without AVX2 runs it. One test function, so that the switch
+/// (process-wide) is held by one of them at a time.
+#[test]
+fn portable_kernel_matches_the_generic_path_too() {
+    let _guard = SWITCH.lock().unwrap_or_else(|e| e.into_inner());
+    softgl::set_simd_kernels(false);
+    let r = std::panic::catch_unwind(sweep);
+    softgl::set_simd_kernels(true);
+    r.unwrap();
+}
+
+static SWITCH: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn sweep() {
     for seed in 0..150 {
         let (fast, slow) = (render(seed, false), render(seed, true));
         assert!(fast.color == slow.color, "seed {seed}: colour differs");

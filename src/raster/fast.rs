@@ -133,6 +133,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
     let cmask = st.color_mask;
     let blend = st.blend.as_ref().and_then(Blender::new);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
+    let simd = avx2_available();
     let Some(cover) = Cover::new(&t.edges, &r) else {
         return;
     };
@@ -143,7 +144,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
         let mut x = r.x0;
         while x < r.x1 {
             let n = ((r.x1 - x) as usize).min(BLOCK);
-            let mut m = cover.block(&mut v, n);
+            let mut m = cover.block(&mut v, n, simd);
             let bx = x;
             let i0 = (row + x as isize) as usize;
             x += BLOCK as i32;
@@ -162,12 +163,10 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             for l in 0..BLOCK {
                 fx[l] = bx as f32 + lanes[l];
             }
-            let mut z = [0u32; BLOCK];
-            if ztest.is_some() {
-                for l in 0..BLOCK {
-                    z[l] = unorm24_v(t.z.eval(fx[l], fy));
-                }
-            }
+            let z = match ztest {
+                Some(_) => zvals(&t.z, &fx, fy, simd),
+                None => [0; BLOCK],
+            };
             if let Some(s) = &sten {
                 // The stencil test and its operations with the depth
                 // result (§4.1.5–4.1.6).
@@ -177,15 +176,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 s.run(sb, d, ztest, write_z, &z, &mut m);
             } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
-                let pass = compare(f, &z, d);
-                for l in 0..BLOCK {
-                    m[l] &= pass[l];
-                }
-                if write_z {
-                    for l in 0..BLOCK {
-                        d[l] = (z[l] & m[l]) | (d[l] & !m[l]);
-                    }
-                }
+                depth_block(f, &z, d, write_z, &mut m, simd);
             }
             // No colour to write (a stencil or depth-only pass): no
             // shading either.
@@ -198,11 +189,85 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 Some(b) => b.apply(&c, cb),
                 None => c,
             };
-            for l in 0..BLOCK {
-                let w = m[l] & cmask;
-                cb[l] = (c[l] & w) | (cb[l] & !w);
-            }
+            write_block(cb, &c, &m, cmask, simd);
         }
+    }
+}
+
+/// Whether the explicit AVX2 forms of the block steps can run.
+#[inline(always)]
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && !super::SIMD_OFF.load(std::sync::atomic::Ordering::Relaxed)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The block's depth values: unorm24 of the z plane.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32, simd: bool) -> [u32; BLOCK] {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+        return unsafe { avx2::zvals(zp, fx, fy) };
+    }
+    let _ = simd;
+    let mut z = [0u32; BLOCK];
+    for l in 0..BLOCK {
+        z[l] = unorm24_v(zp.eval(fx[l], fy));
+    }
+    z
+}
+
+/// The depth test of the lanes `m` (cleared where it fails) and, with
+/// `write`, the depth write of those that pass.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn depth_block(
+    f: CompareFunc,
+    z: &[u32; BLOCK],
+    d: &mut [u32; BLOCK],
+    write: bool,
+    m: &mut [u32; BLOCK],
+    simd: bool,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+        return unsafe { avx2::depth(f, z, d, write, m) };
+    }
+    let _ = simd;
+    let pass = compare(f, z, d);
+    for l in 0..BLOCK {
+        m[l] &= pass[l];
+    }
+    if write {
+        for l in 0..BLOCK {
+            d[l] = (z[l] & m[l]) | (d[l] & !m[l]);
+        }
+    }
+}
+
+/// The masked colour write: lanes in `m`, bytes in `cmask`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32, simd: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+        return unsafe { avx2::write(cb, c, m, cmask) };
+    }
+    let _ = simd;
+    for l in 0..BLOCK {
+        let w = m[l] & cmask;
+        cb[l] = (c[l] & w) | (cb[l] & !w);
     }
 }
 
@@ -281,9 +346,17 @@ impl Cover {
     /// rectangle), stepping `v` to the next block.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn block(&self, v: &mut RowVals, n: usize) -> [u32; BLOCK] {
+    fn block(&self, v: &mut RowVals, n: usize, simd: bool) -> [u32; BLOCK] {
         let mut m = [0u32; BLOCK];
         match v {
+            #[cfg(target_arch = "x86_64")]
+            RowVals::Narrow(v) if simd => {
+                // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+                m = unsafe { avx2::cover(v, &self.o32, &LANES_BELOW[n]) };
+                for i in 0..3 {
+                    v[i] = v[i].wrapping_add(self.step[i] as i32);
+                }
+            }
             RowVals::Narrow(v) => {
                 let o = &self.o32;
                 for l in 0..BLOCK {
@@ -440,7 +513,7 @@ fn stencil_op(op: StencilOp, v: &[u32; BLOCK], reference: u32) -> [u32; BLOCK] {
 #[inline(always)]
 fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32, w: Option<f32>) -> [u32; BLOCK] {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+    if avx2_available() {
         // SAFETY: the CPU has AVX2 and FMA (checked just above).
         return unsafe { avx2::smooth(t, p, fx, fy, w) };
     }
@@ -472,8 +545,96 @@ fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32, w: Option<f32>) -> [
 /// nearest even; so the results are identical.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{Plane, Tri, BLOCK};
+    use super::{CompareFunc, Plane, Tri, BLOCK};
     use std::arch::x86_64::*;
+
+    #[inline(always)]
+    fn load(v: &[u32; BLOCK]) -> __m256i {
+        // SAFETY: 8 u32s, read unaligned.
+        unsafe { _mm256_loadu_si256(v.as_ptr() as *const __m256i) }
+    }
+
+    #[inline(always)]
+    fn store(v: &mut [u32; BLOCK], x: __m256i) {
+        // SAFETY: 8 u32s, written unaligned.
+        unsafe { _mm256_storeu_si256(v.as_mut_ptr() as *mut __m256i, x) }
+    }
+
+    /// `Cover::block`'s 32-bit lanes: inside iff no edge value is negative.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(super) fn cover(v: &[i32; 3], o: &[[i32; BLOCK]; 3], below: &[u32; BLOCK]) -> [u32; BLOCK] {
+        // SAFETY: each `o[i]` is 8 i32s, read unaligned.
+        let oi = |i: usize| unsafe { _mm256_loadu_si256(o[i].as_ptr() as *const __m256i) };
+        let e = |i: usize| _mm256_add_epi32(_mm256_set1_epi32(v[i]), oi(i));
+        let s = _mm256_or_si256(_mm256_or_si256(e(0), e(1)), e(2));
+        let mut m = [0u32; BLOCK];
+        store(
+            &mut m,
+            _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), load(below)),
+        );
+        m
+    }
+
+    /// `unorm24_v` of the z plane on the block's lanes.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
+        // SAFETY: `fx` is 8 floats, read unaligned.
+        let x = unsafe { _mm256_loadu_ps(fx.as_ptr()) };
+        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dadx), x, _mm256_set1_ps(zp.a0));
+        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dady), _mm256_set1_ps(fy), v);
+        let v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+        let v = _mm256_mul_ps(v, _mm256_set1_ps(16_777_215.0));
+        let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
+        let mut z = [0u32; BLOCK];
+        store(&mut z, _mm256_cvtps_epi32(v));
+        z
+    }
+
+    /// `depth_block`: 24-bit values, so the signed compares are exact.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(super) fn depth(
+        f: CompareFunc,
+        z: &[u32; BLOCK],
+        d: &mut [u32; BLOCK],
+        write: bool,
+        m: &mut [u32; BLOCK],
+    ) {
+        let (zv, dv) = (load(z), load(d));
+        let ones = _mm256_set1_epi32(-1);
+        let pass = match f {
+            CompareFunc::Never => _mm256_setzero_si256(),
+            CompareFunc::Less => _mm256_cmpgt_epi32(dv, zv),
+            CompareFunc::Equal => _mm256_cmpeq_epi32(zv, dv),
+            CompareFunc::Lequal => _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), ones),
+            CompareFunc::Greater => _mm256_cmpgt_epi32(zv, dv),
+            CompareFunc::Notequal => _mm256_xor_si256(_mm256_cmpeq_epi32(zv, dv), ones),
+            CompareFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(dv, zv), ones),
+            CompareFunc::Always => ones,
+        };
+        let mv = _mm256_and_si256(load(m), pass);
+        store(m, mv);
+        if write {
+            store(
+                d,
+                _mm256_or_si256(_mm256_and_si256(zv, mv), _mm256_andnot_si256(mv, dv)),
+            );
+        }
+    }
+
+    /// `write_block`.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(super) fn write(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32) {
+        let w = _mm256_and_si256(load(m), _mm256_set1_epi32(cmask as i32));
+        let o = _mm256_or_si256(
+            _mm256_and_si256(load(c), w),
+            _mm256_andnot_si256(w, load(cb)),
+        );
+        store(cb, o);
+    }
 
     #[target_feature(enable = "avx2,fma")]
     #[inline]
@@ -512,6 +673,45 @@ mod avx2 {
         let mut out = [0u32; BLOCK];
         // SAFETY: `out` is 8 u32s, written unaligned.
         unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, c) };
+        out
+    }
+
+    /// `Blender::Over` (`over`) or `Blender::Additive`, as their portable
+    /// code computes them: bytes widened to 16 bits (pixels 0, 1, 4, 5 in
+    /// `lo`, 2, 3, 6, 7 in `hi`; packing back undoes it), `mul8` exactly,
+    /// the sum saturated to 255 by the unsigned pack.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(super) fn blend(over: bool, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
+        // SAFETY: `s` and `d` are 8 u32s, read unaligned.
+        let (sv, dv) = unsafe {
+            (
+                _mm256_loadu_si256(s.as_ptr() as *const __m256i),
+                _mm256_loadu_si256(d.as_ptr() as *const __m256i),
+            )
+        };
+        let o = if over {
+            let z = _mm256_setzero_si256();
+            let (c128, c255) = (_mm256_set1_epi16(128), _mm256_set1_epi16(255));
+            let mul8 = |x: __m256i, y: __m256i| {
+                let t = _mm256_mullo_epi16(x, y);
+                let t = _mm256_add_epi16(_mm256_add_epi16(t, _mm256_srli_epi16::<8>(t)), c128);
+                _mm256_srli_epi16::<8>(t)
+            };
+            let half = |s: __m256i, d: __m256i| {
+                // Each pixel's alpha (16-bit element 3 of its four) in all four.
+                let a = _mm256_shufflehi_epi16::<0xFF>(_mm256_shufflelo_epi16::<0xFF>(s));
+                _mm256_add_epi16(mul8(s, a), mul8(d, _mm256_sub_epi16(c255, a)))
+            };
+            let lo = half(_mm256_unpacklo_epi8(sv, z), _mm256_unpacklo_epi8(dv, z));
+            let hi = half(_mm256_unpackhi_epi8(sv, z), _mm256_unpackhi_epi8(dv, z));
+            _mm256_packus_epi16(lo, hi)
+        } else {
+            _mm256_adds_epu8(sv, dv)
+        };
+        let mut out = [0u32; BLOCK];
+        // SAFETY: `out` is 8 u32s, written unaligned.
+        unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, o) };
         out
     }
 }
@@ -577,6 +777,11 @@ impl Blender {
     fn apply(&self, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
         match self {
             Blender::Linear(lb) => lb.apply(s, d),
+            #[cfg(target_arch = "x86_64")]
+            Blender::Additive | Blender::Over if avx2_available() => {
+                // SAFETY: the CPU has AVX2 (checked just above).
+                unsafe { avx2::blend(matches!(self, Blender::Over), s, d) }
+            }
             Blender::Additive => {
                 // mul8(x, 255) = x: the sum of the two, saturated.
                 let (sb, db) = (bytes(s), bytes(d));

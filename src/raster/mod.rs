@@ -12,7 +12,11 @@ pub mod setup;
 pub mod stipple;
 pub mod textured;
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+/// Set by `softgl::set_simd_kernels(false)`: the fill kernel's portable forms
+/// run even where AVX2 is present (tests compare the two).
+pub(crate) static SIMD_OFF: AtomicBool = AtomicBool::new(false);
 
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::math::unorm24;
