@@ -63,6 +63,7 @@ pub struct ContextBuilder {
     accum_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
+    scene_prims: Option<usize>,
     share: Option<ShareGroup>,
 }
 
@@ -110,6 +111,14 @@ impl ContextBuilder {
         self.tile_size = n.clamp(8, 256).next_power_of_two() as i32;
         self
     }
+    /// Set-up primitives after which a scene is rasterized even inside a
+    /// batch (default: `SOFTGL_SCENE_PRIMS`, else 8192). The image does
+    /// not depend on it; for measuring and tests.
+    #[doc(hidden)]
+    pub fn scene_prims(mut self, n: usize) -> Self {
+        self.scene_prims = Some(n.max(1));
+        self
+    }
     /// Creates the context; `Err(InvalidValue)` for a size outside
     /// 1..=16384, `Err(OutOfMemory)` if the buffers cannot be allocated.
     pub fn build(self) -> GlResult<Context> {
@@ -131,7 +140,7 @@ impl ContextBuilder {
         Ok(Context {
             st: State::new(self.width, self.height),
             error: None,
-            scene: Scene::new(&fb),
+            scene: Scene::new(&fb).with_prim_limit(self.scene_prims),
             fb,
             threads,
             accum_bits: self.accum_bits,
@@ -258,6 +267,7 @@ impl Context {
             accum_bits: 0,
             threads: None,
             tile_size: 64,
+            scene_prims: None,
             share: None,
         }
     }
@@ -348,7 +358,8 @@ impl Context {
             self.fb.stencil_bits,
         )?;
         let accum = crate::api::AccumBuffer::new(w, h, self.accum_bits)?;
-        self.scene = Scene::new(&fb);
+        let limit = self.scene.prim_limit;
+        self.scene = Scene::new(&fb).with_prim_limit(Some(limit));
         self.fb = fb;
         self.accum = accum;
         Ok(())
@@ -364,7 +375,7 @@ impl Context {
 
     /// Flushes when the scene has grown large, bounding its memory.
     pub(crate) fn maybe_flush(&mut self) {
-        if self.scene.cmd_count >= raster::FLUSH_THRESHOLD {
+        if self.scene.is_full() {
             self.flush_scene();
         }
     }
@@ -639,7 +650,8 @@ impl Context {
             }
             asm.run(mode, cv);
         } else if !ps.clip.is_empty() {
-            let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
+            let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene)
+                .with_flush(&self.fb, self.threads);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
             }

@@ -142,6 +142,8 @@ pub struct Assembler<'a> {
     point_sizes: Option<&'a [f32]>,
     /// The line stipple counter (GL 1.5 §3.4.3).
     stipple_counter: f32,
+    /// Where a full scene is rasterized mid-batch (see `Scene::is_full`).
+    flush: Option<(&'a crate::framebuffer::Framebuffer, usize)>,
 }
 
 impl<'a> Assembler<'a> {
@@ -158,6 +160,7 @@ impl<'a> Assembler<'a> {
             edge_flags: None,
             point_sizes: None,
             stipple_counter: 0.0,
+            flush: None,
         }
     }
 
@@ -174,6 +177,7 @@ impl<'a> Assembler<'a> {
             edge_flags: None,
             point_sizes: None,
             stipple_counter: 0.0,
+            flush: None,
         }
     }
 
@@ -194,6 +198,26 @@ impl<'a> Assembler<'a> {
     }
 
     /// Attenuated points: each vertex's derived size.
+    /// Rasterizes the scene into `fb` with `threads` threads whenever it
+    /// is full, so that a large batch does not build one huge scene.
+    pub fn with_flush(mut self, fb: &'a crate::framebuffer::Framebuffer, threads: usize) -> Self {
+        self.flush = Some((fb, threads));
+        self
+    }
+
+    /// The flush of [`Self::with_flush`]: everything binned so far runs
+    /// (in order), and the batch goes on in an empty scene.
+    #[inline]
+    fn flush_if_full(&mut self) {
+        if let Some((fb, threads)) = self.flush {
+            if self.scene.is_full() {
+                crate::raster::execute(self.scene, fb, threads);
+                self.scene.reset();
+                self.state = self.scene.state_index(&self.ps.frag);
+            }
+        }
+    }
+
     pub fn with_point_sizes(mut self, sizes: &'a [f32]) -> Self {
         self.point_sizes = Some(sizes);
         self
@@ -327,6 +351,7 @@ impl<'a> Assembler<'a> {
     }
 
     fn point<const N: usize>(&mut self, v: &[ClipVert<N>], i: usize) {
+        self.flush_if_full();
         // A point is clipped by its vertex alone (GL 1.5 §2.12).
         if self.codes[i] != 0 {
             return;
@@ -362,6 +387,7 @@ impl<'a> Assembler<'a> {
     }
 
     fn line<const N: usize>(&mut self, v: &[ClipVert<N>], a: usize, b: usize) {
+        self.flush_if_full();
         let (ca, cb) = (self.codes[a], self.codes[b]);
         if ca & cb != 0 {
             return;
@@ -470,6 +496,7 @@ impl<'a> Assembler<'a> {
     }
 
     fn tri<const N: usize>(&mut self, v: &[ClipVert<N>], idx: [usize; 3], pv: usize, flags: u8) {
+        self.flush_if_full();
         let c = idx.map(|i| self.codes[i]);
         if c[0] & c[1] & c[2] != 0 {
             return;

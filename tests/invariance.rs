@@ -530,3 +530,33 @@ fn fast_kernel_matches_the_generic_path() {
         }
     }
 }
+
+/// Rasterizing a scene part-way through a batch (a full scene is flushed
+/// inside glEnd's primitive loop) changes nothing: every scene rendered
+/// with scenes of 1 and 7 primitives equals the default render.
+#[test]
+fn mid_batch_flushes_are_invariant() {
+    for (name, scene) in SCENES {
+        let frame = |limit: Option<usize>| {
+            let mut b = Context::builder(W, H)
+                .depth_bits(24)
+                .stencil_bits(8)
+                .threads(2)
+                .tile_size(16);
+            if let Some(n) = limit {
+                b = b.scene_prims(n);
+            }
+            let mut gl = b.build().unwrap();
+            scene(&mut gl);
+            gl.finish().unwrap();
+            (gl.read_image().into_raw(), gl.depth_buffer())
+        };
+        let reference = frame(None);
+        for n in [1, 7] {
+            assert!(
+                frame(Some(n)) == reference,
+                "{name}: scenes of {n} primitives differ"
+            );
+        }
+    }
+}

@@ -59,10 +59,29 @@ pub struct Scene {
     tile_size: i32,
     /// Commands binned since the last flush (all tiles).
     pub cmd_count: usize,
+    /// Set-up primitives after which the scene is full ([`prim_threshold`]).
+    pub prim_limit: usize,
 }
 
 /// Binned commands after which a scene is flushed to bound its memory.
 pub const FLUSH_THRESHOLD: usize = 1 << 20;
+
+/// Set-up primitives after which a scene is flushed, so that the
+/// primitives and their planes are still in the cache when the tiles read
+/// them back (200k small triangles, 40 MB, spent most of their raster
+/// time on cache misses). Read once from `SOFTGL_SCENE_PRIMS` (for
+/// measuring); the image does not depend on it.
+fn prim_threshold() -> usize {
+    static T: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *T.get_or_init(|| {
+        std::env::var("SOFTGL_SCENE_PRIMS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .filter(|&n| n > 0)
+            // 8192 set-up triangles and their planes: about 2 MB.
+            .unwrap_or(8192)
+    })
+}
 
 impl Scene {
     pub fn new(fb: &Framebuffer) -> Self {
@@ -78,11 +97,26 @@ impl Scene {
             tiles_y: fb.tiles_y,
             tile_size: fb.tile_size,
             cmd_count: 0,
+            prim_limit: prim_threshold(),
         }
+    }
+
+    /// The scene with its primitive limit `n` (None: the default).
+    pub fn with_prim_limit(mut self, n: Option<usize>) -> Self {
+        if let Some(n) = n {
+            self.prim_limit = n;
+        }
+        self
     }
 
     pub fn is_empty(&self) -> bool {
         self.cmd_count == 0
+    }
+
+    /// Whether the scene should be flushed now (see [`prim_threshold`]).
+    pub fn is_full(&self) -> bool {
+        self.cmd_count >= FLUSH_THRESHOLD
+            || self.tris.len() + self.lines.len() + self.points.len() >= self.prim_limit
     }
 
     /// Empties the scene, keeping its allocations.
