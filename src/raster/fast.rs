@@ -173,7 +173,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 let sb: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
                 let d = ztest
                     .map(|_| <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap());
-                s.run(sb, d, ztest, write_z, &z, &mut m);
+                s.run(sb, d, ztest, write_z, &z, &mut m, simd);
             } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
                 depth_block(f, &z, d, write_z, &mut m, simd);
@@ -458,7 +458,14 @@ impl StencilBlock {
         write_z: bool,
         z: &[u32; BLOCK],
         m: &mut [u32; BLOCK],
+        simd: bool,
     ) {
+        #[cfg(target_arch = "x86_64")]
+        if simd {
+            // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+            return unsafe { avx2::stencil(&self.s, self.writes, sb, d, ztest, write_z, z, m) };
+        }
+        let _ = simd;
         let s = &self.s;
         let v: [u32; BLOCK] = std::array::from_fn(|l| sb[l] as u32);
         let vm = s.value_mask as u32;
@@ -545,7 +552,7 @@ fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32, w: Option<f32>) -> [
 /// nearest even; so the results are identical.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{CompareFunc, Plane, Tri, BLOCK};
+    use super::{CompareFunc, Plane, StencilOp, StencilState, Tri, BLOCK};
     use std::arch::x86_64::*;
 
     #[inline(always)]
@@ -592,6 +599,85 @@ mod avx2 {
         z
     }
 
+    /// `super::compare` (a incoming, b stored; values below 2^31).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn compare(f: CompareFunc, a: __m256i, b: __m256i) -> __m256i {
+        let ones = _mm256_set1_epi32(-1);
+        match f {
+            CompareFunc::Never => _mm256_setzero_si256(),
+            CompareFunc::Less => _mm256_cmpgt_epi32(b, a),
+            CompareFunc::Equal => _mm256_cmpeq_epi32(a, b),
+            CompareFunc::Lequal => _mm256_xor_si256(_mm256_cmpgt_epi32(a, b), ones),
+            CompareFunc::Greater => _mm256_cmpgt_epi32(a, b),
+            CompareFunc::Notequal => _mm256_xor_si256(_mm256_cmpeq_epi32(a, b), ones),
+            CompareFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(b, a), ones),
+            CompareFunc::Always => ones,
+        }
+    }
+
+    /// `(x & m) | (y & !m)`.
+    #[inline(always)]
+    fn select(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
+        // SAFETY: only called from functions compiled with AVX2.
+        unsafe { _mm256_or_si256(_mm256_and_si256(x, m), _mm256_andnot_si256(m, y)) }
+    }
+
+    /// `StencilBlock::run`: the same tests, operations and selects.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn stencil(
+        s: &StencilState,
+        writes: bool,
+        sb: &mut [u8; BLOCK],
+        d: Option<&mut [u32; BLOCK]>,
+        ztest: Option<CompareFunc>,
+        write_z: bool,
+        z: &[u32; BLOCK],
+        m: &mut [u32; BLOCK],
+    ) {
+        // SAFETY: `sb` is 8 bytes, read unaligned.
+        let v = _mm256_cvtepu8_epi32(unsafe { _mm_loadl_epi64(sb.as_ptr() as *const __m128i) });
+        let vm = _mm256_set1_epi32(s.value_mask as i32);
+        let r = _mm256_set1_epi32((s.reference & s.value_mask) as i32);
+        let spass = compare(s.func, r, _mm256_and_si256(v, vm));
+        let zv = load(z);
+        let zpass = match (ztest, &d) {
+            (Some(f), Some(d)) => compare(f, zv, load(d)),
+            _ => _mm256_set1_epi32(-1),
+        };
+        let mv = load(m);
+        if writes {
+            let c255 = _mm256_set1_epi32(255);
+            let one = _mm256_set1_epi32(1);
+            let op = |op: StencilOp| match op {
+                StencilOp::Keep => v,
+                StencilOp::Zero => _mm256_setzero_si256(),
+                StencilOp::Replace => _mm256_set1_epi32(s.reference as i32),
+                StencilOp::Incr => _mm256_min_epi32(_mm256_add_epi32(v, one), c255),
+                StencilOp::Decr => _mm256_sub_epi32(_mm256_max_epi32(v, one), one),
+                StencilOp::Invert => _mm256_xor_si256(v, c255),
+                StencilOp::IncrWrap => _mm256_and_si256(_mm256_add_epi32(v, one), c255),
+                StencilOp::DecrWrap => _mm256_and_si256(_mm256_sub_epi32(v, one), c255),
+            };
+            let nz = select(zpass, op(s.ops[2]), op(s.ops[1]));
+            let n = select(spass, nz, op(s.ops[0]));
+            let w = select(_mm256_set1_epi32(s.write_mask as i32), n, v);
+            let mut out = [0u32; BLOCK];
+            store(&mut out, select(mv, w, v));
+            for (b, o) in sb.iter_mut().zip(out) {
+                *b = o as u8;
+            }
+        }
+        let mv = _mm256_and_si256(mv, _mm256_and_si256(spass, zpass));
+        store(m, mv);
+        if let (true, Some(d)) = (write_z, d) {
+            let dv = load(d);
+            store(d, select(mv, zv, dv));
+        }
+    }
+
     /// `depth_block`: 24-bit values, so the signed compares are exact.
     #[target_feature(enable = "avx2")]
     #[inline]
@@ -603,17 +689,7 @@ mod avx2 {
         m: &mut [u32; BLOCK],
     ) {
         let (zv, dv) = (load(z), load(d));
-        let ones = _mm256_set1_epi32(-1);
-        let pass = match f {
-            CompareFunc::Never => _mm256_setzero_si256(),
-            CompareFunc::Less => _mm256_cmpgt_epi32(dv, zv),
-            CompareFunc::Equal => _mm256_cmpeq_epi32(zv, dv),
-            CompareFunc::Lequal => _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), ones),
-            CompareFunc::Greater => _mm256_cmpgt_epi32(zv, dv),
-            CompareFunc::Notequal => _mm256_xor_si256(_mm256_cmpeq_epi32(zv, dv), ones),
-            CompareFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(dv, zv), ones),
-            CompareFunc::Always => ones,
-        };
+        let pass = compare(f, zv, dv);
         let mv = _mm256_and_si256(load(m), pass);
         store(m, mv);
         if write {
