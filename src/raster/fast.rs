@@ -448,7 +448,7 @@ impl StencilBlock {
 
     /// Tests the covered lanes `m` (cleared where the stencil or depth test
     /// fails), updates the stencil and, with `write_z`, the depth values.
-    #[allow(clippy::needless_range_loop)]
+    #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
     fn run(
         &self,
