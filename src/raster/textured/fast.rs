@@ -172,128 +172,153 @@ impl<'a> Fast<'a> {
         })
     }
 
-    /// s and t at (x, y), divided by q (`TexShader::coord`).
+    /// s, t and w (the 1/(1/w) colours are multiply by) of 8 pixels of row
+    /// `fy` at `fx` (`TexShader::coord`: s and t divided by q). The planes
+    /// are copied out first so the lane loops are plain vector code.
+    #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn coord(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32) {
-        let (s, t, _) = self.coord_w(p, oow, x, y);
-        (s, t)
-    }
-
-    /// [`Fast::coord`] and w (the 1/(1/w) colours are divided by).
-    #[inline(always)]
-    fn coord_w(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32, f32) {
-        let w = 1.0 / oow.eval(x, y);
+    fn coord8(&self, p: &[Plane], oow: &Plane, fx: &F, fy: f32) -> (F, F, F) {
         let b = self.first;
-        let q = p[b + 3].eval(x, y) * w;
-        let iq = 1.0 / q;
-        (p[b].eval(x, y) * w * iq, p[b + 1].eval(x, y) * w * iq, w)
+        let (ps, pt, pq, po) = (p[b], p[b + 1], p[b + 3], *oow);
+        let (vo, vq) = (eval8(po, fx, fy), eval8(pq, fx, fy));
+        let (vs, vt) = (eval8(ps, fx, fy), eval8(pt, fx, fy));
+        let mut s = [0.0f32; N];
+        let mut t = [0.0f32; N];
+        let mut w = [0.0f32; N];
+        for l in 0..N {
+            w[l] = 1.0 / vo[l];
+            let iq = 1.0 / (vq[l] * w[l]);
+            s[l] = vs[l] * w[l] * iq;
+            t[l] = vt[l] * w[l] * iq;
+        }
+        (s, t, w)
     }
 
     /// The fragment colours of the 8 pixels of row `y` from `x` (every
     /// lane computed; the caller keeps the covered ones).
-    // Lane loops index several per-lane arrays at once.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
         let fy = y as f32;
-        let mut fx = [0.0f32; N];
-        for l in 0..N {
-            fx[l] = (x + l as i32) as f32;
-        }
+        let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
         // Each lane's coordinates, and 1/w for its colour.
-        let mut st = [(0.0f32, 0.0f32); N];
-        let mut pw = [0.0f32; N];
-        for l in 0..N {
-            let (s, t, w) = self.coord_w(p, oow, fx[l], fy);
-            (st[l], pw[l]) = ((s, t), w);
-        }
-        // The level of detail of each lane's quad (FINDINGS §6.3), from its
-        // top-left pixel and that pixel's right and lower neighbours.
-        let mut lambda = [0.0f32; N];
-        if self.need_lod {
-            let qy = (y & !1) as f32;
-            let mut c00 = [(0.0f32, 0.0f32); N];
-            let mut c10 = [(0.0f32, 0.0f32); N];
-            let mut c01 = [(0.0f32, 0.0f32); N];
+        let (s, t, pw) = self.coord8(p, oow, &fx, fy);
+        let lambda = if self.need_lod {
+            self.lod(p, oow, x, y, &fx, &s, &t)
+        } else {
+            [0.0; N]
+        };
+        let (d1, d2, wm, lin) = self.levels(&lambda);
+        let t1 = self.filter(&s, &t, &d1, &lin);
+        let two = wm.iter().fold(0, |a, &b| a | b) != 0;
+        let mut tx = t1;
+        if two {
+            let t2 = self.filter(&s, &t, &d2, &lin);
             for l in 0..N {
-                let qx = ((x + l as i32) & !1) as f32;
-                c01[l] = self.coord(p, oow, qx, qy + 1.0);
+                tx[l] = lerp_px(t1[l], t2[l], wm[l]);
             }
-            if x & 1 == 0 && y & 1 == 0 {
-                // The quads' top rows are this block's pixels.
-                for l in 0..N {
-                    c00[l] = st[l & !1];
-                    c10[l] = st[l | 1];
-                }
+        }
+        self.env(p, &pw, &fx, fy, &tx, out);
+    }
+
+    /// The level of detail of each lane's quad (FINDINGS §6.3), from its
+    /// top-left pixel and that pixel's right and lower neighbours; `s`, `t`
+    /// are this row's coordinates at `fx`.
+    #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+    #[inline(always)]
+    fn lod(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, fx: &F, s: &F, t: &F) -> F {
+        // Lane l's quad starts at lane l & !1 when x is even.
+        let even = |v: &F| -> F { std::array::from_fn(|l| v[l & !1]) };
+        let odd = |v: &F| -> F { std::array::from_fn(|l| v[l | 1]) };
+        let fy = y as f32;
+        // The quads' top-left, top-right and bottom-left coordinates: when
+        // x is even, both pixel rows of the quads are one 8-lane row each
+        // (this one and the other), evaluated at the same (x, y) as the
+        // general path's per-quad evaluation, so they are the same values.
+        let (s00, t00, s10, t10, s01, t01) = if x & 1 == 0 {
+            if y & 1 == 0 {
+                let (ns, nt, _) = self.coord8(p, oow, fx, fy + 1.0);
+                (even(s), even(t), odd(s), odd(t), even(&ns), even(&nt))
             } else {
+                let (ps, pt, _) = self.coord8(p, oow, fx, fy - 1.0);
+                (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
+            }
+        } else {
+            let qy = (y & !1) as f32;
+            let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
+            let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
+            let (a, b, _) = self.coord8(p, oow, &qx, qy);
+            let (c, d, _) = self.coord8(p, oow, &qx1, qy);
+            let (e, f, _) = self.coord8(p, oow, &qx, qy + 1.0);
+            (a, b, c, d, e, f)
+        };
+        let (sz0, sz1) = (self.size[0], self.size[1]);
+        let (bias, lo, hi) = (self.bias, self.min_lod, self.max_lod);
+        let mut lambda = [0.0f32; N];
+        for l in 0..N {
+            let dx0 = (s10[l] - s00[l]) * sz0;
+            let dy0 = (s01[l] - s00[l]) * sz0;
+            let dx1 = (t10[l] - t00[l]) * sz1;
+            let dy1 = (t01[l] - t00[l]) * sz1;
+            // `Sampler::lambda` sums from 0.0: 0 + a² is a² (a square is
+            // never −0), so the first addition is left out.
+            let rx = dx0 * dx0 + dx1 * dx1;
+            let ry = dy0 * dy0 + dy1 * dy1;
+            let v = 0.5 * fast_log2(rx.max(ry)) + bias;
+            lambda[l] = v.max(lo).min(hi);
+        }
+        lambda
+    }
+
+    /// Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
+    #[allow(clippy::needless_range_loop, clippy::type_complexity)]
+    #[inline(always)]
+    fn levels(&self, lambda: &F) -> ([i32; N], [i32; N], [u32; N], [u32; N]) {
+        let mut a = [0.0f32; N];
+        let mut b = [0.0f32; N];
+        let mut w = [0u32; N];
+        let (base, q) = (self.base, self.q);
+        match self.mip {
+            Mip::None => {
+                a = [base; N];
+                b = [base; N];
+            }
+            Mip::Nearest => {
                 for l in 0..N {
-                    let qx = ((x + l as i32) & !1) as f32;
-                    c00[l] = self.coord(p, oow, qx, qy);
-                    c10[l] = self.coord(p, oow, qx + 1.0, qy);
+                    let lm = lambda[l];
+                    let d = ((base + lm + 0.5).ceil() - 1.0).max(base).min(q);
+                    a[l] = if lm <= 0.5 { base } else { d };
+                }
+                b = a;
+            }
+            Mip::Linear => {
+                for l in 0..N {
+                    let lm = lambda[l];
+                    let lb = base + lm;
+                    let d = lb.floor().max(base);
+                    let e = (d + 1.0).min(q);
+                    let f = weight8(lm - lm.floor());
+                    let top = lb >= q;
+                    a[l] = if top { q } else { d };
+                    b[l] = if top { q } else { e };
+                    w[l] = if top { 0 } else { f };
                 }
             }
-            for l in 0..N {
-                let (c00, c10, c01) = (c00[l], c10[l], c01[l]);
-                let dx0 = (c10.0 - c00.0) * self.size[0];
-                let dy0 = (c01.0 - c00.0) * self.size[0];
-                let dx1 = (c10.1 - c00.1) * self.size[1];
-                let dy1 = (c01.1 - c00.1) * self.size[1];
-                let mut rx = 0.0f32;
-                let mut ry = 0.0f32;
-                rx += dx0 * dx0;
-                ry += dy0 * dy0;
-                rx += dx1 * dx1;
-                ry += dy1 * dy1;
-                let v = 0.5 * fast_log2(rx.max(ry)) + self.bias;
-                lambda[l] = v.max(self.min_lod).min(self.max_lod);
-            }
         }
-        // Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
         let mut d1 = [0i32; N];
         let mut d2 = [0i32; N];
         let mut wm = [0u32; N];
         let mut lin = [0u32; N];
-        let base = self.base;
-        let q = self.q;
+        let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
         for l in 0..N {
-            let lm = lambda[l];
-            let (a, b, w) = match self.mip {
-                Mip::None => (base, base, 0),
-                Mip::Nearest => {
-                    let d = ((base + lm + 0.5).ceil() - 1.0).max(base).min(q);
-                    let d = if lm <= 0.5 { base } else { d };
-                    (d, d, 0)
-                }
-                Mip::Linear => {
-                    let lb = base + lm;
-                    let a = lb.floor().max(base);
-                    let b = (a + 1.0).min(q);
-                    let w = weight8(lm - lm.floor());
-                    let top = lb >= q;
-                    (
-                        if top { q } else { a },
-                        if top { q } else { b },
-                        if top { 0 } else { w },
-                    )
-                }
-            };
-            let mag = lm <= self.c_switch;
+            let mag = lambda[l] <= cs;
             // Selected levels are integers in [base, q] ⊂ [0, 15].
-            d1[l] = small_int(if mag { base } else { a });
-            d2[l] = small_int(if mag { base } else { b });
-            wm[l] = if mag { 0 } else { w };
-            lin[l] = if mag { self.mag_lin } else { self.min_lin };
+            d1[l] = small_int(if mag { base } else { a[l] });
+            d2[l] = small_int(if mag { base } else { b[l] });
+            wm[l] = if mag { 0 } else { w[l] };
+            lin[l] = if mag { mag_lin } else { min_lin };
         }
-        let t1 = self.filter(&st, &d1, &lin);
-        let two = wm.iter().fold(0, |a, &b| a | b) != 0;
-        let mut t = t1;
-        if two {
-            let t2 = self.filter(&st, &d2, &lin);
-            for l in 0..N {
-                t[l] = lerp_px(t1[l], t2[l], wm[l]);
-            }
-        }
-        self.env(p, &pw, &fx, fy, &t, out);
+        (d1, d2, wm, lin)
     }
 
     /// The (bi)linear or nearest texel of every lane at its level `d`
@@ -301,48 +326,48 @@ impl<'a> Fast<'a> {
     /// one with equal corners and zero weights).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn filter(&self, st: &[(f32, f32); N], d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+    fn filter(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
         // Usually every lane of a block reads the same level with the same
         // filter: then the sizes and wrap modes are constants of the loops.
-        let same = (1..N).all(|l| d[l] == d[0] && lin[l] == lin[0]);
-        if same {
+        let mut diff = 0;
+        for l in 0..N {
+            diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
+        }
+        if diff == 0 {
             let k = d[0] as usize & (LEVELS - 1);
             return match (self.repeat, lin[0] != 0) {
-                ([true, true], true) => self.filter_at::<true, true, true>(st, k),
-                ([true, true], false) => self.filter_at::<true, true, false>(st, k),
-                ([true, false], true) => self.filter_at::<true, false, true>(st, k),
-                ([true, false], false) => self.filter_at::<true, false, false>(st, k),
-                ([false, true], true) => self.filter_at::<false, true, true>(st, k),
-                ([false, true], false) => self.filter_at::<false, true, false>(st, k),
-                ([false, false], true) => self.filter_at::<false, false, true>(st, k),
-                ([false, false], false) => self.filter_at::<false, false, false>(st, k),
+                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k),
+                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k),
+                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k),
+                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k),
+                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k),
+                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k),
+                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k),
+                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k),
             };
         }
-        let mut i0 = [0i32; N];
-        let mut i1 = [0i32; N];
-        let mut j0 = [0i32; N];
-        let mut j1 = [0i32; N];
-        let mut ws = [0u32; N];
-        let mut wt = [0u32; N];
-        let mut row = [0i32; N];
+        self.filter_mixed(s, t, d, lin)
+    }
+
+    /// [`Fast::filter`] for a block whose lanes differ in level or filter,
+    /// one lane at a time.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(never)]
+    fn filter_mixed(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+        let mut out = [0u32; N];
         for l in 0..N {
             let k = d[l] as usize & (LEVELS - 1);
             let lin = lin[l] != 0;
-            let (a0, a1, w0) = axis(st[l].0, self.w[k], self.wf[k], self.repeat[0], lin);
-            let (b0, b1, w1) = axis(st[l].1, self.h[k], self.hf[k], self.repeat[1], lin);
-            (i0[l], i1[l], ws[l]) = (a0, a1, w0);
-            (j0[l], j1[l], wt[l]) = (b0, b1, w1);
-            row[l] = self.w[k];
-        }
-        let mut out = [0u32; N];
-        for l in 0..N {
-            let t = self.texels[d[l] as usize & (LEVELS - 1)];
-            let at = |i: i32, j: i32| u32::from_le_bytes(t[(j * row[l] + i) as usize]);
-            let a = at(i0[l], j0[l]);
-            let b = at(i1[l], j0[l]);
-            let c = at(i0[l], j1[l]);
-            let e = at(i1[l], j1[l]);
-            out[l] = lerp_px(lerp_px(a, b, ws[l]), lerp_px(c, e, ws[l]), wt[l]);
+            let (i0, i1, ws) = axis(s[l], self.w[k], self.wf[k], self.repeat[0], lin);
+            let (j0, j1, wt) = axis(t[l], self.h[k], self.hf[k], self.repeat[1], lin);
+            let tx = self.texels[k];
+            let w = self.w[k];
+            let at = |i: i32, j: i32| u32::from_le_bytes(tx[(j * w + i) as usize]);
+            let a = at(i0, j0);
+            let b = at(i1, j0);
+            let c = at(i0, j1);
+            let e = at(i1, j1);
+            out[l] = lerp_px(lerp_px(a, b, ws), lerp_px(c, e, ws), wt);
         }
         out
     }
@@ -354,11 +379,12 @@ impl<'a> Fast<'a> {
     #[inline(always)]
     fn filter_at<const RS: bool, const RT: bool, const LIN: bool>(
         &self,
-        st: &[(f32, f32); N],
+        s: &F,
+        t: &F,
         k: usize,
     ) -> [u32; N] {
         let (w, wf, h, hf) = (self.w[k], self.wf[k], self.h[k], self.hf[k]);
-        let t = self.texels[k];
+        let tx = self.texels[k];
         let mut a0 = [0i32; N];
         let mut a1 = [0i32; N];
         let mut b0 = [0i32; N];
@@ -367,21 +393,25 @@ impl<'a> Fast<'a> {
         let mut wt = [0u32; N];
         // Coordinates of moderate size (not NaN) take the float floor.
         let lim = 2_097_152.0;
-        let small = (0..N).fold(true, |a, l| {
-            a & ((st[l].0 * wf).abs() < lim) & ((st[l].1 * hf).abs() < lim)
-        });
-        if small {
+        let mut big = 0u32;
+        for l in 0..N {
+            let ok = ((s[l] * wf).abs() < lim) & ((t[l] * hf).abs() < lim);
+            big |= !ok as u32;
+        }
+        if big == 0 {
             for l in 0..N {
-                (a0[l], a1[l], ws[l]) = axis_small(st[l].0, w, wf, RS, LIN);
-                (b0[l], b1[l], wt[l]) = axis_small(st[l].1, h, hf, RT, LIN);
+                (a0[l], a1[l], ws[l]) = axis_small(s[l], w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis_small(t[l], h, hf, RT, LIN);
             }
         } else {
             for l in 0..N {
-                (a0[l], a1[l], ws[l]) = axis(st[l].0, w, wf, RS, LIN);
-                (b0[l], b1[l], wt[l]) = axis(st[l].1, h, hf, RT, LIN);
+                (a0[l], a1[l], ws[l]) = axis(s[l], w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis(t[l], h, hf, RT, LIN);
             }
         }
-        // Texel indices (j·w + i is below w·h: the indices are wrapped).
+        // Texel indices: `axis` wraps or clamps every index into [0, n),
+        // so j·w + i is below w·h, which `Fast::new` checked is at most
+        // the level's texel count.
         let mut i00 = [0usize; N];
         let mut i10 = [0usize; N];
         let mut i01 = [0usize; N];
@@ -395,7 +425,7 @@ impl<'a> Fast<'a> {
         let mut out = [0u32; N];
         if !LIN {
             for l in 0..N {
-                out[l] = u32::from_le_bytes(t[i00[l]]);
+                out[l] = texel(tx, i00[l]);
             }
             return out;
         }
@@ -404,10 +434,10 @@ impl<'a> Fast<'a> {
         let mut tc = [0u32; N];
         let mut te = [0u32; N];
         for l in 0..N {
-            ta[l] = u32::from_le_bytes(t[i00[l]]);
-            tb[l] = u32::from_le_bytes(t[i10[l]]);
-            tc[l] = u32::from_le_bytes(t[i01[l]]);
-            te[l] = u32::from_le_bytes(t[i11[l]]);
+            ta[l] = texel(tx, i00[l]);
+            tb[l] = texel(tx, i10[l]);
+            tc[l] = texel(tx, i01[l]);
+            te[l] = texel(tx, i11[l]);
         }
         for l in 0..N {
             out[l] = lerp_px(
@@ -424,29 +454,21 @@ impl<'a> Fast<'a> {
     /// sum or fog).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn env(
-        &self,
-        p: &[Plane],
-        pw: &[f32; N],
-        fx: &[f32; N],
-        fy: f32,
-        t: &[u32; N],
-        out: &mut [[u8; 4]; N],
-    ) {
+    fn env(&self, p: &[Plane], pw: &F, fx: &F, fy: f32, t: &[u32; N], out: &mut [[u8; 4]; N]) {
         let mut cf = [[0.0f32; N]; 4];
-        for l in 0..N {
-            let w = pw[l];
-            for k in 0..4 {
-                cf[k][l] = if self.flat {
-                    p[k].a0
-                } else {
-                    p[k].eval(fx[l], fy) * w
-                };
+        for k in 0..4 {
+            if self.flat {
+                cf[k] = [p[k].a0; N];
+            } else {
+                let v = eval8(p[k], fx, fy);
+                for l in 0..N {
+                    cf[k][l] = v[l] * pw[l];
+                }
             }
         }
         let mut ct = [[0.0f32; N]; 4];
-        for l in 0..N {
-            for k in 0..4 {
+        for k in 0..4 {
+            for l in 0..N {
                 ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0);
             }
         }
@@ -516,6 +538,30 @@ impl<'a> Fast<'a> {
             out[l] = u[l].to_le_bytes();
         }
     }
+}
+
+/// Eight lanes of f32.
+type F = [f32; N];
+
+/// `Plane::eval` of 8 pixels of row `fy` at `fx`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn eval8(pl: Plane, fx: &F, fy: f32) -> F {
+    let mut o = [0.0f32; N];
+    for l in 0..N {
+        o[l] = pl.eval(fx[l], fy);
+    }
+    o
+}
+
+/// Texel `i` of a level, as packed RGBA.
+#[inline(always)]
+fn texel(t: &[[u8; 4]], i: usize) -> u32 {
+    debug_assert!(i < t.len());
+    // SAFETY: every caller's index is j·w + i with i in [0, w) and j in
+    // [0, h) (wrapped or clamped by `axis`/`axis_small`), and `Fast::new`
+    // admits a level only if it holds at least w·h texels.
+    u32::from_le_bytes(unsafe { *t.get_unchecked(i) })
 }
 
 /// `fast_log2` of sample.rs without branches.
