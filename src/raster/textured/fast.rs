@@ -59,6 +59,8 @@ pub struct Fast<'a> {
     texels: [&'a [[u8; 4]]; LEVELS],
     mode: EnvMode,
     base_format: BaseFormat,
+    /// The CPU has AVX2: texels are gathered 8 at a time.
+    avx2: bool,
 }
 
 impl<'a> Fast<'a> {
@@ -169,6 +171,7 @@ impl<'a> Fast<'a> {
             texels,
             mode: s.env.mode,
             base_format: s.base,
+            avx2: has_avx2(),
         })
     }
 
@@ -271,6 +274,17 @@ impl<'a> Fast<'a> {
     }
 
     /// Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
+    ///
+    /// The general path's choices (`Sampler::sample`) without its
+    /// branches, by identities that hold for every λ (NaN and ±∞
+    /// included), so the lanes stay vector code:
+    /// - a magnified lane (λ ≤ c ≤ ½) picks the base level either way:
+    ///   ⌈base + λ + ½⌉ − 1 ≤ base and ⌊base + λ⌋ ≤ base;
+    /// - equation 3.23's `λ ≤ ½ → base` is the same: then ⌈base + λ + ½⌉ − 1
+    ///   ≤ base, and max(·, base) makes it base;
+    /// - at the top (base + λ ≥ q, q an integer) ⌊base + λ⌋ ≥ q, so d1 =
+    ///   min(max(⌊base + λ⌋, base), q) and d2 = min(d1 + 1, q) are both q;
+    /// - a magnified lane's d2 is never used: its weight is 0.
     #[allow(clippy::needless_range_loop, clippy::type_complexity)]
     #[inline(always)]
     fn levels(&self, lambda: &F) -> ([i32; N], [i32; N], [u32; N], [u32; N]) {
@@ -278,6 +292,7 @@ impl<'a> Fast<'a> {
         let mut b = [0.0f32; N];
         let mut w = [0u32; N];
         let (base, q) = (self.base, self.q);
+        let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
         match self.mip {
             Mip::None => {
                 a = [base; N];
@@ -285,9 +300,7 @@ impl<'a> Fast<'a> {
             }
             Mip::Nearest => {
                 for l in 0..N {
-                    let lm = lambda[l];
-                    let d = ((base + lm + 0.5).ceil() - 1.0).max(base).min(q);
-                    a[l] = if lm <= 0.5 { base } else { d };
+                    a[l] = ((base + lambda[l] + 0.5).ceil() - 1.0).max(base).min(q);
                 }
                 b = a;
             }
@@ -296,29 +309,25 @@ impl<'a> Fast<'a> {
                     let lm = lambda[l];
                     let lb = base + lm;
                     let d = lb.floor().max(base);
-                    let e = (d + 1.0).min(q);
-                    let f = weight8(lm - lm.floor());
-                    let top = lb >= q;
-                    a[l] = if top { q } else { d };
-                    b[l] = if top { q } else { e };
-                    w[l] = if top { 0 } else { f };
+                    a[l] = d.min(q);
+                    b[l] = (d + 1.0).min(q);
+                    // Zero at the top and when magnified.
+                    let keep = !((lb >= q) | (lm <= cs)) as u32;
+                    w[l] = weight8(lm - lm.floor()) & keep.wrapping_neg();
                 }
             }
         }
         let mut d1 = [0i32; N];
         let mut d2 = [0i32; N];
-        let mut wm = [0u32; N];
         let mut lin = [0u32; N];
-        let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
         for l in 0..N {
-            let mag = lambda[l] <= cs;
             // Selected levels are integers in [base, q] ⊂ [0, 15].
-            d1[l] = small_int(if mag { base } else { a[l] });
-            d2[l] = small_int(if mag { base } else { b[l] });
-            wm[l] = if mag { 0 } else { w[l] };
-            lin[l] = if mag { mag_lin } else { min_lin };
+            d1[l] = small_int(a[l]);
+            d2[l] = small_int(b[l]);
+            let m = ((lambda[l] <= cs) as u32).wrapping_neg();
+            lin[l] = (mag_lin & m) | (min_lin & !m);
         }
-        (d1, d2, wm, lin)
+        (d1, d2, w, lin)
     }
 
     /// The (bi)linear or nearest texel of every lane at its level `d`
@@ -412,33 +421,24 @@ impl<'a> Fast<'a> {
         // Texel indices: `axis` wraps or clamps every index into [0, n),
         // so j·w + i is below w·h, which `Fast::new` checked is at most
         // the level's texel count.
-        let mut i00 = [0usize; N];
-        let mut i10 = [0usize; N];
-        let mut i01 = [0usize; N];
-        let mut i11 = [0usize; N];
+        let mut i00 = [0i32; N];
+        let mut i10 = [0i32; N];
+        let mut i01 = [0i32; N];
+        let mut i11 = [0i32; N];
         for l in 0..N {
-            i00[l] = (b0[l] * w + a0[l]) as usize;
-            i10[l] = (b0[l] * w + a1[l]) as usize;
-            i01[l] = (b1[l] * w + a0[l]) as usize;
-            i11[l] = (b1[l] * w + a1[l]) as usize;
+            i00[l] = b0[l] * w + a0[l];
+            i10[l] = b0[l] * w + a1[l];
+            i01[l] = b1[l] * w + a0[l];
+            i11[l] = b1[l] * w + a1[l];
         }
-        let mut out = [0u32; N];
         if !LIN {
-            for l in 0..N {
-                out[l] = texel(tx, i00[l]);
-            }
-            return out;
+            return self.gather(tx, &i00);
         }
-        let mut ta = [0u32; N];
-        let mut tb = [0u32; N];
-        let mut tc = [0u32; N];
-        let mut te = [0u32; N];
-        for l in 0..N {
-            ta[l] = texel(tx, i00[l]);
-            tb[l] = texel(tx, i10[l]);
-            tc[l] = texel(tx, i01[l]);
-            te[l] = texel(tx, i11[l]);
-        }
+        let ta = self.gather(tx, &i00);
+        let tb = self.gather(tx, &i10);
+        let tc = self.gather(tx, &i01);
+        let te = self.gather(tx, &i11);
+        let mut out = [0u32; N];
         for l in 0..N {
             out[l] = lerp_px(
                 lerp_px(ta[l], tb[l], ws[l]),
@@ -447,6 +447,19 @@ impl<'a> Fast<'a> {
             );
         }
         out
+    }
+
+    /// The texels of a level at 8 indices, each in [0, w·h) of the level
+    /// (see `texel`).
+    #[inline(always)]
+    fn gather(&self, t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index is
+            // in bounds of `t` (the callers' indices, as for `texel`).
+            return unsafe { gather_avx2(t, idx) };
+        }
+        std::array::from_fn(|l| texel(t, idx[l] as u32 as usize))
     }
 
     /// The texture environment (`TexEnv::apply` for one stage) and the
@@ -564,6 +577,40 @@ fn texel(t: &[[u8; 4]], i: usize) -> u32 {
     u32::from_le_bytes(unsafe { *t.get_unchecked(i) })
 }
 
+/// Whether the CPU has AVX2 (the detection is cached by std).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `texel` of 8 indices by one AVX2 gather. Inlined into the tile loop
+/// compiled with AVX2 (`run_tile_fma`); the portable loop calls it only
+/// on a CPU that has AVX2.
+///
+/// # Safety
+/// The CPU has AVX2 and every index is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn gather_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
+    use std::arch::x86_64::{__m256i, _mm256_i32gather_epi32, _mm256_loadu_si256};
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) < t.len()));
+    // SAFETY: `idx` is 32 bytes (unaligned load); the gather reads the
+    // 4-byte texels at t + 4·idx[l], each in bounds (the caller's
+    // contract); __m256i and [u32; 8] have the same size.
+    unsafe {
+        let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
+        let v = _mm256_i32gather_epi32::<4>(t.as_ptr() as *const i32, vi);
+        std::mem::transmute::<__m256i, [u32; N]>(v)
+    }
+}
+
 /// `fast_log2` of sample.rs without branches.
 #[inline(always)]
 fn fast_log2(x: f32) -> f32 {
@@ -571,13 +618,23 @@ fn fast_log2(x: f32) -> f32 {
     let e = ((bits >> 23) & 0xff) as i32 - 127;
     let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
     let v = e as f32 + (m - 1.0);
-    let v = if x == f32::INFINITY { 1000.0 } else { v };
+    let v = sel(x == f32::INFINITY, 1000.0, v);
     // x ≤ 0 or NaN.
-    if x > 0.0 {
-        v
-    } else {
-        -1000.0
-    }
+    sel(x > 0.0, v, -1000.0)
+}
+
+/// `if c { a } else { b }` as bit operations: LLVM turns a plain `if`
+/// between computed values into a branch, which keeps lane loops scalar.
+#[inline(always)]
+fn sel(c: bool, a: f32, b: f32) -> f32 {
+    f32::from_bits(sel_u(c, a.to_bits(), b.to_bits()))
+}
+
+/// [`sel`] of integers.
+#[inline(always)]
+fn sel_u(c: bool, a: u32, b: u32) -> u32 {
+    let m = (c as u32).wrapping_neg();
+    (a & m) | (b & !m)
 }
 
 /// `weight8` of sample.rs: rne(f·256) clamped to [0, 256] (NaN → 0);
@@ -697,6 +754,28 @@ mod tests {
         }
         assert_eq!(lerp_px(0xffff_ffff, 0xffff_ffff, 0), 0xffff_ffff);
         assert_eq!(lerp_px(0, 0xffff_ffff, 256), 0xffff_ffff);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_gather_is_texel() {
+        if !has_avx2() {
+            return;
+        }
+        let t: Vec<[u8; 4]> = (0..1000u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let mut r = 777u32;
+        for _ in 0..1000 {
+            let idx: [i32; N] = std::array::from_fn(|_| {
+                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+                ((r >> 8) % t.len() as u32) as i32
+            });
+            // SAFETY: the CPU has AVX2 (checked above); indices < t.len().
+            let got = unsafe { gather_avx2(&t, &idx) };
+            let want: [u32; N] = std::array::from_fn(|l| texel(&t, idx[l] as usize));
+            assert_eq!(got, want);
+        }
     }
 
     #[test]
