@@ -3,8 +3,10 @@
 //! sizes) or GL_CLAMP_TO_EDGE, any of the six filters, GL_MODULATE,
 //! GL_REPLACE or GL_DECAL, no colour sum and no fog. The level of detail,
 //! the level choice, the texel addresses and weights, the filtering and
-//! the environment each run as one loop over the 8 lanes of a block (only
-//! the texel loads are per lane), with the same operations in the same
+//! the environment each run as one loop over the 8 lanes of a block (the
+//! texels are gathered 8 at a time: one AVX2 gather when the CPU has it,
+//! else unchecked loads of indices that wrapping or clamping put inside
+//! the level), with the same operations in the same
 //! order as the general path (`Sampler::lambda`, `Sampler::sample`,
 //! `TexEnv::apply`, `fragment_color`), so the images are bit-identical
 //! whichever path runs (tests/textured_fast.rs).
