@@ -3,8 +3,10 @@
 //! sizes) or GL_CLAMP_TO_EDGE, any of the six filters, GL_MODULATE,
 //! GL_REPLACE or GL_DECAL, no colour sum and no fog. The level of detail,
 //! the level choice, the texel addresses and weights, the filtering and
-//! the environment each run as one loop over the 8 lanes of a block (only
-//! the texel loads are per lane), with the same operations in the same
+//! the environment each run as one loop over the 8 lanes of a block (the
+//! texels are gathered 8 at a time: one AVX2 gather when the CPU has it,
+//! else unchecked loads of indices that wrapping or clamping put inside
+//! the level), with the same operations in the same
 //! order as the general path (`Sampler::lambda`, `Sampler::sample`,
 //! `TexEnv::apply`, `fragment_color`), so the images are bit-identical
 //! whichever path runs (tests/textured_fast.rs).
@@ -59,6 +61,8 @@ pub struct Fast<'a> {
     texels: [&'a [[u8; 4]]; LEVELS],
     mode: EnvMode,
     base_format: BaseFormat,
+    /// The CPU has AVX2: texels are gathered 8 at a time.
+    avx2: bool,
 }
 
 impl<'a> Fast<'a> {
@@ -169,131 +173,163 @@ impl<'a> Fast<'a> {
             texels,
             mode: s.env.mode,
             base_format: s.base,
+            avx2: has_avx2(),
         })
     }
 
-    /// s and t at (x, y), divided by q (`TexShader::coord`).
+    /// s, t and w (the 1/(1/w) colours are multiply by) of 8 pixels of row
+    /// `fy` at `fx` (`TexShader::coord`: s and t divided by q). The planes
+    /// are copied out first so the lane loops are plain vector code.
+    #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn coord(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32) {
-        let (s, t, _) = self.coord_w(p, oow, x, y);
-        (s, t)
-    }
-
-    /// [`Fast::coord`] and w (the 1/(1/w) colours are divided by).
-    #[inline(always)]
-    fn coord_w(&self, p: &[Plane], oow: &Plane, x: f32, y: f32) -> (f32, f32, f32) {
-        let w = 1.0 / oow.eval(x, y);
+    fn coord8(&self, p: &[Plane], oow: &Plane, fx: &F, fy: f32) -> (F, F, F) {
         let b = self.first;
-        let q = p[b + 3].eval(x, y) * w;
-        let iq = 1.0 / q;
-        (p[b].eval(x, y) * w * iq, p[b + 1].eval(x, y) * w * iq, w)
+        let (ps, pt, pq, po) = (p[b], p[b + 1], p[b + 3], *oow);
+        let (vo, vq) = (eval8(po, fx, fy), eval8(pq, fx, fy));
+        let (vs, vt) = (eval8(ps, fx, fy), eval8(pt, fx, fy));
+        let mut s = [0.0f32; N];
+        let mut t = [0.0f32; N];
+        let mut w = [0.0f32; N];
+        for l in 0..N {
+            w[l] = 1.0 / vo[l];
+            let iq = 1.0 / (vq[l] * w[l]);
+            s[l] = vs[l] * w[l] * iq;
+            t[l] = vt[l] * w[l] * iq;
+        }
+        (s, t, w)
     }
 
     /// The fragment colours of the 8 pixels of row `y` from `x` (every
     /// lane computed; the caller keeps the covered ones).
-    // Lane loops index several per-lane arrays at once.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
         let fy = y as f32;
-        let mut fx = [0.0f32; N];
-        for l in 0..N {
-            fx[l] = (x + l as i32) as f32;
-        }
+        let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
         // Each lane's coordinates, and 1/w for its colour.
-        let mut st = [(0.0f32, 0.0f32); N];
-        let mut pw = [0.0f32; N];
-        for l in 0..N {
-            let (s, t, w) = self.coord_w(p, oow, fx[l], fy);
-            (st[l], pw[l]) = ((s, t), w);
-        }
-        // The level of detail of each lane's quad (FINDINGS §6.3), from its
-        // top-left pixel and that pixel's right and lower neighbours.
-        let mut lambda = [0.0f32; N];
-        if self.need_lod {
-            let qy = (y & !1) as f32;
-            let mut c00 = [(0.0f32, 0.0f32); N];
-            let mut c10 = [(0.0f32, 0.0f32); N];
-            let mut c01 = [(0.0f32, 0.0f32); N];
+        let (s, t, pw) = self.coord8(p, oow, &fx, fy);
+        let lambda = if self.need_lod {
+            self.lod(p, oow, x, y, &fx, &s, &t)
+        } else {
+            [0.0; N]
+        };
+        let (d1, d2, wm, lin) = self.levels(&lambda);
+        let t1 = self.filter(&s, &t, &d1, &lin);
+        let two = wm.iter().fold(0, |a, &b| a | b) != 0;
+        let mut tx = t1;
+        if two {
+            let t2 = self.filter(&s, &t, &d2, &lin);
             for l in 0..N {
-                let qx = ((x + l as i32) & !1) as f32;
-                c01[l] = self.coord(p, oow, qx, qy + 1.0);
+                tx[l] = lerp_px(t1[l], t2[l], wm[l]);
             }
-            if x & 1 == 0 && y & 1 == 0 {
-                // The quads' top rows are this block's pixels.
-                for l in 0..N {
-                    c00[l] = st[l & !1];
-                    c10[l] = st[l | 1];
-                }
+        }
+        self.env(p, &pw, &fx, fy, &tx, out);
+    }
+
+    /// The level of detail of each lane's quad (FINDINGS §6.3), from its
+    /// top-left pixel and that pixel's right and lower neighbours; `s`, `t`
+    /// are this row's coordinates at `fx`.
+    #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+    #[inline(always)]
+    fn lod(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, fx: &F, s: &F, t: &F) -> F {
+        // Lane l's quad starts at lane l & !1 when x is even.
+        let even = |v: &F| -> F { std::array::from_fn(|l| v[l & !1]) };
+        let odd = |v: &F| -> F { std::array::from_fn(|l| v[l | 1]) };
+        let fy = y as f32;
+        // The quads' top-left, top-right and bottom-left coordinates: when
+        // x is even, both pixel rows of the quads are one 8-lane row each
+        // (this one and the other), evaluated at the same (x, y) as the
+        // general path's per-quad evaluation, so they are the same values.
+        let (s00, t00, s10, t10, s01, t01) = if x & 1 == 0 {
+            if y & 1 == 0 {
+                let (ns, nt, _) = self.coord8(p, oow, fx, fy + 1.0);
+                (even(s), even(t), odd(s), odd(t), even(&ns), even(&nt))
             } else {
+                let (ps, pt, _) = self.coord8(p, oow, fx, fy - 1.0);
+                (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
+            }
+        } else {
+            let qy = (y & !1) as f32;
+            let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
+            let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
+            let (a, b, _) = self.coord8(p, oow, &qx, qy);
+            let (c, d, _) = self.coord8(p, oow, &qx1, qy);
+            let (e, f, _) = self.coord8(p, oow, &qx, qy + 1.0);
+            (a, b, c, d, e, f)
+        };
+        let (sz0, sz1) = (self.size[0], self.size[1]);
+        let (bias, lo, hi) = (self.bias, self.min_lod, self.max_lod);
+        let mut lambda = [0.0f32; N];
+        for l in 0..N {
+            let dx0 = (s10[l] - s00[l]) * sz0;
+            let dy0 = (s01[l] - s00[l]) * sz0;
+            let dx1 = (t10[l] - t00[l]) * sz1;
+            let dy1 = (t01[l] - t00[l]) * sz1;
+            // `Sampler::lambda` sums from 0.0: 0 + a² is a² (a square is
+            // never −0), so the first addition is left out.
+            let rx = dx0 * dx0 + dx1 * dx1;
+            let ry = dy0 * dy0 + dy1 * dy1;
+            let v = 0.5 * fast_log2(rx.max(ry)) + bias;
+            lambda[l] = v.max(lo).min(hi);
+        }
+        lambda
+    }
+
+    /// Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
+    ///
+    /// The general path's choices (`Sampler::sample`) without its
+    /// branches, by identities that hold for every λ (NaN and ±∞
+    /// included), so the lanes stay vector code:
+    /// - a magnified lane (λ ≤ c ≤ ½) picks the base level either way:
+    ///   ⌈base + λ + ½⌉ − 1 ≤ base and ⌊base + λ⌋ ≤ base;
+    /// - equation 3.23's `λ ≤ ½ → base` is the same: then ⌈base + λ + ½⌉ − 1
+    ///   ≤ base, and max(·, base) makes it base;
+    /// - at the top (base + λ ≥ q, q an integer) ⌊base + λ⌋ ≥ q, so d1 =
+    ///   min(max(⌊base + λ⌋, base), q) and d2 = min(d1 + 1, q) are both q;
+    /// - a magnified lane's d2 is never used: its weight is 0.
+    #[allow(clippy::needless_range_loop, clippy::type_complexity)]
+    #[inline(always)]
+    fn levels(&self, lambda: &F) -> ([i32; N], [i32; N], [u32; N], [u32; N]) {
+        let mut a = [0.0f32; N];
+        let mut b = [0.0f32; N];
+        let mut w = [0u32; N];
+        let (base, q) = (self.base, self.q);
+        let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
+        match self.mip {
+            Mip::None => {
+                a = [base; N];
+                b = [base; N];
+            }
+            Mip::Nearest => {
                 for l in 0..N {
-                    let qx = ((x + l as i32) & !1) as f32;
-                    c00[l] = self.coord(p, oow, qx, qy);
-                    c10[l] = self.coord(p, oow, qx + 1.0, qy);
+                    a[l] = ((base + lambda[l] + 0.5).ceil() - 1.0).max(base).min(q);
+                }
+                b = a;
+            }
+            Mip::Linear => {
+                for l in 0..N {
+                    let lm = lambda[l];
+                    let lb = base + lm;
+                    let d = lb.floor().max(base);
+                    a[l] = d.min(q);
+                    b[l] = (d + 1.0).min(q);
+                    // Zero at the top and when magnified.
+                    let keep = !((lb >= q) | (lm <= cs)) as u32;
+                    w[l] = weight8(lm - lm.floor()) & keep.wrapping_neg();
                 }
             }
-            for l in 0..N {
-                let (c00, c10, c01) = (c00[l], c10[l], c01[l]);
-                let dx0 = (c10.0 - c00.0) * self.size[0];
-                let dy0 = (c01.0 - c00.0) * self.size[0];
-                let dx1 = (c10.1 - c00.1) * self.size[1];
-                let dy1 = (c01.1 - c00.1) * self.size[1];
-                let mut rx = 0.0f32;
-                let mut ry = 0.0f32;
-                rx += dx0 * dx0;
-                ry += dy0 * dy0;
-                rx += dx1 * dx1;
-                ry += dy1 * dy1;
-                let v = 0.5 * fast_log2(rx.max(ry)) + self.bias;
-                lambda[l] = v.max(self.min_lod).min(self.max_lod);
-            }
         }
-        // Levels, the mipmap weight and the filter of each lane (§3.8.8–9).
         let mut d1 = [0i32; N];
         let mut d2 = [0i32; N];
-        let mut wm = [0u32; N];
         let mut lin = [0u32; N];
-        let base = self.base;
-        let q = self.q;
         for l in 0..N {
-            let lm = lambda[l];
-            let (a, b, w) = match self.mip {
-                Mip::None => (base, base, 0),
-                Mip::Nearest => {
-                    let d = ((base + lm + 0.5).ceil() - 1.0).max(base).min(q);
-                    let d = if lm <= 0.5 { base } else { d };
-                    (d, d, 0)
-                }
-                Mip::Linear => {
-                    let lb = base + lm;
-                    let a = lb.floor().max(base);
-                    let b = (a + 1.0).min(q);
-                    let w = weight8(lm - lm.floor());
-                    let top = lb >= q;
-                    (
-                        if top { q } else { a },
-                        if top { q } else { b },
-                        if top { 0 } else { w },
-                    )
-                }
-            };
-            let mag = lm <= self.c_switch;
             // Selected levels are integers in [base, q] ⊂ [0, 15].
-            d1[l] = small_int(if mag { base } else { a });
-            d2[l] = small_int(if mag { base } else { b });
-            wm[l] = if mag { 0 } else { w };
-            lin[l] = if mag { self.mag_lin } else { self.min_lin };
+            d1[l] = small_int(a[l]);
+            d2[l] = small_int(b[l]);
+            let m = ((lambda[l] <= cs) as u32).wrapping_neg();
+            lin[l] = (mag_lin & m) | (min_lin & !m);
         }
-        let t1 = self.filter(&st, &d1, &lin);
-        let two = wm.iter().fold(0, |a, &b| a | b) != 0;
-        let mut t = t1;
-        if two {
-            let t2 = self.filter(&st, &d2, &lin);
-            for l in 0..N {
-                t[l] = lerp_px(t1[l], t2[l], wm[l]);
-            }
-        }
-        self.env(p, &pw, &fx, fy, &t, out);
+        (d1, d2, w, lin)
     }
 
     /// The (bi)linear or nearest texel of every lane at its level `d`
@@ -301,48 +337,48 @@ impl<'a> Fast<'a> {
     /// one with equal corners and zero weights).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn filter(&self, st: &[(f32, f32); N], d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+    fn filter(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
         // Usually every lane of a block reads the same level with the same
         // filter: then the sizes and wrap modes are constants of the loops.
-        let same = (1..N).all(|l| d[l] == d[0] && lin[l] == lin[0]);
-        if same {
+        let mut diff = 0;
+        for l in 0..N {
+            diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
+        }
+        if diff == 0 {
             let k = d[0] as usize & (LEVELS - 1);
             return match (self.repeat, lin[0] != 0) {
-                ([true, true], true) => self.filter_at::<true, true, true>(st, k),
-                ([true, true], false) => self.filter_at::<true, true, false>(st, k),
-                ([true, false], true) => self.filter_at::<true, false, true>(st, k),
-                ([true, false], false) => self.filter_at::<true, false, false>(st, k),
-                ([false, true], true) => self.filter_at::<false, true, true>(st, k),
-                ([false, true], false) => self.filter_at::<false, true, false>(st, k),
-                ([false, false], true) => self.filter_at::<false, false, true>(st, k),
-                ([false, false], false) => self.filter_at::<false, false, false>(st, k),
+                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k),
+                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k),
+                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k),
+                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k),
+                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k),
+                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k),
+                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k),
+                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k),
             };
         }
-        let mut i0 = [0i32; N];
-        let mut i1 = [0i32; N];
-        let mut j0 = [0i32; N];
-        let mut j1 = [0i32; N];
-        let mut ws = [0u32; N];
-        let mut wt = [0u32; N];
-        let mut row = [0i32; N];
+        self.filter_mixed(s, t, d, lin)
+    }
+
+    /// [`Fast::filter`] for a block whose lanes differ in level or filter,
+    /// one lane at a time.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(never)]
+    fn filter_mixed(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+        let mut out = [0u32; N];
         for l in 0..N {
             let k = d[l] as usize & (LEVELS - 1);
             let lin = lin[l] != 0;
-            let (a0, a1, w0) = axis(st[l].0, self.w[k], self.wf[k], self.repeat[0], lin);
-            let (b0, b1, w1) = axis(st[l].1, self.h[k], self.hf[k], self.repeat[1], lin);
-            (i0[l], i1[l], ws[l]) = (a0, a1, w0);
-            (j0[l], j1[l], wt[l]) = (b0, b1, w1);
-            row[l] = self.w[k];
-        }
-        let mut out = [0u32; N];
-        for l in 0..N {
-            let t = self.texels[d[l] as usize & (LEVELS - 1)];
-            let at = |i: i32, j: i32| u32::from_le_bytes(t[(j * row[l] + i) as usize]);
-            let a = at(i0[l], j0[l]);
-            let b = at(i1[l], j0[l]);
-            let c = at(i0[l], j1[l]);
-            let e = at(i1[l], j1[l]);
-            out[l] = lerp_px(lerp_px(a, b, ws[l]), lerp_px(c, e, ws[l]), wt[l]);
+            let (i0, i1, ws) = axis(s[l], self.w[k], self.wf[k], self.repeat[0], lin);
+            let (j0, j1, wt) = axis(t[l], self.h[k], self.hf[k], self.repeat[1], lin);
+            let tx = self.texels[k];
+            let w = self.w[k];
+            let at = |i: i32, j: i32| u32::from_le_bytes(tx[(j * w + i) as usize]);
+            let a = at(i0, j0);
+            let b = at(i1, j0);
+            let c = at(i0, j1);
+            let e = at(i1, j1);
+            out[l] = lerp_px(lerp_px(a, b, ws), lerp_px(c, e, ws), wt);
         }
         out
     }
@@ -354,11 +390,12 @@ impl<'a> Fast<'a> {
     #[inline(always)]
     fn filter_at<const RS: bool, const RT: bool, const LIN: bool>(
         &self,
-        st: &[(f32, f32); N],
+        s: &F,
+        t: &F,
         k: usize,
     ) -> [u32; N] {
         let (w, wf, h, hf) = (self.w[k], self.wf[k], self.h[k], self.hf[k]);
-        let t = self.texels[k];
+        let tx = self.texels[k];
         let mut a0 = [0i32; N];
         let mut a1 = [0i32; N];
         let mut b0 = [0i32; N];
@@ -367,48 +404,43 @@ impl<'a> Fast<'a> {
         let mut wt = [0u32; N];
         // Coordinates of moderate size (not NaN) take the float floor.
         let lim = 2_097_152.0;
-        let small = (0..N).fold(true, |a, l| {
-            a & ((st[l].0 * wf).abs() < lim) & ((st[l].1 * hf).abs() < lim)
-        });
-        if small {
+        let mut big = 0u32;
+        for l in 0..N {
+            let ok = ((s[l] * wf).abs() < lim) & ((t[l] * hf).abs() < lim);
+            big |= !ok as u32;
+        }
+        if big == 0 {
             for l in 0..N {
-                (a0[l], a1[l], ws[l]) = axis_small(st[l].0, w, wf, RS, LIN);
-                (b0[l], b1[l], wt[l]) = axis_small(st[l].1, h, hf, RT, LIN);
+                (a0[l], a1[l], ws[l]) = axis_small(s[l], w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis_small(t[l], h, hf, RT, LIN);
             }
         } else {
             for l in 0..N {
-                (a0[l], a1[l], ws[l]) = axis(st[l].0, w, wf, RS, LIN);
-                (b0[l], b1[l], wt[l]) = axis(st[l].1, h, hf, RT, LIN);
+                (a0[l], a1[l], ws[l]) = axis(s[l], w, wf, RS, LIN);
+                (b0[l], b1[l], wt[l]) = axis(t[l], h, hf, RT, LIN);
             }
         }
-        // Texel indices (j·w + i is below w·h: the indices are wrapped).
-        let mut i00 = [0usize; N];
-        let mut i10 = [0usize; N];
-        let mut i01 = [0usize; N];
-        let mut i11 = [0usize; N];
+        // Texel indices: `axis` wraps or clamps every index into [0, n),
+        // so j·w + i is below w·h, which `Fast::new` checked is at most
+        // the level's texel count.
+        let mut i00 = [0i32; N];
+        let mut i10 = [0i32; N];
+        let mut i01 = [0i32; N];
+        let mut i11 = [0i32; N];
         for l in 0..N {
-            i00[l] = (b0[l] * w + a0[l]) as usize;
-            i10[l] = (b0[l] * w + a1[l]) as usize;
-            i01[l] = (b1[l] * w + a0[l]) as usize;
-            i11[l] = (b1[l] * w + a1[l]) as usize;
+            i00[l] = b0[l] * w + a0[l];
+            i10[l] = b0[l] * w + a1[l];
+            i01[l] = b1[l] * w + a0[l];
+            i11[l] = b1[l] * w + a1[l];
         }
-        let mut out = [0u32; N];
         if !LIN {
-            for l in 0..N {
-                out[l] = u32::from_le_bytes(t[i00[l]]);
-            }
-            return out;
+            return self.gather(tx, &i00);
         }
-        let mut ta = [0u32; N];
-        let mut tb = [0u32; N];
-        let mut tc = [0u32; N];
-        let mut te = [0u32; N];
-        for l in 0..N {
-            ta[l] = u32::from_le_bytes(t[i00[l]]);
-            tb[l] = u32::from_le_bytes(t[i10[l]]);
-            tc[l] = u32::from_le_bytes(t[i01[l]]);
-            te[l] = u32::from_le_bytes(t[i11[l]]);
-        }
+        let ta = self.gather(tx, &i00);
+        let tb = self.gather(tx, &i10);
+        let tc = self.gather(tx, &i01);
+        let te = self.gather(tx, &i11);
+        let mut out = [0u32; N];
         for l in 0..N {
             out[l] = lerp_px(
                 lerp_px(ta[l], tb[l], ws[l]),
@@ -419,34 +451,39 @@ impl<'a> Fast<'a> {
         out
     }
 
+    /// The texels of a level at 8 indices, each in [0, w·h) of the level
+    /// (see `texel`).
+    #[inline(always)]
+    fn gather(&self, t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index is
+            // in bounds of `t` (the callers' indices, as for `texel`).
+            return unsafe { gather_avx2(t, idx) };
+        }
+        std::array::from_fn(|l| texel(t, idx[l] as u32 as usize))
+    }
+
     /// The texture environment (`TexEnv::apply` for one stage) and the
     /// conversion of the fragment colour (`fragment_color` without colour
     /// sum or fog).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn env(
-        &self,
-        p: &[Plane],
-        pw: &[f32; N],
-        fx: &[f32; N],
-        fy: f32,
-        t: &[u32; N],
-        out: &mut [[u8; 4]; N],
-    ) {
+    fn env(&self, p: &[Plane], pw: &F, fx: &F, fy: f32, t: &[u32; N], out: &mut [[u8; 4]; N]) {
         let mut cf = [[0.0f32; N]; 4];
-        for l in 0..N {
-            let w = pw[l];
-            for k in 0..4 {
-                cf[k][l] = if self.flat {
-                    p[k].a0
-                } else {
-                    p[k].eval(fx[l], fy) * w
-                };
+        for k in 0..4 {
+            if self.flat {
+                cf[k] = [p[k].a0; N];
+            } else {
+                let v = eval8(p[k], fx, fy);
+                for l in 0..N {
+                    cf[k][l] = v[l] * pw[l];
+                }
             }
         }
         let mut ct = [[0.0f32; N]; 4];
-        for l in 0..N {
-            for k in 0..4 {
+        for k in 0..4 {
+            for l in 0..N {
                 ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0);
             }
         }
@@ -518,6 +555,64 @@ impl<'a> Fast<'a> {
     }
 }
 
+/// Eight lanes of f32.
+type F = [f32; N];
+
+/// `Plane::eval` of 8 pixels of row `fy` at `fx`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn eval8(pl: Plane, fx: &F, fy: f32) -> F {
+    let mut o = [0.0f32; N];
+    for l in 0..N {
+        o[l] = pl.eval(fx[l], fy);
+    }
+    o
+}
+
+/// Texel `i` of a level, as packed RGBA.
+#[inline(always)]
+fn texel(t: &[[u8; 4]], i: usize) -> u32 {
+    debug_assert!(i < t.len());
+    // SAFETY: every caller's index is j·w + i with i in [0, w) and j in
+    // [0, h) (wrapped or clamped by `axis`/`axis_small`), and `Fast::new`
+    // admits a level only if it holds at least w·h texels.
+    u32::from_le_bytes(unsafe { *t.get_unchecked(i) })
+}
+
+/// Whether the CPU has AVX2 (the detection is cached by std).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `texel` of 8 indices by one AVX2 gather. Inlined into the tile loop
+/// compiled with AVX2 (`run_tile_fma`); the portable loop calls it only
+/// on a CPU that has AVX2.
+///
+/// # Safety
+/// The CPU has AVX2 and every index is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn gather_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
+    use std::arch::x86_64::{__m256i, _mm256_i32gather_epi32, _mm256_loadu_si256};
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) < t.len()));
+    // SAFETY: `idx` is 32 bytes (unaligned load); the gather reads the
+    // 4-byte texels at t + 4·idx[l], each in bounds (the caller's
+    // contract); __m256i and [u32; 8] have the same size.
+    unsafe {
+        let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
+        let v = _mm256_i32gather_epi32::<4>(t.as_ptr() as *const i32, vi);
+        std::mem::transmute::<__m256i, [u32; N]>(v)
+    }
+}
+
 /// `fast_log2` of sample.rs without branches.
 #[inline(always)]
 fn fast_log2(x: f32) -> f32 {
@@ -525,13 +620,23 @@ fn fast_log2(x: f32) -> f32 {
     let e = ((bits >> 23) & 0xff) as i32 - 127;
     let m = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
     let v = e as f32 + (m - 1.0);
-    let v = if x == f32::INFINITY { 1000.0 } else { v };
+    let v = sel(x == f32::INFINITY, 1000.0, v);
     // x ≤ 0 or NaN.
-    if x > 0.0 {
-        v
-    } else {
-        -1000.0
-    }
+    sel(x > 0.0, v, -1000.0)
+}
+
+/// `if c { a } else { b }` as bit operations: LLVM turns a plain `if`
+/// between computed values into a branch, which keeps lane loops scalar.
+#[inline(always)]
+fn sel(c: bool, a: f32, b: f32) -> f32 {
+    f32::from_bits(sel_u(c, a.to_bits(), b.to_bits()))
+}
+
+/// [`sel`] of integers.
+#[inline(always)]
+fn sel_u(c: bool, a: u32, b: u32) -> u32 {
+    let m = (c as u32).wrapping_neg();
+    (a & m) | (b & !m)
 }
 
 /// `weight8` of sample.rs: rne(f·256) clamped to [0, 256] (NaN → 0);
@@ -651,6 +756,28 @@ mod tests {
         }
         assert_eq!(lerp_px(0xffff_ffff, 0xffff_ffff, 0), 0xffff_ffff);
         assert_eq!(lerp_px(0, 0xffff_ffff, 256), 0xffff_ffff);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_gather_is_texel() {
+        if !has_avx2() {
+            return;
+        }
+        let t: Vec<[u8; 4]> = (0..1000u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let mut r = 777u32;
+        for _ in 0..1000 {
+            let idx: [i32; N] = std::array::from_fn(|_| {
+                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+                ((r >> 8) % t.len() as u32) as i32
+            });
+            // SAFETY: the CPU has AVX2 (checked above); indices < t.len().
+            let got = unsafe { gather_avx2(&t, &idx) };
+            let want: [u32; N] = std::array::from_fn(|l| texel(&t, idx[l] as usize));
+            assert_eq!(got, want);
+        }
     }
 
     #[test]
