@@ -300,16 +300,19 @@ impl Cover {
         let mut active = [true; 3];
         let mut narrow = true;
         for (i, e) in edges.iter().enumerate() {
-            let c = [
-                e.eval(r.x0, r.y0),
-                e.eval(r.x1 - 1, r.y0),
-                e.eval(r.x0, r.y1 - 1),
-                e.eval(r.x1 - 1, r.y1 - 1),
-            ];
-            let (lo, hi) = (c.iter().min().unwrap(), c.iter().max().unwrap());
-            if *lo >= 0 {
+            // E is linear, so its extremes over the rectangle are at
+            // corners: the first corner's value plus the negative (for
+            // the minimum) or positive (maximum) steps across it.
+            let c0 = e.eval(r.x0, r.y0);
+            let (dx, dy) = (
+                e.a * (r.x1 - 1 - r.x0) as i64,
+                e.b * (r.y1 - 1 - r.y0) as i64,
+            );
+            let lo = c0 + dx.min(0) + dy.min(0);
+            let hi = c0 + dx.max(0) + dy.max(0);
+            if lo >= 0 {
                 active[i] = false;
-            } else if *hi < 0 {
+            } else if hi < 0 {
                 return None;
             } else if lo.abs().max(hi.abs()) + e.a.abs() * 2 * BLOCK as i64 >= 1 << 31 {
                 narrow = false;
