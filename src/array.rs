@@ -465,29 +465,6 @@ impl Indices<'_> {
             }
         }
     }
-
-    fn iter(&self) -> IndexIter<'_> {
-        match *self {
-            Indices::Range { first, count } => IndexIter::Range(first..first + count),
-            Indices::List(l) => IndexIter::List(l.iter()),
-        }
-    }
-}
-
-enum IndexIter<'a> {
-    Range(Range<usize>),
-    List(std::slice::Iter<'a, u32>),
-}
-
-impl Iterator for IndexIter<'_> {
-    type Item = usize;
-    #[inline(always)]
-    fn next(&mut self) -> Option<usize> {
-        match self {
-            IndexIter::Range(r) => r.next(),
-            IndexIter::List(l) => l.next().map(|&i| i as usize),
-        }
-    }
 }
 
 /// Which attributes a gather produces beyond position, colour and normal.
@@ -707,17 +684,33 @@ comp!(f64, 8, |x: f64| x as f32);
 /// with the output position.
 #[inline(always)]
 fn fetch_typed<T: Comp>(v: &View, idx: &Indices, norm: bool, mut put: impl FnMut(usize, [f32; 4])) {
-    let n = v.size.min(4);
-    for (k, i) in idx.iter().enumerate() {
-        let o = (i - v.lo) * v.stride;
-        let e = &v.bytes[o..o + n * T::N];
-        let mut c = [0.0, 0.0, 0.0, 1.0];
-        for (j, cj) in c.iter_mut().enumerate().take(n) {
-            let x = T::read(&e[j * T::N..]);
-            *cj = if norm { x.norm() } else { x.float() };
+    // One loop per kind of index list, each a plain counted loop.
+    match *idx {
+        Indices::Range { first, count } => {
+            for k in 0..count {
+                put(k, element::<T>(v, first + k, norm));
+            }
         }
-        put(k, c);
+        Indices::List(l) => {
+            for (k, &i) in l.iter().enumerate() {
+                put(k, element::<T>(v, i as usize, norm));
+            }
+        }
     }
+}
+
+/// Element `i` of `v` as a vector whose missing components are (0, 0, 0, 1).
+#[inline(always)]
+fn element<T: Comp>(v: &View, i: usize, norm: bool) -> [f32; 4] {
+    let n = v.size.min(4);
+    let o = (i - v.lo) * v.stride;
+    let e = &v.bytes[o..o + n * T::N];
+    let mut c = [0.0, 0.0, 0.0, 1.0];
+    for (j, cj) in c.iter_mut().enumerate().take(n) {
+        let x = T::read(&e[j * T::N..]);
+        *cj = if norm { x.norm() } else { x.float() };
+    }
+    c
 }
 
 fn fetch(v: &View, idx: &Indices, norm: bool, put: impl FnMut(usize, [f32; 4])) {

@@ -137,6 +137,7 @@ impl ContextBuilder {
             accum_bits: self.accum_bits,
             accum,
             begin: None,
+            plain_vertex: false,
             verts: Vec::new(),
             mat_runs: Vec::new(),
             tex_capture: 0,
@@ -153,6 +154,8 @@ impl ContextBuilder {
             clip_verts_untextured: Vec::new(),
             lit_front: Vec::new(),
             lit_back: Vec::new(),
+            light_scratch: Default::default(),
+            asm_buffers: Default::default(),
             tex_ns: share.textures,
             buf_ns: share.buffers,
             dl: ListState::new(share.lists),
@@ -204,6 +207,10 @@ pub struct Context {
     pub(crate) accum: crate::api::AccumBuffer,
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
+    /// A glBegin is open and glVertex records nothing beyond position,
+    /// colour and normal (no texture, fog, secondary colour or edge flag
+    /// capture): its inlined fast path.
+    pub(crate) plain_vertex: bool,
     pub(crate) verts: Vec<Vertex>,
     /// Materials set between glBegin and glEnd, by first vertex.
     pub(crate) mat_runs: Vec<MaterialRun>,
@@ -231,6 +238,9 @@ pub struct Context {
     clip_verts_untextured: Vec<ClipVert<{ crate::raster::setup::slot::TEX }>>,
     lit_front: Vec<LitColor>,
     lit_back: Vec<LitColor>,
+    /// Working arrays of lighting and assembly, reused batch to batch.
+    light_scratch: crate::light::LightScratch,
+    asm_buffers: crate::prim::AsmBuffers,
     /// Texture objects, shared with the contexts of a share list.
     pub(crate) tex_ns: SharedNamespace,
     /// Display lists: the shared namespace and the list being built.
@@ -499,7 +509,7 @@ impl Context {
             } else {
                 &self.mat_runs[..]
             };
-            lighter.shade(verts, runs, &mut front, &mut back);
+            lighter.shade_with(verts, runs, &mut front, &mut back, &mut self.light_scratch);
         }
         let sizes = self.point_sizes(mode, verts);
         let lit_colors = lit.then_some(&front[..]);
@@ -639,7 +649,8 @@ impl Context {
             }
             asm.run(mode, cv);
         } else if !ps.clip.is_empty() {
-            let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene);
+            let bufs = std::mem::take(&mut self.asm_buffers);
+            let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene).with_buffers(bufs);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
             }
@@ -650,6 +661,7 @@ impl Context {
                 asm = asm.with_point_sizes(s);
             }
             asm.run(mode, cv);
+            self.asm_buffers = asm.into_buffers();
         }
     }
 

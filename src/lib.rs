@@ -11,6 +11,7 @@ mod array;
 mod buffer;
 mod clip_planes;
 mod context;
+mod cpu;
 mod dlist;
 mod enums;
 mod error;

@@ -334,8 +334,67 @@ impl Lighter {
         front: &mut Vec<LitColor>,
         back: &mut Vec<LitColor>,
     ) {
+        self.shade_with(verts, runs, front, back, &mut LightScratch::default())
+    }
+
+    /// [`Self::shade`] with the working arrays in `scratch`, kept by the
+    /// caller so that small batches do not allocate them each time.
+    pub fn shade_with(
+        &self,
+        verts: &[Vertex],
+        runs: &[MaterialRun],
+        front: &mut Vec<LitColor>,
+        back: &mut Vec<LitColor>,
+        scratch: &mut LightScratch,
+    ) {
+        if crate::cpu::has_fma() {
+            // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (checked at run time).
+            unsafe { self.shade_fma(verts, runs, front, back, &mut scratch.0) }
+        } else {
+            self.shade_soa(verts, runs, front, back, &mut scratch.0)
+        }
+    }
+
+    /// [`Self::shade_soa`] compiled for AVX2: the same operations on wider
+    /// vectors (nothing here is a `mul_add`, and Rust does not contract).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma,sse4.1,avx2")]
+    unsafe fn shade_fma(
+        &self,
+        verts: &[Vertex],
+        runs: &[MaterialRun],
+        front: &mut Vec<LitColor>,
+        back: &mut Vec<LitColor>,
+        s: &mut Soa,
+    ) {
+        self.shade_soa(verts, runs, front, back, s)
+    }
+
+    #[cfg(not(target_arch = "x86_64"))]
+    unsafe fn shade_fma(
+        &self,
+        verts: &[Vertex],
+        runs: &[MaterialRun],
+        front: &mut Vec<LitColor>,
+        back: &mut Vec<LitColor>,
+        s: &mut Soa,
+    ) {
+        self.shade_soa(verts, runs, front, back, s)
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn shade_soa(
+        &self,
+        verts: &[Vertex],
+        runs: &[MaterialRun],
+        front: &mut Vec<LitColor>,
+        back: &mut Vec<LitColor>,
+        s: &mut Soa,
+    ) {
         let n = verts.len();
-        let mut s = Soa::new(n);
+        s.prepare(n);
+        let s = &mut *s;
         for (i, v) in verts.iter().enumerate() {
             let t = self.xform.apply(v.normal);
             for k in 0..3 {
@@ -356,7 +415,7 @@ impl Lighter {
         back.clear();
         let faces = if self.two_side { 2 } else { 1 };
         for face in 0..faces {
-            self.fill_materials(face, verts, runs, &mut s);
+            self.fill_materials(face, verts, runs, s);
             let sign = if face == 0 { 1.0 } else { -1.0 };
             for (k, acc) in s.pri.iter_mut().enumerate() {
                 for i in 0..n {
@@ -369,30 +428,35 @@ impl Lighter {
             for l in &self.lights {
                 match (l.positional, l.spot.is_some(), self.local_viewer) {
                     (false, false, false) => {
-                        accumulate::<false, false, false>(self, l, sign, &mut s)
+                        accumulate::<false, false, false>(self, l, sign, s)
                     }
-                    (false, false, true) => accumulate::<false, false, true>(self, l, sign, &mut s),
-                    (false, true, false) => accumulate::<false, true, false>(self, l, sign, &mut s),
-                    (false, true, true) => accumulate::<false, true, true>(self, l, sign, &mut s),
-                    (true, false, false) => accumulate::<true, false, false>(self, l, sign, &mut s),
-                    (true, false, true) => accumulate::<true, false, true>(self, l, sign, &mut s),
-                    (true, true, false) => accumulate::<true, true, false>(self, l, sign, &mut s),
-                    (true, true, true) => accumulate::<true, true, true>(self, l, sign, &mut s),
+                    (false, false, true) => accumulate::<false, false, true>(self, l, sign, s),
+                    (false, true, false) => accumulate::<false, true, false>(self, l, sign, s),
+                    (false, true, true) => accumulate::<false, true, true>(self, l, sign, s),
+                    (true, false, false) => accumulate::<true, false, false>(self, l, sign, s),
+                    (true, false, true) => accumulate::<true, false, true>(self, l, sign, s),
+                    (true, true, false) => accumulate::<true, true, false>(self, l, sign, s),
+                    (true, true, true) => accumulate::<true, true, true>(self, l, sign, s),
                 }
             }
             let out = if face == 0 { &mut *front } else { &mut *back };
             let c = |x: f32| x.clamp(0.0, 1.0);
-            out.extend((0..n).map(|i| {
-                [
-                    c(s.pri[0][i]),
-                    c(s.pri[1][i]),
-                    c(s.pri[2][i]),
-                    c(s.alpha[i]),
-                    c(s.sec[0][i]),
-                    c(s.sec[1][i]),
-                    c(s.sec[2][i]),
-                ]
-            }));
+            // Cut to n first, so that the loop has no bounds checks.
+            let [p0, p1, p2] = [&s.pri[0][..n], &s.pri[1][..n], &s.pri[2][..n]];
+            let [s0, s1, s2] = [&s.sec[0][..n], &s.sec[1][..n], &s.sec[2][..n]];
+            let al = &s.alpha[..n];
+            out.reserve(n);
+            for i in 0..n {
+                out.push([
+                    c(p0[i]),
+                    c(p1[i]),
+                    c(p2[i]),
+                    c(al[i]),
+                    c(s0[i]),
+                    c(s1[i]),
+                    c(s2[i]),
+                ]);
+            }
         }
     }
 
@@ -400,6 +464,7 @@ impl Lighter {
     /// tracked parameters taken from the vertex colour under colour
     /// material (§2.14.3).
     #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
     fn fill_materials(&self, face: usize, verts: &[Vertex], runs: &[MaterialRun], s: &mut Soa) {
         let n = verts.len();
         let track = self
@@ -408,7 +473,21 @@ impl Lighter {
             .map(|(mode, _)| mode);
         for (ri, run) in runs.iter().enumerate() {
             let end = runs.get(ri + 1).map_or(n, |r| r.start).min(n);
-            for i in run.start.min(end)..end {
+            let start = run.start.min(end);
+            if track.is_none() {
+                // One material for the whole run.
+                let m = &run.material[face];
+                for k in 0..3 {
+                    s.amb[k][start..end].fill(m.ambient[k]);
+                    s.dif[k][start..end].fill(m.diffuse[k]);
+                    s.spc[k][start..end].fill(m.specular[k]);
+                    s.emi[k][start..end].fill(m.emission[k]);
+                }
+                s.alpha[start..end].fill(m.diffuse[3]);
+                s.shin[start..end].fill(m.shininess);
+                continue;
+            }
+            for i in start..end {
                 let mut m = run.material[face];
                 if let Some(mode) = track {
                     m.track(mode, verts[i].color);
@@ -428,6 +507,7 @@ impl Lighter {
 
 /// Struct-of-arrays working set of one batch: eye normals and positions,
 /// per-vertex material, and the colour sums.
+#[derive(Default)]
 struct Soa {
     n: [Vec<f32>; 3],
     e: [Vec<f32>; 3],
@@ -442,25 +522,36 @@ struct Soa {
 }
 
 impl Soa {
-    /// Arrays for `n` vertices, padded to whole chunks of lanes.
-    fn new(n: usize) -> Self {
+    /// Zeroed arrays for `n` vertices, padded to whole chunks of lanes
+    /// (reusing the allocations of earlier batches).
+    fn prepare(&mut self, n: usize) {
         let len = n.div_ceil(LANES) * LANES;
-        let v = || vec![0.0f32; len];
-        let v3 = || [v(), v(), v()];
-        Soa {
-            n: v3(),
-            e: v3(),
-            amb: v3(),
-            dif: v3(),
-            spc: v3(),
-            emi: v3(),
-            alpha: v(),
-            shin: v(),
-            pri: v3(),
-            sec: v3(),
+        let Soa {
+            n,
+            e,
+            amb,
+            dif,
+            spc,
+            emi,
+            alpha,
+            shin,
+            pri,
+            sec,
+        } = self;
+        let arrays = [n, e, amb, dif, spc, emi, pri, sec]
+            .into_iter()
+            .flat_map(|a| a.iter_mut())
+            .chain([alpha, shin]);
+        for v in arrays {
+            v.clear();
+            v.resize(len, 0.0);
         }
     }
 }
+
+/// The lighting working set a context keeps between batches.
+#[derive(Default)]
+pub struct LightScratch(Soa);
 
 /// Lanes of the lighting loops: the SoA arrays are padded to a multiple,
 /// and each chunk is processed as fixed-size arrays the compiler vectorizes.
@@ -489,6 +580,7 @@ fn lanes_mut(v: &mut [f32], base: usize) -> &mut Lanes {
 /// per-vertex body is branch-free (one variant per light kind), so each
 /// chunk of lanes vectorizes.
 #[allow(clippy::needless_range_loop)]
+#[inline(always)]
 fn accumulate<const POSITIONAL: bool, const SPOT: bool, const LOCAL: bool>(
     lt: &Lighter,
     l: &LightSetup,

@@ -73,7 +73,7 @@ const PLANES: [(usize, f32); 6] = [
     (2, -1.0),
 ];
 
-#[inline]
+#[inline(always)]
 fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
     let (axis, sign) = PLANES[k];
     sign * c[axis] + c[3]
@@ -81,26 +81,24 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
 
 /// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
 /// plane (Mesa's clip-mask layout).
+#[inline(always)]
 fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     let mut o = 0;
     for k in 0..6 {
-        // NaN distances count as outside.
+        // NaN distances count as outside: `!(d >= 0)` is `d.is_nan() || d < 0`.
         let d = plane_dist(k, c);
-        if d.is_nan() || d < 0.0 {
-            o |= 1 << k;
-        }
+        o |= ((!(d >= 0.0)) as u16) << k;
     }
     for (i, p) in user.planes[..user.count].iter().enumerate() {
         let d = dot4(p, c);
-        if d.is_nan() || d < 0.0 {
-            o |= 1 << (6 + i);
-        }
+        o |= ((!(d >= 0.0)) as u16) << (6 + i);
     }
     o
 }
 
 /// Perspective divide and viewport transform in llvmpipe's float order
 /// (FINDINGS §0.1): reciprocal first, fused multiply-adds for the viewport.
+#[inline(always)]
 fn to_window<const N: usize>(ps: &PrimState, c: &ClipVert<N>) -> WinVert {
     let [vx, vy, vw, vh] = ps.viewport;
     let oow = 1.0f32 / c.clip[3];
@@ -116,6 +114,59 @@ fn to_window<const N: usize>(ps: &PrimState, c: &ClipVert<N>) -> WinVert {
     WinVert { x, y, z, oow }
 }
 
+/// Each vertex's clip mask, and its window position when it is inside (one
+/// pass over the batch).
+#[inline(always)]
+fn window_pass<const N: usize>(
+    ps: &PrimState,
+    v: &[ClipVert<N>],
+    codes: &mut Vec<u16>,
+    win: &mut Vec<WinVert>,
+) {
+    codes.clear();
+    win.clear();
+    codes.reserve(v.len());
+    win.reserve(v.len());
+    let user = &ps.user_clip;
+    for c in v {
+        let o = outcode(&c.clip, user);
+        codes.push(o);
+        win.push(if o == 0 {
+            to_window(ps, c)
+        } else {
+            WinVert {
+                x: f32::NAN,
+                y: f32::NAN,
+                z: 0.0,
+                oow: 0.0,
+            }
+        });
+    }
+}
+
+/// [`window_pass`] with hardware FMA: `to_window`'s `mul_add`s are fused
+/// either way (a libm call without the feature), so the results are the same.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma,sse4.1,avx2")]
+unsafe fn window_pass_fma<const N: usize>(
+    ps: &PrimState,
+    v: &[ClipVert<N>],
+    codes: &mut Vec<u16>,
+    win: &mut Vec<WinVert>,
+) {
+    window_pass(ps, v, codes, win)
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+unsafe fn window_pass_fma<const N: usize>(
+    ps: &PrimState,
+    v: &[ClipVert<N>],
+    codes: &mut Vec<u16>,
+    win: &mut Vec<WinVert>,
+) {
+    window_pass(ps, v, codes, win)
+}
+
 /// Where primitives that survive clipping and culling go instead of setup
 /// and binning in GL_SELECT and GL_FEEDBACK mode (GL 1.5 §5.2, §5.3):
 /// window coordinates (y down, as setup takes them) and attribute slots.
@@ -123,6 +174,15 @@ pub trait PrimSink {
     fn point(&mut self, w: &WinVert, a: &[f32]);
     fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2]);
     fn triangle(&mut self, w: [&WinVert; 3], a: [&[f32]; 3]);
+}
+
+/// An assembler's per-vertex working arrays (window positions, clip
+/// masks), kept by the context between batches so that small batches do
+/// not allocate them.
+#[derive(Default)]
+pub struct AsmBuffers {
+    win: Vec<WinVert>,
+    codes: Vec<u16>,
 }
 
 /// Processes one batch of transformed vertices drawn with `mode`.
@@ -177,6 +237,21 @@ impl<'a> Assembler<'a> {
         }
     }
 
+    /// Uses `b`'s allocations for the per-vertex arrays.
+    pub fn with_buffers(mut self, b: AsmBuffers) -> Self {
+        self.win = b.win;
+        self.codes = b.codes;
+        self
+    }
+
+    /// The per-vertex arrays, to reuse for the next batch.
+    pub fn into_buffers(self) -> AsmBuffers {
+        AsmBuffers {
+            win: self.win,
+            codes: self.codes,
+        }
+    }
+
     /// The edge flag of each vertex (§2.6.2), for polygon modes LINE and POINT.
     pub fn with_edge_flags(mut self, flags: &'a [bool]) -> Self {
         self.edge_flags = Some(flags);
@@ -206,23 +281,12 @@ impl<'a> Assembler<'a> {
     }
 
     pub fn run<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
-        self.codes.clear();
-        let user = &self.ps.user_clip;
-        self.codes.extend(v.iter().map(|c| outcode(&c.clip, user)));
-        self.win.clear();
-        let ps = self.ps;
-        self.win.extend(v.iter().zip(&self.codes).map(|(c, &o)| {
-            if o == 0 {
-                to_window(ps, c)
-            } else {
-                WinVert {
-                    x: f32::NAN,
-                    y: f32::NAN,
-                    z: 0.0,
-                    oow: 0.0,
-                }
-            }
-        }));
+        if crate::cpu::has_fma() {
+            // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (checked at run time).
+            unsafe { window_pass_fma(self.ps, v, &mut self.codes, &mut self.win) }
+        } else {
+            window_pass(self.ps, v, &mut self.codes, &mut self.win)
+        }
         let n = v.len();
         // Mesa's draw module sends a batch with any vertex outside the view
         // volume through its clipping pipeline, which splits quads along
@@ -475,6 +539,18 @@ impl<'a> Assembler<'a> {
             return;
         }
         let mask = c[0] | c[1] | c[2];
+        if mask == 0 && self.back.is_none() && !self.ps.pipeline {
+            // The common case: wholly inside, one colour set, filled — no
+            // edge flags, straight to culling and setup.
+            let win = [self.win[idx[0]], self.win[idx[1]], self.win[idx[2]]];
+            let a: [&[f32]; 3] = [&v[idx[0]].v, &v[idx[1]].v, &v[idx[2]].v];
+            if self.ps.flat {
+                self.emit_tri(&win, a, Some(&v[pv].v));
+            } else {
+                self.emit_tri(&win, a, None);
+            }
+            return;
+        }
         // Edge k is drawn in LINE/POINT mode when it is a boundary edge and
         // its first vertex's edge flag is set (Mesa's unfilled stage).
         let edges: [bool; 3] = std::array::from_fn(|k| {
@@ -625,9 +701,12 @@ impl<'a> Assembler<'a> {
         }
     }
 
+    #[inline]
     fn emit_tri(&mut self, w: &[WinVert; 3], a: [&[f32]; 3], flat: Option<&[f32]>) {
+        // Snapped once for culling and setup both.
+        let snapped = setup::Snapped::new(w);
         if let Some(cull) = self.ps.cull {
-            let area = setup::snapped_area(w);
+            let area = snapped.area;
             // area > 0 ⇔ counter-clockwise in GL window coordinates.
             let front = (area > 0) == (self.ps.front_face == FrontFace::Ccw);
             let culled = match cull {
@@ -647,7 +726,8 @@ impl<'a> Assembler<'a> {
         let var = self.ps.frag.varyings;
         let (clip, state) = (self.ps.clip, self.state);
         let offset = self.ps.offset;
-        if let Some(t) = setup::setup_tri(
+        if let Some(t) = setup::setup_snapped(
+            &snapped,
             w,
             a,
             flat,

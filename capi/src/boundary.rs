@@ -14,6 +14,7 @@ thread_local! {
     static CURRENT: Cell<*mut OsmesaContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+#[inline(always)]
 pub(crate) fn current_ptr() -> *mut OsmesaContext {
     CURRENT.with(|c| c.get())
 }
@@ -24,8 +25,9 @@ pub(crate) fn set_current(p: *mut OsmesaContext) {
 
 /// Runs `f` on the current GL context. With no current context nothing
 /// happens and `default` is returned (GL: commands without a context have
-/// no effect).
-#[inline]
+/// no effect). Always inlined: the immediate-mode entry points are called
+/// per vertex.
+#[inline(always)]
 pub(crate) fn with_ctx<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
     let p = current_ptr();
     if p.is_null() {
@@ -38,12 +40,42 @@ pub(crate) fn with_ctx<R>(default: R, f: impl FnOnce(&mut Context) -> R) -> R {
     let Some(ctx) = osm.gl.as_mut() else {
         return default;
     };
+    guarded(ctx, default, f)
+}
+
+/// Runs `f` on `ctx` with a caught panic recorded as GL_INVALID_OPERATION.
+#[inline(always)]
+fn guarded<R>(ctx: &mut Context, default: R, f: impl FnOnce(&mut Context) -> R) -> R {
     match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
         Ok(r) => r,
         Err(_) => {
             ctx.record_error(Error::InvalidOperation);
             default
         }
+    }
+}
+
+/// For the per-vertex calls (glVertex, glColor, glNormal): `fast` runs
+/// first, outside `catch_unwind` (whose closure call is a measurable part
+/// of a per-vertex call), and must therefore be a function that cannot
+/// panic — the core's `*_fast` methods. When it declines (returns false),
+/// `f`, the full command, runs as [`with_ctx`] would run it.
+#[inline(always)]
+pub(crate) fn with_ctx_fast(
+    fast: impl FnOnce(&mut Context) -> bool,
+    f: impl FnOnce(&mut Context),
+) {
+    let p = current_ptr();
+    if p.is_null() {
+        return;
+    }
+    // SAFETY: as in `with_ctx`.
+    let osm = unsafe { &mut *p };
+    let Some(ctx) = osm.gl.as_mut() else {
+        return;
+    };
+    if !fast(ctx) {
+        guarded(ctx, (), f)
     }
 }
 

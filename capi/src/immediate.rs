@@ -5,26 +5,26 @@
 // Every variant converts the same way; for the `f` variants the cast is a no-op.
 #![allow(clippy::unnecessary_cast)]
 
-use crate::boundary::{run, with_ctx};
+use crate::boundary::{run, with_ctx, with_ctx_fast};
 use crate::types::*;
 use sgl::convert;
 
-#[inline]
+#[inline(always)]
 fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    with_ctx((), |c| c.vertex(x, y, z, w))
+    with_ctx_fast(|c| c.vertex_fast(x, y, z, w), |c| c.vertex(x, y, z, w))
 }
 
-#[inline]
+#[inline(always)]
 fn color(r: f32, g: f32, b: f32, a: f32) {
-    with_ctx((), |c| c.color(r, g, b, a))
+    with_ctx_fast(|c| c.color_fast(r, g, b, a), |c| c.color(r, g, b, a))
 }
 
-#[inline]
+#[inline(always)]
 fn normal(x: f32, y: f32, z: f32) {
-    with_ctx((), |c| c.normal(x, y, z))
+    with_ctx_fast(|c| c.normal_fast(x, y, z), |c| c.normal(x, y, z))
 }
 
-#[inline]
+#[inline(always)]
 fn tex_coord(s: f32, t: f32, r: f32, q: f32) {
     with_ctx((), |c| c.tex_coord(s, t, r, q))
 }

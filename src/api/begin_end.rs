@@ -27,6 +27,10 @@ impl Context {
         for t in &mut self.tex_verts {
             t.clear();
         }
+        self.plain_vertex = !self.fog_capture
+            && !self.sec_capture
+            && !self.edge_flag_capture
+            && self.tex_capture == 0;
         Ok(())
     }
 
@@ -37,6 +41,7 @@ impl Context {
         let Some(mode) = self.begin.take() else {
             return Err(Error::InvalidOperation);
         };
+        self.plain_vertex = false;
         let verts = std::mem::take(&mut self.verts);
         self.draw_vertices(mode, &verts);
         self.verts = verts;
@@ -48,7 +53,56 @@ impl Context {
 
     /// glVertex4f. Outside glBegin/glEnd a vertex has no effect (the spec
     /// leaves it undefined; Mesa ignores it too).
+    #[inline]
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if !self.vertex_fast(x, y, z, w) {
+            self.vertex_general(x, y, z, w)
+        }
+    }
+
+    /// The common case of [`Self::vertex`], inlined into the C entry
+    /// points: inside glBegin/glEnd with nothing but position, colour and
+    /// normal to record, and no list being built. False (having done
+    /// nothing) when the general path must run. It cannot panic, so the C
+    /// layer may call it outside its `catch_unwind`.
+    #[inline]
+    pub fn vertex_fast(&mut self, x: f32, y: f32, z: f32, w: f32) -> bool {
+        if !self.plain_vertex || self.dl.compiling() || self.verts.try_reserve(1).is_err() {
+            return false;
+        }
+        self.verts.push(Vertex {
+            obj: [x, y, z, w],
+            color: self.st.current.color,
+            normal: self.st.current.normal,
+        });
+        true
+    }
+
+    /// The common case of [`Self::color`] (no list being built, no colour
+    /// material), as [`Self::vertex_fast`]: false when it did nothing;
+    /// cannot panic.
+    #[inline]
+    pub fn color_fast(&mut self, r: f32, g: f32, b: f32, a: f32) -> bool {
+        if self.dl.compiling() || self.st.light.color_material {
+            return false;
+        }
+        self.st.current.color = [r, g, b, a];
+        true
+    }
+
+    /// The common case of [`Self::normal`] (no list being built), as
+    /// [`Self::vertex_fast`].
+    #[inline]
+    pub fn normal_fast(&mut self, x: f32, y: f32, z: f32) -> bool {
+        if self.dl.compiling() {
+            return false;
+        }
+        self.st.current.normal = [x, y, z];
+        true
+    }
+
+    /// [`Self::vertex`] in every other case.
+    fn vertex_general(&mut self, x: f32, y: f32, z: f32, w: f32) {
         if self.dl.compiling() && !self.dl_attr(Item::Vertex([x, y, z, w])) {
             return;
         }
@@ -84,6 +138,7 @@ impl Context {
     }
 
     /// glColor4f: the current colour (GL 1.5 §2.7).
+    #[inline]
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         if self.dl.compiling() && !self.dl_attr(Item::Color([r, g, b, a])) {
             return;
@@ -100,6 +155,7 @@ impl Context {
     }
 
     /// glNormal3f: the current normal.
+    #[inline]
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
         if self.dl.compiling() && !self.dl_attr(Item::Normal([x, y, z])) {
             return;

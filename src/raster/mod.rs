@@ -103,12 +103,17 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
+    #[inline]
     fn bin_rect(&mut self, r: &Rect, cmd: Cmd) {
         let ts = self.tile_size;
-        let tx0 = (r.x0 / ts).max(0);
-        let ty0 = (r.y0 / ts).max(0);
-        let tx1 = ((r.x1 - 1) / ts).min(self.tiles_x - 1);
-        let ty1 = ((r.y1 - 1) / ts).min(self.tiles_y - 1);
+        // The tile size is a power of two: a shift instead of a division
+        // for the (usual) non-negative coordinates, where both agree.
+        let sh = ts.trailing_zeros();
+        let tile = |v: i32| if v >= 0 { v >> sh } else { v / ts };
+        let tx0 = tile(r.x0).max(0);
+        let ty0 = tile(r.y0).max(0);
+        let tx1 = tile(r.x1 - 1).min(self.tiles_x - 1);
+        let ty1 = tile(r.y1 - 1).min(self.tiles_y - 1);
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 self.bins[(ty * self.tiles_x + tx) as usize].push(cmd);
@@ -117,6 +122,7 @@ impl Scene {
         }
     }
 
+    #[inline]
     pub fn add_tri(&mut self, t: Tri) {
         let idx = self.tris.len() as u32;
         let bb = t.bbox;

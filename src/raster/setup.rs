@@ -116,6 +116,7 @@ pub(crate) struct PlaneSetup {
 }
 
 impl PlaneSetup {
+    #[inline(always)]
     pub(crate) fn new(x: [f32; 3], y: [f32; 3]) -> Option<Self> {
         let dx01 = x[0] - x[1];
         let dy01 = y[0] - y[1];
@@ -137,6 +138,7 @@ impl PlaneSetup {
         })
     }
 
+    #[inline(always)]
     pub(crate) fn plane(&self, a: [f32; 3]) -> Plane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
@@ -288,7 +290,7 @@ pub fn linear_plane(v: &[WinVert; 3], a: [f32; 3]) -> Option<Plane> {
 
 /// Snap a raster coordinate to 1/256 px relative to the centre of pixel 0:
 /// `rne((v − 0.5)·256)` (FINDINGS §1.3).
-#[inline]
+#[inline(always)]
 pub fn snap(v: f32) -> i64 {
     rne((v - 0.5) * 256.0) as i64
 }
@@ -305,10 +307,12 @@ pub fn snapped_area(v: &[WinVert; 3]) -> i64 {
     (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
 }
 
+#[inline(always)]
 fn floor_div(a: i64, b: i64) -> i64 {
     a.div_euclid(b)
 }
 
+#[inline(always)]
 fn ceil_div(a: i64, b: i64) -> i64 {
     -((-a).div_euclid(b))
 }
@@ -335,31 +339,59 @@ pub(crate) fn make_edges<const E: usize>(sx: &[i64; E], sy: &[i64; E], ccw: bool
     let sign = if ccw { -1 } else { 1 };
     std::array::from_fn(|i| {
         let j = (i + 1) % E;
-        let dx = sx[j] - sx[i];
-        let dy = sy[j] - sy[i];
-        // E(P) = dx·(P.y − Pi.y) − dy·(P.x − Pi.x), P in 1/256 units.
-        let a = -dy * sign;
-        let b = dx * sign;
-        let mut c = (dy * sx[i] - dx * sy[i]) * sign;
-        // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
-        // iff the interior lies on the +x side, or, for a horizontal edge,
-        // on the GL +y side (raster −y).
-        let tie_in = a > 0 || (a == 0 && b < 0);
-        if !tie_in {
-            c -= 1;
-        }
-        Edge {
-            a: a * 256,
-            b: b * 256,
-            c,
-        }
+        edge(sx[i], sy[i], sx[j], sy[j], sign)
     })
+}
+
+/// The edge function from snapped vertex i to vertex j; `sign` is −1 for
+/// a counter-clockwise polygon (area > 0), else 1.
+#[inline(always)]
+fn edge(sxi: i64, syi: i64, sxj: i64, syj: i64, sign: i64) -> Edge {
+    let dx = sxj - sxi;
+    let dy = syj - syi;
+    // E(P) = dx·(P.y − Pi.y) − dy·(P.x − Pi.x), P in 1/256 units.
+    let a = -dy * sign;
+    let b = dx * sign;
+    let mut c = (dy * sxi - dx * syi) * sign;
+    // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
+    // iff the interior lies on the +x side, or, for a horizontal edge,
+    // on the GL +y side (raster −y).
+    let tie_in = a > 0 || (a == 0 && b < 0);
+    if !tie_in {
+        c -= 1;
+    }
+    Edge {
+        a: a * 256,
+        b: b * 256,
+        c,
+    }
+}
+
+/// A triangle's vertices snapped to 1/256 px and its signed area
+/// ([`snapped_area`]'s formula): what culling and setup both need, so
+/// computed once.
+#[derive(Clone, Copy, Debug)]
+pub struct Snapped {
+    pub sx: [i64; 3],
+    pub sy: [i64; 3],
+    pub area: i64,
+}
+
+impl Snapped {
+    #[inline(always)]
+    pub fn new(v: &[WinVert; 3]) -> Self {
+        let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+        let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+        let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
+        Snapped { sx, sy, area }
+    }
 }
 
 /// Sets up a triangle, appending its attribute planes to `pool`. `flat`
 /// is the provoking vertex's attributes under GL_FLAT. Returns None for
 /// degenerate or fully clipped triangles (and then adds no planes).
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub fn setup_tri(
     v: &[WinVert; 3],
     a: [&[f32]; 3],
@@ -370,46 +402,59 @@ pub fn setup_tri(
     state: u32,
     pool: &mut Vec<Plane>,
 ) -> Option<Tri> {
-    let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
-    let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
-    if sx.iter().chain(sy.iter()).any(|c| c.abs() > MAX_FIXED) {
+    setup_snapped(&Snapped::new(v), v, a, flat, var, offset, clip, state, pool)
+}
+
+/// [`setup_tri`] of a triangle already snapped (`s` is `Snapped::new(v)`).
+/// Written without array `map`s and iterator chains: this runs for every
+/// triangle, and the arithmetic is the same operation for operation.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn setup_snapped(
+    s: &Snapped,
+    v: &[WinVert; 3],
+    a: [&[f32]; 3],
+    flat: Option<&[f32]>,
+    var: &Varyings,
+    offset: Option<(f32, f32)>,
+    clip: Rect,
+    state: u32,
+    pool: &mut Vec<Plane>,
+) -> Option<Tri> {
+    let Snapped { sx, sy, area } = *s;
+    let big = |c: i64| c.abs() > MAX_FIXED;
+    if big(sx[0]) | big(sx[1]) | big(sx[2]) | big(sy[0]) | big(sy[1]) | big(sy[2]) {
         return None;
     }
-    let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
     if area == 0 {
         return None;
     }
-    let bb = snapped_bbox(&sx, &sy).intersect(&clip);
+    let bb = bbox3(&sx, &sy).intersect(&clip);
     if bb.is_empty() {
         return None;
     }
-    let edges = make_edges(&sx, &sy, area > 0);
+    let sign = if area > 0 { -1 } else { 1 };
+    let edges = [
+        edge(sx[0], sy[0], sx[1], sy[1], sign),
+        edge(sx[1], sy[1], sx[2], sy[2], sign),
+        edge(sx[2], sy[2], sx[0], sy[0], sign),
+    ];
 
     // Attribute planes in setup order (v1, v0, v2 when the area is negative).
-    let ord = if area > 0 { [0, 1, 2] } else { [1, 0, 2] };
-    let x = ord.map(|i| v[i].x);
-    let y = ord.map(|i| v[i].y);
-    let ps = PlaneSetup::new(x, y)?;
-    let mut z = ps.plane(ord.map(|i| v[i].z));
+    let (i0, i1) = if area > 0 { (0, 1) } else { (1, 0) };
+    let o = [v[i0], v[i1], v[2]];
+    let ao = [a[i0], a[i1], a[2]];
+    let ps = PlaneSetup::new([o[0].x, o[1].x, o[2].x], [o[0].y, o[1].y, o[2].y])?;
+    let mut z = ps.plane([o[0].z, o[1].z, o[2].z]);
     if let Some((factor, units)) = offset {
         // §3.5.5 with llvmpipe's constants (FINDINGS §3.5): the maximum
         // depth slope times factor, plus 2 LSB of Z24 per unit, added to
         // the interpolated z before quantization.
         z.a0 += factor * z.dadx.abs().max(z.dady.abs()) + units * (2.0 / 16_777_215.0);
     }
-    let oow = ps.plane(ord.map(|i| v[i].oow));
+    let oow = ps.plane([o[0].oow, o[1].oow, o[2].oow]);
     let start = pool.len() as u32;
-    let ncol = var.color_planes();
-    for (n, k) in var.slots().enumerate() {
-        pool.push(match flat {
-            Some(c) if n < ncol => Plane {
-                a0: c[k],
-                dadx: 0.0,
-                dady: 0.0,
-            },
-            _ => ps.plane(ord.map(|i| a[i][k] * v[i].oow)),
-        });
-    }
+    push_planes(&ps, &o, ao, flat, var, pool);
     Some(Tri {
         edges,
         bbox: bb,
@@ -420,6 +465,68 @@ pub fn setup_tri(
         state,
         aa: None,
     })
+}
+
+/// [`snapped_bbox`] of three vertices.
+#[inline(always)]
+fn bbox3(sx: &[i64; 3], sy: &[i64; 3]) -> Rect {
+    let minx = sx[0].min(sx[1]).min(sx[2]);
+    let maxx = sx[0].max(sx[1]).max(sx[2]);
+    let miny = sy[0].min(sy[1]).min(sy[2]);
+    let maxy = sy[0].max(sy[1]).max(sy[2]);
+    Rect {
+        x0: ceil_div(minx, 256) as i32,
+        y0: ceil_div(miny, 256) as i32,
+        x1: floor_div(maxx, 256) as i32 + 1,
+        y1: floor_div(maxy, 256) as i32 + 1,
+    }
+}
+
+/// Appends the attribute planes of a triangle in [`Varyings::slots`]
+/// order: the colour planes (constants under flat shading), each textured
+/// unit's s t r q, the fog distance. Written as plain loops rather than
+/// through `slots()`: this runs for every triangle.
+#[inline(always)]
+fn push_planes(
+    ps: &PlaneSetup,
+    o: &[WinVert; 3],
+    ao: [&[f32]; 3],
+    flat: Option<&[f32]>,
+    var: &Varyings,
+    pool: &mut Vec<Plane>,
+) {
+    let plane = |k: usize| ps.plane([ao[0][k] * o[0].oow, ao[1][k] * o[1].oow, ao[2][k] * o[2].oow]);
+    pool.reserve(var.count());
+    let ncol = var.color_planes();
+    match flat {
+        Some(c) => {
+            for &a0 in &c[..ncol] {
+                pool.push(Plane {
+                    a0,
+                    dadx: 0.0,
+                    dady: 0.0,
+                });
+            }
+        }
+        // RGBA alone, the usual case: one copy of four planes.
+        None if ncol == 4 => pool.extend_from_slice(&[plane(0), plane(1), plane(2), plane(3)]),
+        None => {
+            for k in slot::COLOR..slot::COLOR + ncol {
+                pool.push(plane(k));
+            }
+        }
+    }
+    let mut m = var.tex_units & ((1 << TEX_UNITS) - 1);
+    while m != 0 {
+        let u = m.trailing_zeros() as usize;
+        m &= m - 1;
+        for j in 0..4 {
+            pool.push(plane(slot::TEX + 4 * u + j));
+        }
+    }
+    if var.fog {
+        pool.push(plane(slot::FOG));
+    }
 }
 
 /// A set-up point of integer size 1 (GL 1.5 §3.3): the pixel containing it.
