@@ -427,9 +427,7 @@ impl Lighter {
             }
             for l in &self.lights {
                 match (l.positional, l.spot.is_some(), self.local_viewer) {
-                    (false, false, false) => {
-                        accumulate::<false, false, false>(self, l, sign, s)
-                    }
+                    (false, false, false) => accumulate::<false, false, false>(self, l, sign, s),
                     (false, false, true) => accumulate::<false, false, true>(self, l, sign, s),
                     (false, true, false) => accumulate::<false, true, false>(self, l, sign, s),
                     (false, true, true) => accumulate::<false, true, true>(self, l, sign, s),

@@ -85,13 +85,13 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
 fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     let mut o = 0;
     for k in 0..6 {
-        // NaN distances count as outside: `!(d >= 0)` is `d.is_nan() || d < 0`.
+        // NaN distances count as outside (`|` rather than `||`: no branch).
         let d = plane_dist(k, c);
-        o |= ((!(d >= 0.0)) as u16) << k;
+        o |= ((d.is_nan() | (d < 0.0)) as u16) << k;
     }
     for (i, p) in user.planes[..user.count].iter().enumerate() {
         let d = dot4(p, c);
-        o |= ((!(d >= 0.0)) as u16) << (6 + i);
+        o |= ((d.is_nan() | (d < 0.0)) as u16) << (6 + i);
     }
     o
 }

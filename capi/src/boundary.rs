@@ -61,10 +61,7 @@ fn guarded<R>(ctx: &mut Context, default: R, f: impl FnOnce(&mut Context) -> R) 
 /// panic — the core's `*_fast` methods. When it declines (returns false),
 /// `f`, the full command, runs as [`with_ctx`] would run it.
 #[inline(always)]
-pub(crate) fn with_ctx_fast(
-    fast: impl FnOnce(&mut Context) -> bool,
-    f: impl FnOnce(&mut Context),
-) {
+pub(crate) fn with_ctx_fast(fast: impl FnOnce(&mut Context) -> bool, f: impl FnOnce(&mut Context)) {
     let p = current_ptr();
     if p.is_null() {
         return;

@@ -482,6 +482,23 @@ fn bbox3(sx: &[i64; 3], sy: &[i64; 3]) -> Rect {
     }
 }
 
+/// The plane of attribute slot `k`, perspective-corrected (a·(1/w)) over
+/// the vertices in setup order.
+#[inline(always)]
+fn attr_plane(ps: &PlaneSetup, o: &[WinVert; 3], ao: [&[f32]; 3], k: usize) -> Plane {
+    ps.plane([
+        ao[0][k] * o[0].oow,
+        ao[1][k] * o[1].oow,
+        ao[2][k] * o[2].oow,
+    ])
+}
+
+/// [`attr_plane`] of colour component `k` from fixed-size colour arrays.
+#[inline(always)]
+fn rgba_plane(ps: &PlaneSetup, c: [&[f32; 4]; 3], w: [f32; 3], k: usize) -> Plane {
+    ps.plane([c[0][k] * w[0], c[1][k] * w[1], c[2][k] * w[2]])
+}
+
 /// Appends the attribute planes of a triangle in [`Varyings::slots`]
 /// order: the colour planes (constants under flat shading), each textured
 /// unit's s t r q, the fog distance. Written as plain loops rather than
@@ -495,7 +512,6 @@ fn push_planes(
     var: &Varyings,
     pool: &mut Vec<Plane>,
 ) {
-    let plane = |k: usize| ps.plane([ao[0][k] * o[0].oow, ao[1][k] * o[1].oow, ao[2][k] * o[2].oow]);
     pool.reserve(var.count());
     let ncol = var.color_planes();
     match flat {
@@ -508,11 +524,25 @@ fn push_planes(
                 });
             }
         }
-        // RGBA alone, the usual case: one copy of four planes.
-        None if ncol == 4 => pool.extend_from_slice(&[plane(0), plane(1), plane(2), plane(3)]),
+        // RGBA alone, the usual case: four planes from fixed-size arrays
+        // (one bounds check each), one copy.
+        None if ncol == 4 => {
+            let c: [&[f32; 4]; 3] = [
+                ao[0][..4].try_into().unwrap(),
+                ao[1][..4].try_into().unwrap(),
+                ao[2][..4].try_into().unwrap(),
+            ];
+            let w = [o[0].oow, o[1].oow, o[2].oow];
+            pool.extend_from_slice(&[
+                rgba_plane(ps, c, w, 0),
+                rgba_plane(ps, c, w, 1),
+                rgba_plane(ps, c, w, 2),
+                rgba_plane(ps, c, w, 3),
+            ]);
+        }
         None => {
             for k in slot::COLOR..slot::COLOR + ncol {
-                pool.push(plane(k));
+                pool.push(attr_plane(ps, o, ao, k));
             }
         }
     }
@@ -521,11 +551,11 @@ fn push_planes(
         let u = m.trailing_zeros() as usize;
         m &= m - 1;
         for j in 0..4 {
-            pool.push(plane(slot::TEX + 4 * u + j));
+            pool.push(attr_plane(ps, o, ao, slot::TEX + 4 * u + j));
         }
     }
     if var.fog {
-        pool.push(plane(slot::FOG));
+        pool.push(attr_plane(ps, o, ao, slot::FOG));
     }
 }
 
