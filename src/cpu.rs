@@ -1,6 +1,7 @@
-//! Run-time CPU feature detection for the geometry front end's
-//! `#[target_feature(enable = "fma,sse4.1,avx2")]` variants (transform,
-//! lighting, the window pass). Those variants compute exactly what the
+//! Run-time CPU feature detection for the `#[target_feature(enable =
+//! "fma,sse4.1,avx2")]` variants of the geometry front end (transform,
+//! lighting, the window pass) and the rasterizer (the tile loop, the fill
+//! kernel's AVX2 forms). Those variants compute exactly what the
 //! portable code computes — `mul_add` is fused either way (a libm call
 //! without the feature) and Rust never contracts `a * b + c` — they are
 //! only faster.

@@ -197,16 +197,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
 /// Whether the explicit AVX2 forms of the block steps can run.
 #[inline(always)]
 fn avx2_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-            && !super::SIMD_OFF.load(std::sync::atomic::Ordering::Relaxed)
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+    crate::cpu::has_fma() && !super::SIMD_OFF.load(std::sync::atomic::Ordering::Relaxed)
 }
 
 /// The block's depth values: unorm24 of the z plane.

@@ -202,7 +202,7 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
         .filter(|&i| !scene.bins[i].is_empty())
         .collect();
     let next = AtomicUsize::new(0);
-    let fma = has_target_features();
+    let fma = crate::cpu::has_fma();
     let worker = || loop {
         let k = next.fetch_add(1, Ordering::Relaxed);
         let Some(&t) = work.get(k) else { break };
@@ -224,19 +224,6 @@ pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
             }
             worker();
         });
-    }
-}
-
-fn has_target_features() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("fma")
-            && std::arch::is_x86_feature_detected!("sse4.1")
-            && std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
     }
 }
 
