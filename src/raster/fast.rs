@@ -343,19 +343,18 @@ impl Cover {
     fn block(&self, v: &mut RowVals, n: usize, simd: bool) -> [u32; BLOCK] {
         let mut m = [0u32; BLOCK];
         match v {
-            #[cfg(target_arch = "x86_64")]
-            RowVals::Narrow(v) if simd => {
-                // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-                m = unsafe { avx2::cover(v, &self.o32, &LANES_BELOW[n]) };
-                for i in 0..3 {
-                    v[i] = v[i].wrapping_add(self.step[i] as i32);
-                }
-            }
             RowVals::Narrow(v) => {
-                let o = &self.o32;
-                for l in 0..BLOCK {
-                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
-                    m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
+                #[cfg(target_arch = "x86_64")]
+                if simd {
+                    // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
+                    m = unsafe { avx2::cover(v, &self.o32, &LANES_BELOW[n]) };
+                }
+                if !simd || cfg!(not(target_arch = "x86_64")) {
+                    let o = &self.o32;
+                    for l in 0..BLOCK {
+                        let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                        m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
+                    }
                 }
                 // The step past the rectangle's last block may leave the
                 // range; that value is never used.
