@@ -1,12 +1,13 @@
-//! The fast fill kernel for the commonest triangle state: untextured, no
-//! fog, alpha test, logic op, colour sum, polygon stipple or occlusion
-//! query — the depth test (any function, with or without the write), the
-//! stencil test, linear blending and the colour mask. Each depth function
-//! gets its own instantiation, and a block of 8 pixels is tested, shaded,
-//! blended and written with whole-block selects, so the loops become vector
-//! code (the stencil test runs per fragment). Textured triangles the 8-lane
-//! textured kernel handles (textured/fast.rs) run through the same loop
-//! with that kernel as their shading. The arithmetic is the generic path's
+//! The fast fill kernel for the commonest triangle state: no fog, alpha
+//! test, logic op, colour sum, polygon stipple or occlusion query — the
+//! depth test (any function, with or without the write), the stencil test
+//! and its operations, linear blending and the colour mask. A block of 8
+//! pixels is tested, shaded, blended and written with whole-block selects;
+//! the uniform state is matched once per block, and the steps the compiler
+//! would vectorize across a pixel's channels have explicit AVX2 forms
+//! (`mod avx2`). Textured triangles the 8-lane textured kernel handles
+//! (textured/fast.rs) run through the same loop with that kernel as their
+//! shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
 //! (tests/invariance.rs, tests/textured_fast.rs).
 
@@ -23,8 +24,8 @@ pub(super) fn fits(st: &FragState) -> bool {
     st.tex.is_none() && fits_ops(st)
 }
 
-/// Whether the kernel's per-fragment operations (depth test, colour mask)
-/// are all that `st` needs after shading (textured triangles then shade
+/// Whether the kernel's per-fragment operations (depth and stencil tests,
+/// linear blending, colour mask) are all that `st` needs after shading (textured triangles then shade
 /// with the textured kernel, textured/fast.rs).
 #[inline]
 pub(super) fn fits_ops(st: &FragState) -> bool {
@@ -55,11 +56,11 @@ pub(super) fn raster_tri(
 }
 
 /// The colours of a block of 8 pixels from `x` in row `fy` (`fx`: the
-/// pixels' x as floats). A trait with always-inlined methods rather than
-/// a closure, so that the shading is compiled with the tile loop's target
-/// features.
+/// pixels' x as floats; `simd`: the AVX2 forms may run). A trait with
+/// always-inlined methods rather than a closure, so that the shading is
+/// compiled with the tile loop's target features.
 pub(super) trait Shade: Copy {
-    fn shade(&self, x: i32, fy: f32, fx: &[f32; BLOCK]) -> [u32; BLOCK];
+    fn shade(&self, x: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK];
 }
 
 /// Untextured: the flat colour or the smooth one.
@@ -74,10 +75,10 @@ struct Plain<'a> {
 
 impl Shade for Plain<'_> {
     #[inline(always)]
-    fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK]) -> [u32; BLOCK] {
+    fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK] {
         match self.flat {
             Some(c) => [c; BLOCK],
-            None => smooth(self.t, self.p, fx, fy, self.w),
+            None => smooth(self.t, self.p, fx, fy, self.w, simd),
         }
     }
 }
@@ -92,7 +93,7 @@ struct Textured<'a, 'b> {
 
 impl Shade for Textured<'_, '_> {
     #[inline(always)]
-    fn shade(&self, x: i32, fy: f32, _: &[f32; BLOCK]) -> [u32; BLOCK] {
+    fn shade(&self, x: i32, fy: f32, _: &[f32; BLOCK], _: bool) -> [u32; BLOCK] {
         let mut o = [[0u8; 4]; BLOCK];
         self.tex.shade(self.p, &self.t.oow, x, fy as i32, &mut o);
         o.map(u32::from_le_bytes)
@@ -156,7 +157,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
                 let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
-                tail(t, st, bufs, i0, bx, fy, &m, shade);
+                tail(t, st, bufs, i0, bx, fy, &m, shade, blend.as_ref(), simd);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
@@ -183,10 +184,10 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             if cmask == 0 || !any(&m) {
                 continue;
             }
-            let c = shade.shade(bx, fy, &fx);
+            let c = shade.shade(bx, fy, &fx, simd);
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
             let c = match &blend {
-                Some(b) => b.apply(&c, cb),
+                Some(b) => b.apply(&c, cb, simd),
                 None => c,
             };
             write_block(cb, &c, &m, cmask, simd);
@@ -511,12 +512,20 @@ fn stencil_op(op: StencilOp, v: &[u32; BLOCK], reference: u32) -> [u32; BLOCK] {
 /// slope, so every pixel would compute exactly this).
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn smooth(t: &Tri, p: &[Plane], fx: &[f32; BLOCK], fy: f32, w: Option<f32>) -> [u32; BLOCK] {
+fn smooth(
+    t: &Tri,
+    p: &[Plane],
+    fx: &[f32; BLOCK],
+    fy: f32,
+    w: Option<f32>,
+    simd: bool,
+) -> [u32; BLOCK] {
     #[cfg(target_arch = "x86_64")]
-    if avx2_available() {
-        // SAFETY: the CPU has AVX2 and FMA (checked just above).
+    if simd {
+        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
         return unsafe { avx2::smooth(t, p, fx, fy, w) };
     }
+    let _ = simd;
     // One loop per quantity over the lanes (not one pixel's four channels
     // at a time), so each becomes a single 8-lane vector operation.
     let w: [f32; BLOCK] = match w {
@@ -797,10 +806,11 @@ fn tail(
     fy: f32,
     inside: &[u32; BLOCK],
     shade: impl Shade,
+    blend: Option<&Blender>,
+    simd: bool,
 ) {
     let fxs: [f32; BLOCK] = std::array::from_fn(|l| (x + l as i32) as f32);
-    let cs = shade.shade(x, fy, &fxs);
-    let blend = st.blend.as_ref().and_then(Blender::new);
+    let cs = shade.shade(x, fy, &fxs, simd);
     for (l, &inl) in inside.iter().enumerate() {
         if inl == 0 {
             continue;
@@ -810,8 +820,8 @@ fn tail(
         if !st.depth_pass(depth, stencil, i, z) {
             continue;
         }
-        let c = match &blend {
-            Some(b) => b.apply(&[cs[l]; BLOCK], &[color[i]; BLOCK])[0],
+        let c = match blend {
+            Some(b) => b.apply(&[cs[l]; BLOCK], &[color[i]; BLOCK], simd)[0],
             None => cs[l],
         };
         color[i] = (c & st.color_mask) | (color[i] & !st.color_mask);
@@ -840,15 +850,16 @@ impl Blender {
         })
     }
 
-    /// Source colours `s` blended over destination colours `d`.
+    /// Source colours `s` blended over destination colours `d` (`simd`:
+    /// the AVX2 forms may run).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn apply(&self, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
+    fn apply(&self, s: &[u32; BLOCK], d: &[u32; BLOCK], simd: bool) -> [u32; BLOCK] {
         match self {
             Blender::Linear(lb) => lb.apply(s, d),
             #[cfg(target_arch = "x86_64")]
-            Blender::Additive | Blender::Over if avx2_available() => {
-                // SAFETY: the CPU has AVX2 (checked just above).
+            Blender::Additive | Blender::Over if simd => {
+                // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
                 unsafe { avx2::blend(matches!(self, Blender::Over), s, d) }
             }
             Blender::Additive => {
