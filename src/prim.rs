@@ -209,6 +209,20 @@ pub struct Assembler<'a> {
 impl<'a> Assembler<'a> {
     pub fn new(ps: &'a PrimState, scene: &'a mut Scene) -> Self {
         let state = scene.state_index(&ps.frag);
+        Self::with_state(ps, scene, state, None)
+    }
+
+    /// An assembler whose primitives go to `sink`, never to the scene.
+    pub fn with_sink(ps: &'a PrimState, scene: &'a mut Scene, sink: &'a mut dyn PrimSink) -> Self {
+        Self::with_state(ps, scene, 0, Some(sink))
+    }
+
+    fn with_state(
+        ps: &'a PrimState,
+        scene: &'a mut Scene,
+        state: u32,
+        sink: Option<&'a mut dyn PrimSink>,
+    ) -> Self {
         Assembler {
             ps,
             scene,
@@ -216,24 +230,7 @@ impl<'a> Assembler<'a> {
             win: Vec::new(),
             codes: Vec::new(),
             back: None,
-            sink: None,
-            edge_flags: None,
-            point_sizes: None,
-            stipple_counter: 0.0,
-            flush: None,
-        }
-    }
-
-    /// An assembler whose primitives go to `sink`, never to the scene.
-    pub fn with_sink(ps: &'a PrimState, scene: &'a mut Scene, sink: &'a mut dyn PrimSink) -> Self {
-        Assembler {
-            ps,
-            scene,
-            state: 0,
-            win: Vec::new(),
-            codes: Vec::new(),
-            back: None,
-            sink: Some(sink),
+            sink,
             edge_flags: None,
             point_sizes: None,
             stipple_counter: 0.0,
