@@ -146,7 +146,6 @@ impl ContextBuilder {
             accum_bits: self.accum_bits,
             accum,
             begin: None,
-            plain_vertex: false,
             verts: Vec::new(),
             mat_runs: Vec::new(),
             tex_capture: 0,
@@ -216,10 +215,6 @@ pub struct Context {
     pub(crate) accum: crate::api::AccumBuffer,
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
-    /// A glBegin is open and glVertex records nothing beyond position,
-    /// colour and normal (no texture, fog, secondary colour or edge flag
-    /// capture): its inlined fast path.
-    pub(crate) plain_vertex: bool,
     pub(crate) verts: Vec<Vertex>,
     /// Materials set between glBegin and glEnd, by first vertex.
     pub(crate) mat_runs: Vec<MaterialRun>,

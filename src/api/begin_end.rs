@@ -27,10 +27,6 @@ impl Context {
         for t in &mut self.tex_verts {
             t.clear();
         }
-        self.plain_vertex = !self.fog_capture
-            && !self.sec_capture
-            && !self.edge_flag_capture
-            && self.tex_capture == 0;
         Ok(())
     }
 
@@ -41,7 +37,6 @@ impl Context {
         let Some(mode) = self.begin.take() else {
             return Err(Error::InvalidOperation);
         };
-        self.plain_vertex = false;
         let verts = std::mem::take(&mut self.verts);
         self.draw_vertices(mode, &verts);
         self.verts = verts;
@@ -60,6 +55,18 @@ impl Context {
         }
     }
 
+    /// A glBegin is open and glVertex records nothing beyond position,
+    /// colour and normal (no texture, fog, secondary colour or edge flag
+    /// capture): the case of [`Self::vertex_fast`].
+    #[inline]
+    fn plain_vertex(&self) -> bool {
+        self.begin.is_some()
+            && !self.fog_capture
+            && !self.sec_capture
+            && !self.edge_flag_capture
+            && self.tex_capture == 0
+    }
+
     /// The common case of [`Self::vertex`], inlined into the C entry
     /// points: inside glBegin/glEnd with nothing but position, colour and
     /// normal to record, and no list being built. False (having done
@@ -67,7 +74,7 @@ impl Context {
     /// layer may call it outside its `catch_unwind`.
     #[inline]
     pub fn vertex_fast(&mut self, x: f32, y: f32, z: f32, w: f32) -> bool {
-        if !self.plain_vertex || self.dl.compiling() || self.verts.try_reserve(1).is_err() {
+        if !self.plain_vertex() || self.dl.compiling() || self.verts.try_reserve(1).is_err() {
             return false;
         }
         self.verts.push(Vertex {
