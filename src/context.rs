@@ -141,7 +141,8 @@ impl ContextBuilder {
             st: State::new(self.width, self.height),
             error: None,
             scene: Scene::new(&fb).with_prim_limit(self.scene_prims),
-            fb,
+            fb: std::sync::Arc::new(fb),
+            pool: raster::pool::Pool::new(threads),
             threads,
             accum_bits: self.accum_bits,
             accum,
@@ -207,8 +208,12 @@ fn default_threads() -> usize {
 pub struct Context {
     pub(crate) st: State,
     pub(crate) error: Option<Error>,
-    pub(crate) fb: Framebuffer,
+    /// Shared with the rasterizer's workers while a scene is in flight.
+    pub(crate) fb: std::sync::Arc<Framebuffer>,
+    /// The scene being binned.
     pub(crate) scene: Scene,
+    /// The worker threads and the scene they rasterize.
+    pub(crate) pool: raster::pool::Pool,
     pub(crate) threads: usize,
     pub(crate) accum_bits: u32,
     /// The accumulation buffer (§4.2.4), empty without one.
@@ -365,23 +370,24 @@ impl Context {
         let accum = crate::api::AccumBuffer::new(w, h, self.accum_bits)?;
         let limit = self.scene.prim_limit;
         self.scene = Scene::new(&fb).with_prim_limit(Some(limit));
-        self.fb = fb;
+        self.fb = std::sync::Arc::new(fb);
         self.accum = accum;
         Ok(())
     }
 
-    /// Rasterizes everything binned so far.
+    /// Rasterizes everything binned so far and waits until it is in the
+    /// framebuffer: every reader and writer of the buffers outside the
+    /// rasterizer calls this first.
     pub(crate) fn flush_scene(&mut self) {
-        if !self.scene.is_empty() {
-            raster::execute(&self.scene, &self.fb, self.threads);
-            self.scene.reset();
-        }
+        self.pool.submit(&mut self.scene, &self.fb);
+        self.pool.wait();
     }
 
-    /// Flushes when the scene has grown large, bounding its memory.
+    /// Starts rasterizing the scene when it has grown large (bounding its
+    /// memory), and goes on binning into an empty one meanwhile.
     pub(crate) fn maybe_flush(&mut self) {
         if self.scene.is_full() {
-            self.flush_scene();
+            self.pool.submit(&mut self.scene, &self.fb);
         }
     }
 
@@ -657,7 +663,7 @@ impl Context {
         } else if !ps.clip.is_empty() {
             let bufs = std::mem::take(&mut self.asm_buffers);
             let mut asm = crate::prim::Assembler::new(&ps, &mut self.scene)
-                .with_flush(&self.fb, self.threads)
+                .with_flush(&mut self.pool, &self.fb)
                 .with_buffers(bufs);
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);

@@ -203,7 +203,10 @@ pub struct Assembler<'a> {
     /// The line stipple counter (GL 1.5 §3.4.3).
     stipple_counter: f32,
     /// Where a full scene is rasterized mid-batch (see `Scene::is_full`).
-    flush: Option<(&'a crate::framebuffer::Framebuffer, usize)>,
+    flush: Option<(
+        &'a mut crate::raster::pool::Pool,
+        &'a std::sync::Arc<crate::framebuffer::Framebuffer>,
+    )>,
 }
 
 impl<'a> Assembler<'a> {
@@ -269,11 +272,15 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    /// Attenuated points: each vertex's derived size.
-    /// Rasterizes the scene into `fb` with `threads` threads whenever it
-    /// is full, so that a large batch does not build one huge scene.
-    pub fn with_flush(mut self, fb: &'a crate::framebuffer::Framebuffer, threads: usize) -> Self {
-        self.flush = Some((fb, threads));
+    /// Submits the scene to `pool` (to rasterize into `fb`) whenever it is
+    /// full, so that a large batch does not build one huge scene, and goes
+    /// on binning while the pool rasterizes.
+    pub fn with_flush(
+        mut self,
+        pool: &'a mut crate::raster::pool::Pool,
+        fb: &'a std::sync::Arc<crate::framebuffer::Framebuffer>,
+    ) -> Self {
+        self.flush = Some((pool, fb));
         self
     }
 
@@ -281,15 +288,15 @@ impl<'a> Assembler<'a> {
     /// (in order), and the batch goes on in an empty scene.
     #[inline]
     fn flush_if_full(&mut self) {
-        if let Some((fb, threads)) = self.flush {
+        if let Some((pool, fb)) = &mut self.flush {
             if self.scene.is_full() {
-                crate::raster::execute(self.scene, fb, threads);
-                self.scene.reset();
+                pool.submit(self.scene, fb);
                 self.state = self.scene.state_index(&self.ps.frag);
             }
         }
     }
 
+    /// Attenuated points: each vertex's derived size.
     pub fn with_point_sizes(mut self, sizes: &'a [f32]) -> Self {
         self.point_sizes = Some(sizes);
         self

@@ -1,18 +1,19 @@
 //! The tiled rasterizer (DESIGN.md: llvmpipe's lp_setup / lp_scene /
 //! lp_rast split). Primitives are set up and binned into per-tile command
-//! lists on the calling thread; at a flush, worker threads take whole tiles
-//! and run their commands in submission order, so the image is identical
-//! whatever the thread count or tile size.
+//! lists on the calling thread; a full scene goes to the worker threads
+//! ([`pool`]), which take whole tiles and run their commands in submission
+//! order, so the image is identical whatever the thread count or tile size.
 
 mod fast;
 pub mod fragment;
 pub mod lines;
 pub mod points;
+pub mod pool;
 pub mod setup;
 pub mod stipple;
 pub mod textured;
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// Set by `softgl::set_simd_kernels(false)`: the fill kernel's portable forms
 /// run even where AVX2 is present (tests compare the two).
@@ -113,6 +114,11 @@ impl Scene {
         self.cmd_count == 0
     }
 
+    /// Whether this scene bins for `fb`'s tiles.
+    pub fn fits(&self, fb: &Framebuffer) -> bool {
+        (self.tiles_x, self.tiles_y, self.tile_size) == (fb.tiles_x, fb.tiles_y, fb.tile_size)
+    }
+
     /// Whether the scene should be flushed now (see [`prim_threshold`]).
     pub fn is_full(&self) -> bool {
         self.cmd_count >= FLUSH_THRESHOLD
@@ -193,37 +199,13 @@ impl Scene {
     }
 }
 
-/// Runs every tile's commands with `threads` threads (the caller's included).
-pub fn execute(scene: &Scene, fb: &Framebuffer, threads: usize) {
-    if scene.is_empty() {
-        return;
-    }
-    let work: Vec<usize> = (0..scene.bins.len())
-        .filter(|&i| !scene.bins[i].is_empty())
-        .collect();
-    let next = AtomicUsize::new(0);
-    let fma = crate::cpu::has_fma();
-    let worker = || loop {
-        let k = next.fetch_add(1, Ordering::Relaxed);
-        let Some(&t) = work.get(k) else { break };
-        let mut tile = fb.tiles[t].lock();
-        if fma {
-            // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (checked at run time above).
-            unsafe { run_tile_fma(scene, &mut tile, &scene.bins[t]) }
-        } else {
-            run_tile(scene, &mut tile, &scene.bins[t])
-        }
-    };
-    let n = threads.clamp(1, work.len().max(1));
-    if n == 1 {
-        worker();
+/// Runs one tile's commands (`fma`: [`crate::cpu::has_fma`]).
+pub(crate) fn run_bin(scene: &Scene, tile: &mut Tile, bin: &[Cmd], fma: bool) {
+    if fma {
+        // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (`fma` is the run-time check).
+        unsafe { run_tile_fma(scene, tile, bin) }
     } else {
-        std::thread::scope(|s| {
-            for _ in 1..n {
-                s.spawn(worker);
-            }
-            worker();
-        });
+        run_tile(scene, tile, bin)
     }
 }
 
@@ -301,6 +283,23 @@ fn tile_rect(tile: &Tile) -> Rect {
 fn clear_tile(c: &Clear, tile: &mut Tile) {
     let r = c.rect.intersect(&tile_rect(tile));
     if r.is_empty() {
+        return;
+    }
+    if r == tile_rect(tile) {
+        // The usual glClear: whole buffers, one fill each.
+        if let Some((v, m)) = c.color {
+            if m == !0 {
+                tile.color.fill(v);
+            } else {
+                tile.color.iter_mut().for_each(|p| *p = (v & m) | (*p & !m));
+            }
+        }
+        if let Some(z) = c.depth {
+            tile.depth.fill(z);
+        }
+        if let Some((s, m)) = c.stencil {
+            tile.stencil.iter_mut().for_each(|p| *p = (s & m) | (*p & !m));
+        }
         return;
     }
     for y in r.y0..r.y1 {

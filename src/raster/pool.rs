@@ -1,0 +1,227 @@
+//! The rasterizer's worker threads and the scene in flight.
+//!
+//! A context keeps `threads − 1` workers for its whole life (a thread
+//! spawn per flush cost gears ~4 % a frame). A full scene is *submitted*:
+//! the workers start on its tiles and the caller goes back to binning the
+//! next scene — llvmpipe's double-buffered scenes, so that set-up and
+//! binning overlap rasterization. At most one scene is in flight: the next
+//! submit, and every reader of the framebuffer (through
+//! `Context::flush_scene`), first *waits* for it, running its unclaimed
+//! tiles on the calling thread meanwhile. Each tile still runs its
+//! commands in submission order, scene after scene, so the image does not
+//! depend on the thread count.
+
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::thread::JoinHandle;
+
+use parking_lot::{Condvar, Mutex};
+
+use super::Scene;
+use crate::framebuffer::Framebuffer;
+
+/// One submitted scene and the tiles it touches.
+struct Job {
+    scene: Scene,
+    fb: Arc<Framebuffer>,
+    /// Indices of the tiles with commands.
+    work: Vec<usize>,
+    /// The next unclaimed entry of `work`.
+    next: AtomicUsize,
+}
+
+impl Job {
+    fn new(scene: Scene, fb: Arc<Framebuffer>) -> Self {
+        let work = (0..scene.bins.len())
+            .filter(|&i| !scene.bins[i].is_empty())
+            .collect();
+        Job {
+            scene,
+            fb,
+            work,
+            next: AtomicUsize::new(0),
+        }
+    }
+
+    /// Runs tiles until none is left unclaimed.
+    fn help(&self) {
+        let fma = crate::cpu::has_fma();
+        loop {
+            let k = self.next.fetch_add(1, Ordering::Relaxed);
+            let Some(&t) = self.work.get(k) else { break };
+            let mut tile = self.fb.tiles[t].lock();
+            super::run_bin(&self.scene, &mut tile, &self.scene.bins[t], fma);
+        }
+    }
+}
+
+/// What the workers and the submitting thread share.
+#[derive(Default)]
+struct State {
+    /// The scene in flight (None once its submitter has stopped waiting).
+    job: Option<Arc<Job>>,
+    /// Bumped at each submit, so a worker takes each job once.
+    generation: u64,
+    /// Workers holding a job.
+    busy: usize,
+    /// A worker's tile panicked (re-raised on the waiting thread).
+    panicked: bool,
+    shutdown: bool,
+}
+
+#[derive(Default)]
+struct Shared {
+    state: Mutex<State>,
+    /// Workers wait here for a job (or shutdown).
+    wake: Condvar,
+    /// The waiting thread waits here for `busy == 0`.
+    idle: Condvar,
+}
+
+/// The worker threads of one context and its scene in flight.
+pub struct Pool {
+    threads: usize,
+    shared: Arc<Shared>,
+    workers: Vec<JoinHandle<()>>,
+    in_flight: Option<Arc<Job>>,
+    /// An emptied scene, to bin into after the next submit.
+    spare: Option<Scene>,
+}
+
+impl Pool {
+    /// A pool rasterizing with `threads` threads (the caller's included);
+    /// the workers start at the first submit that needs them.
+    pub fn new(threads: usize) -> Self {
+        Pool {
+            threads: threads.max(1),
+            shared: Arc::default(),
+            workers: Vec::new(),
+            in_flight: None,
+            spare: None,
+        }
+    }
+
+    /// Starts rasterizing `scene` into `fb` and leaves an empty scene (of
+    /// the same framebuffer and primitive limit) in its place. With one
+    /// thread, or one tile to run, the scene runs now on this thread.
+    pub fn submit(&mut self, scene: &mut Scene, fb: &Arc<Framebuffer>) {
+        if scene.is_empty() {
+            return;
+        }
+        self.wait();
+        let limit = scene.prim_limit;
+        let next = match self.spare.take() {
+            Some(s) if s.fits(fb) => s.with_prim_limit(Some(limit)),
+            _ => Scene::new(fb).with_prim_limit(Some(limit)),
+        };
+        let job = Job::new(std::mem::replace(scene, next), fb.clone());
+        if self.threads == 1 || job.work.len() <= 1 || !self.start_workers() {
+            job.help();
+            self.recycle(job);
+            return;
+        }
+        let job = Arc::new(job);
+        {
+            let mut st = self.shared.state.lock();
+            st.job = Some(job.clone());
+            st.generation += 1;
+        }
+        self.shared.wake.notify_all();
+        self.in_flight = Some(job);
+    }
+
+    /// Returns when the scene in flight (if any) is fully rasterized,
+    /// running its unclaimed tiles on this thread meanwhile.
+    pub fn wait(&mut self) {
+        let Some(job) = self.in_flight.take() else {
+            return;
+        };
+        let mine = catch_unwind(AssertUnwindSafe(|| job.help()));
+        let theirs = {
+            let mut st = self.shared.state.lock();
+            // Workers that wake from now on find nothing to do.
+            st.job = None;
+            while st.busy > 0 {
+                self.shared.idle.wait(&mut st);
+            }
+            std::mem::take(&mut st.panicked)
+        };
+        if let Err(p) = mine {
+            resume_unwind(p);
+        }
+        if theirs {
+            panic!("a rasterizer worker panicked");
+        }
+        // Every worker has dropped its handle before leaving `busy`.
+        if let Ok(job) = Arc::try_unwrap(job) {
+            self.recycle(job);
+        }
+    }
+
+    /// Keeps the job's scene, emptied, for the next submit.
+    fn recycle(&mut self, mut job: Job) {
+        job.scene.reset();
+        self.spare = Some(job.scene);
+    }
+
+    /// Spawns the workers if they are not running; false if none could be.
+    fn start_workers(&mut self) -> bool {
+        while self.workers.len() < self.threads - 1 {
+            let shared = self.shared.clone();
+            let spawned = std::thread::Builder::new()
+                .name("softgl-raster".into())
+                .spawn(move || worker(&shared));
+            match spawned {
+                Ok(h) => self.workers.push(h),
+                // Out of threads: rasterize with those there are.
+                Err(_) => break,
+            }
+        }
+        !self.workers.is_empty()
+    }
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        // A panic here (re-raised from a worker) must not abort the host
+        // by unwinding out of a drop during unwinding.
+        let _ = catch_unwind(AssertUnwindSafe(|| self.wait()));
+        self.shared.state.lock().shutdown = true;
+        self.shared.wake.notify_all();
+        for h in self.workers.drain(..) {
+            let _ = h.join();
+        }
+    }
+}
+
+/// A worker: waits for a job, runs tiles until none is left, repeats.
+fn worker(shared: &Shared) {
+    let mut seen = 0;
+    loop {
+        let job = {
+            let mut st = shared.state.lock();
+            loop {
+                if st.shutdown {
+                    return;
+                }
+                if st.generation != seen {
+                    seen = st.generation;
+                    if let Some(j) = st.job.clone() {
+                        st.busy += 1;
+                        break j;
+                    }
+                }
+                shared.wake.wait(&mut st);
+            }
+        };
+        let ok = catch_unwind(AssertUnwindSafe(|| job.help())).is_ok();
+        drop(job);
+        let mut st = shared.state.lock();
+        st.busy -= 1;
+        st.panicked |= !ok;
+        if st.busy == 0 {
+            shared.idle.notify_all();
+        }
+    }
+}
