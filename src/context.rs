@@ -384,9 +384,10 @@ impl Context {
     }
 
     /// Starts rasterizing the scene when it has grown large (bounding its
-    /// memory), and goes on binning into an empty one meanwhile.
+    /// memory) or the workers are idle, and goes on binning into an empty
+    /// one meanwhile.
     pub(crate) fn maybe_flush(&mut self) {
-        if self.scene.is_full() {
+        if self.scene.is_full() || self.pool.wants(&self.scene) {
             self.pool.submit(&mut self.scene, &self.fb);
         }
     }

@@ -186,3 +186,98 @@ fn contexts_with_workers_drop_cleanly() {
         }
     }
 }
+
+/// The expected OSMesa buffer of `img` (rows of `rp` pixels, `rp` ≥ width).
+fn expected_out(
+    img: &image::RgbaImage,
+    fmt: BufferFormat,
+    rp: usize,
+    y_up: bool,
+    len: usize,
+) -> Vec<u8> {
+    let bpp = fmt.bytes_per_pixel();
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    let mut out = vec![0xAB; len];
+    for row in 0..h {
+        let brow = if y_up { h - 1 - row } else { row };
+        for x in 0..w {
+            let [r, g, b, a] = img.get_pixel(x as u32, row as u32).0;
+            let v565 = (((r as u16) >> 3) << 11) | (((g as u16) >> 2) << 5) | ((b as u16) >> 3);
+            let px: Vec<u8> = match fmt {
+                BufferFormat::Rgba => vec![r, g, b, a],
+                BufferFormat::Bgra => vec![b, g, r, a],
+                BufferFormat::Argb => vec![a, r, g, b],
+                BufferFormat::Rgb => vec![r, g, b],
+                BufferFormat::Bgr => vec![b, g, r],
+                BufferFormat::Rgb565 => v565.to_ne_bytes().to_vec(),
+            };
+            let o = (brow * rp + x) * bpp;
+            out[o..o + bpp].copy_from_slice(&px);
+        }
+    }
+    out
+}
+
+#[test]
+fn copy_out_writes_every_tile_in_every_format() {
+    let formats = [
+        BufferFormat::Rgba,
+        BufferFormat::Bgra,
+        BufferFormat::Argb,
+        BufferFormat::Rgb,
+        BufferFormat::Bgr,
+        BufferFormat::Rgb565,
+    ];
+    for threads in [1, 2, 3] {
+        for fmt in formats {
+            for (extra, y_up) in [(0, true), (0, false), (5, true)] {
+                // Edge tiles narrower and shorter than the others.
+                let (w, h) = (90, 61);
+                let mut gl = Context::builder(w, h)
+                    .depth_bits(24)
+                    .threads(threads)
+                    .tile_size(16)
+                    .scene_prims(2)
+                    .build()
+                    .unwrap();
+                gl.clear_color(0.1, 0.5, 0.9, 1.0);
+                gl.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT).unwrap();
+                gl.enable(Cap::DepthTest).unwrap();
+                for i in 0..9 {
+                    quad(&mut gl, i);
+                }
+                // Scenes are in flight here: the copy must wait for them.
+                let rp = w as usize + extra;
+                let len = rp * h as usize * fmt.bytes_per_pixel() + 7;
+                let mut dst = vec![0xAB; len];
+                gl.copy_color_out(&mut dst, fmt, rp, y_up);
+                let img = gl.read_image();
+                let want = expected_out(&img, fmt, rp, y_up, len);
+                assert!(
+                    dst == want,
+                    "{threads} threads, {fmt:?}, row of {rp} pixels, y_up {y_up}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn copy_out_with_short_rows_is_the_same_on_every_thread_count() {
+    // OSMESA_ROW_LENGTH below the width: rows overlap; the later rows win,
+    // whatever the thread count.
+    let out = |threads: usize| {
+        let mut gl = Context::builder(W, H)
+            .threads(threads)
+            .tile_size(16)
+            .build()
+            .unwrap();
+        for i in 0..9 {
+            quad(&mut gl, i);
+        }
+        let mut dst = vec![0u8; (W as usize - 20) * H as usize * 4 + 80];
+        gl.copy_color_out(&mut dst, BufferFormat::Rgba, W as usize - 20, true);
+        dst
+    };
+    assert!(out(1) == out(2));
+}

@@ -248,8 +248,15 @@ impl Context {
         row_pixels: usize,
         y_up: bool,
     ) {
-        self.flush_scene();
         let (w, h) = (self.fb.width, self.fb.height);
+        if row_pixels >= w as usize {
+            // The usual case: the workers write each tile as it is done.
+            let out = crate::raster::copy_out::OutBuffer::new(dst, fmt, row_pixels, y_up, h);
+            self.pool.finish_into(&mut self.scene, &self.fb, out);
+            return;
+        }
+        // Rows shorter than the image overlap: written in order, here.
+        self.flush_scene();
         let bpp = fmt.bytes_per_pixel();
         self.fb.for_each_span(0, 0, w, h, |tile, row, sx, n, i| {
             let brow = if y_up {
@@ -262,32 +269,7 @@ impl Context {
                 return;
             }
             let d = &mut dst[o..o + n as usize * bpp];
-            let src = &tile.color[i..i + n as usize];
-            match fmt {
-                BufferFormat::Rgba => {
-                    for (p, s) in d.chunks_exact_mut(4).zip(src) {
-                        p.copy_from_slice(&s.to_le_bytes());
-                    }
-                }
-                _ => {
-                    for (p, s) in d.chunks_exact_mut(bpp).zip(src) {
-                        let [r, g, b, a] = unpack_rgba(*s);
-                        match fmt {
-                            BufferFormat::Bgra => p.copy_from_slice(&[b, g, r, a]),
-                            BufferFormat::Argb => p.copy_from_slice(&[a, r, g, b]),
-                            BufferFormat::Rgb => p.copy_from_slice(&[r, g, b]),
-                            BufferFormat::Bgr => p.copy_from_slice(&[b, g, r]),
-                            BufferFormat::Rgb565 => {
-                                let v = ((r as u16 >> 3) << 11)
-                                    | ((g as u16 >> 2) << 5)
-                                    | (b as u16 >> 3);
-                                p.copy_from_slice(&v.to_ne_bytes());
-                            }
-                            BufferFormat::Rgba => unreachable!(),
-                        }
-                    }
-                }
-            }
+            crate::raster::copy_out::pack_span(fmt, &tile.color[i..i + n as usize], d);
         });
     }
 

@@ -4,6 +4,7 @@
 //! ([`pool`]), which take whole tiles and run their commands in submission
 //! order, so the image is identical whatever the thread count or tile size.
 
+pub(crate) mod copy_out;
 mod fast;
 pub mod fragment;
 pub mod lines;
@@ -298,7 +299,9 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
             tile.depth.fill(z);
         }
         if let Some((s, m)) = c.stencil {
-            tile.stencil.iter_mut().for_each(|p| *p = (s & m) | (*p & !m));
+            tile.stencil
+                .iter_mut()
+                .for_each(|p| *p = (s & m) | (*p & !m));
         }
         return;
     }

@@ -18,29 +18,38 @@ use std::thread::JoinHandle;
 
 use parking_lot::{Condvar, Mutex};
 
+use super::copy_out::OutBuffer;
 use super::Scene;
 use crate::framebuffer::Framebuffer;
+
+/// Binned tile commands worth an early submit ([`Pool::wants`]): a
+/// full-window clear at 640×480 is 80.
+pub const EARLY_CMDS: usize = 64;
 
 /// One submitted scene and the tiles it touches.
 struct Job {
     scene: Scene,
     fb: Arc<Framebuffer>,
-    /// Indices of the tiles with commands.
+    /// Indices of the tiles to run: those with commands, or all of them
+    /// when they are copied out.
     work: Vec<usize>,
     /// The next unclaimed entry of `work`.
     next: AtomicUsize,
+    /// Where each tile is written after its commands ([`Pool::finish_into`]).
+    out: Option<OutBuffer>,
 }
 
 impl Job {
-    fn new(scene: Scene, fb: Arc<Framebuffer>) -> Self {
+    fn new(scene: Scene, fb: Arc<Framebuffer>, out: Option<OutBuffer>) -> Self {
         let work = (0..scene.bins.len())
-            .filter(|&i| !scene.bins[i].is_empty())
+            .filter(|&i| out.is_some() || !scene.bins[i].is_empty())
             .collect();
         Job {
             scene,
             fb,
             work,
             next: AtomicUsize::new(0),
+            out,
         }
     }
 
@@ -52,6 +61,9 @@ impl Job {
             let Some(&t) = self.work.get(k) else { break };
             let mut tile = self.fb.tiles[t].lock();
             super::run_bin(&self.scene, &mut tile, &self.scene.bins[t], fma);
+            if let Some(out) = &self.out {
+                out.write_tile(&tile);
+            }
         }
     }
 }
@@ -110,12 +122,34 @@ impl Pool {
             return;
         }
         self.wait();
+        let job = Job::new(self.take(scene, fb), fb.clone(), None);
+        self.start(job);
+    }
+
+    /// Rasterizes `scene` (after the one in flight) and writes every tile
+    /// into `out` as soon as its commands have run; returns when all is
+    /// written.
+    pub(crate) fn finish_into(&mut self, scene: &mut Scene, fb: &Arc<Framebuffer>, out: OutBuffer) {
+        self.wait();
+        let job = Job::new(self.take(scene, fb), fb.clone(), Some(out));
+        self.start(job);
+        // `out` borrows the caller's buffer: no job may outlive this call.
+        self.wait();
+    }
+
+    /// `scene`'s contents, leaving an empty scene in its place.
+    fn take(&mut self, scene: &mut Scene, fb: &Framebuffer) -> Scene {
         let limit = scene.prim_limit;
         let next = match self.spare.take() {
             Some(s) if s.fits(fb) => s.with_prim_limit(Some(limit)),
             _ => Scene::new(fb).with_prim_limit(Some(limit)),
         };
-        let job = Job::new(std::mem::replace(scene, next), fb.clone());
+        std::mem::replace(scene, next)
+    }
+
+    /// Hands `job` to the workers, or runs it now if that is all it needs
+    /// (nothing may be in flight).
+    fn start(&mut self, job: Job) {
         if self.threads == 1 || job.work.len() <= 1 || !self.start_workers() {
             job.help();
             self.recycle(job);
@@ -129,6 +163,17 @@ impl Pool {
         }
         self.shared.wake.notify_all();
         self.in_flight = Some(job);
+    }
+
+    /// Whether `scene` should be submitted before it is full: nothing is
+    /// in flight (the first scene after a flush, say a frame's clear and
+    /// first batch) and the scene holds enough to be worth a wake-up
+    /// ([`EARLY_CMDS`]), so that rasterization starts while the caller is
+    /// still transforming and binning. Later scenes wait until full:
+    /// smaller ones cost more wake-ups than they overlap.
+    #[inline]
+    pub fn wants(&self, scene: &Scene) -> bool {
+        self.threads > 1 && self.in_flight.is_none() && scene.cmd_count >= EARLY_CMDS
     }
 
     /// Returns when the scene in flight (if any) is fully rasterized,

@@ -1,0 +1,99 @@
+//! The colour buffer written into an OSMesa caller's buffer by the
+//! rasterizer's workers, each tile right after its last command, while it
+//! is still in the cache. Done after the frame on one thread, the copy
+//! was ~10 % of gears' time; per tile it runs on every worker and reads
+//! no memory twice.
+
+use crate::api::BufferFormat;
+use crate::framebuffer::{unpack_rgba, Tile};
+
+/// The caller's buffer: `len` bytes at `ptr`, rows of `row_pixels` pixels
+/// in `fmt`, the first row the bottom of the image when `y_up`.
+pub(crate) struct OutBuffer {
+    ptr: *mut u8,
+    len: usize,
+    fmt: BufferFormat,
+    row_pixels: usize,
+    y_up: bool,
+    /// The framebuffer's height (rows are flipped against it).
+    height: i32,
+}
+
+// SAFETY: the buffer is only written through `write_tile`, one tile's
+// disjoint pixels per call, and outlives every job holding it (see `new`).
+unsafe impl Send for OutBuffer {}
+// SAFETY: as above: concurrent `write_tile`s touch disjoint bytes.
+unsafe impl Sync for OutBuffer {}
+
+impl OutBuffer {
+    /// The buffer `dst`, borrowed for `'a`; the caller (`Pool::finish_into`)
+    /// waits for every tile before the borrow ends.
+    pub(crate) fn new(
+        dst: &mut [u8],
+        fmt: BufferFormat,
+        row_pixels: usize,
+        y_up: bool,
+        height: i32,
+    ) -> Self {
+        OutBuffer {
+            ptr: dst.as_mut_ptr(),
+            len: dst.len(),
+            fmt,
+            row_pixels,
+            y_up,
+            height,
+        }
+    }
+
+    /// Writes `tile`'s pixels (rows that do not fit in the buffer are left
+    /// out, as OSMesa's smaller buffers would).
+    pub(crate) fn write_tile(&self, tile: &Tile) {
+        let bpp = self.fmt.bytes_per_pixel();
+        for row in tile.y0..tile.y0 + tile.h {
+            let brow = if self.y_up {
+                (self.height - 1 - row) as usize
+            } else {
+                row as usize
+            };
+            let o = (brow * self.row_pixels + tile.x0 as usize) * bpp;
+            let n = tile.w as usize;
+            if o + n * bpp > self.len || tile.x0 as usize + n > self.row_pixels {
+                continue;
+            }
+            let i = tile.index(tile.x0, row);
+            // SAFETY: o + n·bpp ≤ len, so the bytes are inside the caller's
+            // buffer, which outlives the job (`OutBuffer::new`); they are
+            // this tile's pixels of row `brow` (x0 + n ≤ row_pixels), which
+            // no other tile writes, and each tile is written by one thread.
+            let d = unsafe { std::slice::from_raw_parts_mut(self.ptr.add(o), n * bpp) };
+            pack_span(self.fmt, &tile.color[i..i + n], d);
+        }
+    }
+}
+
+/// Converts tile colour words to `fmt`, `dst.len() / bpp` of them.
+pub(crate) fn pack_span(fmt: BufferFormat, src: &[u32], dst: &mut [u8]) {
+    match fmt {
+        BufferFormat::Rgba => {
+            for (p, s) in dst.chunks_exact_mut(4).zip(src) {
+                p.copy_from_slice(&s.to_le_bytes());
+            }
+        }
+        _ => {
+            for (p, s) in dst.chunks_exact_mut(fmt.bytes_per_pixel()).zip(src) {
+                let [r, g, b, a] = unpack_rgba(*s);
+                match fmt {
+                    BufferFormat::Bgra => p.copy_from_slice(&[b, g, r, a]),
+                    BufferFormat::Argb => p.copy_from_slice(&[a, r, g, b]),
+                    BufferFormat::Rgb => p.copy_from_slice(&[r, g, b]),
+                    BufferFormat::Bgr => p.copy_from_slice(&[b, g, r]),
+                    BufferFormat::Rgb565 => {
+                        let v = ((r as u16 >> 3) << 11) | ((g as u16 >> 2) << 5) | (b as u16 >> 3);
+                        p.copy_from_slice(&v.to_ne_bytes());
+                    }
+                    BufferFormat::Rgba => unreachable!(),
+                }
+            }
+        }
+    }
+}
