@@ -12,7 +12,7 @@
 //! depend on the thread count.
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::thread::JoinHandle;
 
@@ -80,11 +80,17 @@ struct State {
     /// A worker's tile panicked (re-raised on the waiting thread).
     panicked: bool,
     shutdown: bool,
+    /// Workers asleep on `wake` (a submit notifies only if there are any).
+    sleepers: usize,
 }
 
 #[derive(Default)]
 struct Shared {
     state: Mutex<State>,
+    /// `State::generation` and `State::busy`, readable without the lock
+    /// for the short spins of [`spin_until`].
+    posted: AtomicU64,
+    active: AtomicUsize,
     /// Workers wait here for a job (or shutdown).
     wake: Condvar,
     /// The waiting thread waits here for `busy == 0`.
@@ -156,12 +162,18 @@ impl Pool {
             return;
         }
         let job = Arc::new(job);
-        {
+        let sleepers = {
             let mut st = self.shared.state.lock();
             st.job = Some(job.clone());
             st.generation += 1;
+            self.shared.posted.store(st.generation, Ordering::Release);
+            st.sleepers
+        };
+        // Workers still spinning from their last job see `posted`; only
+        // sleeping ones need the (system-call) wake-up.
+        if sleepers > 0 {
+            self.shared.wake.notify_all();
         }
-        self.shared.wake.notify_all();
         self.in_flight = Some(job);
     }
 
@@ -183,6 +195,8 @@ impl Pool {
             return;
         };
         let mine = catch_unwind(AssertUnwindSafe(|| job.help()));
+        // The workers' last tiles usually end within microseconds.
+        spin_until(|| self.shared.active.load(Ordering::Acquire) == 0);
         let theirs = {
             let mut st = self.shared.state.lock();
             // Workers that wake from now on find nothing to do.
@@ -244,6 +258,9 @@ impl Drop for Pool {
 fn worker(shared: &Shared) {
     let mut seen = 0;
     loop {
+        // Frames submit their next scene soon after the last: a short spin
+        // saves a sleep and a wake-up.
+        spin_until(|| shared.posted.load(Ordering::Acquire) != seen);
         let job = {
             let mut st = shared.state.lock();
             loop {
@@ -254,19 +271,39 @@ fn worker(shared: &Shared) {
                     seen = st.generation;
                     if let Some(j) = st.job.clone() {
                         st.busy += 1;
+                        shared.active.fetch_add(1, Ordering::Release);
                         break j;
                     }
                 }
+                st.sleepers += 1;
                 shared.wake.wait(&mut st);
+                st.sleepers -= 1;
             }
         };
         let ok = catch_unwind(AssertUnwindSafe(|| job.help())).is_ok();
         drop(job);
         let mut st = shared.state.lock();
         st.busy -= 1;
+        shared.active.fetch_sub(1, Ordering::Release);
         st.panicked |= !ok;
         if st.busy == 0 {
             shared.idle.notify_all();
+        }
+    }
+}
+
+/// How long a thread spins for the other side before it sleeps.
+const SPIN: std::time::Duration = std::time::Duration::from_micros(50);
+
+/// Spins until `done()` or [`SPIN`] has passed.
+fn spin_until(done: impl Fn() -> bool) {
+    let start = std::time::Instant::now();
+    while !done() {
+        for _ in 0..64 {
+            std::hint::spin_loop();
+        }
+        if start.elapsed() > SPIN {
+            return;
         }
     }
 }
