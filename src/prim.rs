@@ -85,13 +85,13 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
 fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     let mut o = 0;
     for k in 0..6 {
-        // NaN distances count as outside (`|` rather than `||`: no branch).
+        // Outside when d < 0 or d is NaN, i.e. when not d ≥ 0 (one compare).
         let d = plane_dist(k, c);
-        o |= ((d.is_nan() | (d < 0.0)) as u16) << k;
+        o |= (!(d >= 0.0) as u16) << k;
     }
     for (i, p) in user.planes[..user.count].iter().enumerate() {
         let d = dot4(p, c);
-        o |= ((d.is_nan() | (d < 0.0)) as u16) << (6 + i);
+        o |= (!(d >= 0.0) as u16) << (6 + i);
     }
     o
 }
@@ -123,24 +123,24 @@ fn window_pass<const N: usize>(
     codes: &mut Vec<u16>,
     win: &mut Vec<WinVert>,
 ) {
+    const OUTSIDE: WinVert = WinVert {
+        x: f32::NAN,
+        y: f32::NAN,
+        z: 0.0,
+        oow: 0.0,
+    };
+    // Sized first, then written in place: no capacity check per vertex.
     codes.clear();
     win.clear();
-    codes.reserve(v.len());
-    win.reserve(v.len());
+    codes.resize(v.len(), 0);
+    win.resize(v.len(), OUTSIDE);
     let user = &ps.user_clip;
-    for c in v {
+    for ((c, code), w) in v.iter().zip(codes.iter_mut()).zip(win.iter_mut()) {
         let o = outcode(&c.clip, user);
-        codes.push(o);
-        win.push(if o == 0 {
-            to_window(ps, c)
-        } else {
-            WinVert {
-                x: f32::NAN,
-                y: f32::NAN,
-                z: 0.0,
-                oow: 0.0,
-            }
-        });
+        *code = o;
+        if o == 0 {
+            *w = to_window(ps, c);
+        }
     }
 }
 

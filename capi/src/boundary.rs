@@ -14,13 +14,103 @@ thread_local! {
     static CURRENT: Cell<*mut OsmesaContext> = const { Cell::new(std::ptr::null_mut()) };
 }
 
+/// The current context of the thread that owns the [`cache`], read without
+/// the thread-local: in the shared library `CURRENT` is a general-dynamic
+/// thread-local, so every read is a `__tls_get_addr` call, a measurable
+/// part of a glVertex or glColor call.
+#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+mod cache {
+    use super::OsmesaContext;
+    use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+
+    /// The thread pointer of the owning thread, 0 when no thread owns the
+    /// cache. Only the owner writes [`CTX`], and only the owner reads it
+    /// (a thread reads it after seeing its own thread pointer here), so
+    /// `CTX` is never read across threads.
+    static OWNER: AtomicUsize = AtomicUsize::new(0);
+    /// The owner's current context (what its `CURRENT` holds).
+    static CTX: AtomicPtr<OsmesaContext> = AtomicPtr::new(std::ptr::null_mut());
+
+    thread_local! {
+        /// Releases the cache when its owner thread exits, before the
+        /// thread's thread pointer can be reused by a new thread.
+        static RELEASE: Release = const { Release };
+    }
+
+    struct Release;
+
+    impl Drop for Release {
+        fn drop(&mut self) {
+            let _ = OWNER.compare_exchange(thread_pointer(), 0, Ordering::AcqRel, Ordering::Relaxed);
+        }
+    }
+
+    /// This thread's thread pointer (%fs:0 holds the address of the
+    /// thread control block itself in the x86-64 TLS ABI): distinct for
+    /// all live threads.
+    #[inline(always)]
+    fn thread_pointer() -> usize {
+        let tp: usize;
+        // SAFETY: reads the thread pointer's self-reference at %fs:0,
+        // which the x86-64 TLS ABI guarantees for every thread.
+        unsafe {
+            std::arch::asm!("mov {}, fs:0", out(reg) tp, options(nostack, readonly, preserves_flags, pure))
+        };
+        tp
+    }
+
+    /// The current context when this thread owns the cache.
+    #[inline(always)]
+    pub(super) fn get() -> Option<*mut OsmesaContext> {
+        if OWNER.load(Ordering::Relaxed) == thread_pointer() {
+            Some(CTX.load(Ordering::Relaxed))
+        } else {
+            None
+        }
+    }
+
+    /// Keeps the cache equal to this thread's `CURRENT` (`p`) when it owns
+    /// it, takes it when it is free and `p` is a context, and gives it up
+    /// when `p` is NULL.
+    pub(super) fn set(p: *mut OsmesaContext) {
+        let me = thread_pointer();
+        let owner = OWNER.load(Ordering::Acquire);
+        if owner == me {
+            if p.is_null() {
+                OWNER.store(0, Ordering::Release);
+            } else {
+                CTX.store(p, Ordering::Relaxed);
+            }
+        } else if owner == 0 && !p.is_null() {
+            // The release at thread exit must be registered before the
+            // cache is taken (not possible while this thread is exiting).
+            if RELEASE.try_with(|_| ()).is_err() {
+                return;
+            }
+            // Claimed first: until then another thread may own and write CTX.
+            if OWNER
+                .compare_exchange(0, me, Ordering::AcqRel, Ordering::Relaxed)
+                .is_ok()
+            {
+                CTX.store(p, Ordering::Relaxed);
+            }
+        }
+    }
+}
+
 #[inline(always)]
 pub(crate) fn current_ptr() -> *mut OsmesaContext {
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    if let Some(p) = cache::get() {
+        return p;
+    }
     CURRENT.with(|c| c.get())
 }
 
 pub(crate) fn set_current(p: *mut OsmesaContext) {
-    CURRENT.with(|c| c.set(p))
+    CURRENT.with(|c| c.set(p));
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    cache::set(p)
 }
 
 /// Runs `f` on the current GL context. With no current context nothing
@@ -58,22 +148,23 @@ fn guarded<R>(ctx: &mut Context, default: R, f: impl FnOnce(&mut Context) -> R) 
 /// For the per-vertex calls (glVertex, glColor, glNormal): `fast` runs
 /// first, outside `catch_unwind` (whose closure call is a measurable part
 /// of a per-vertex call), and must therefore be a function that cannot
-/// panic — the core's `*_fast` methods. When it declines (returns false),
-/// `f`, the full command, runs as [`with_ctx`] would run it.
+/// panic — the core's `*_fast` methods. When there is no context or `fast`
+/// declines (returns false, having done nothing), `slow` runs: the full
+/// command through [`with_ctx`], kept out of line (`#[cold]`, see
+/// `immediate.rs`) so that the fast path keeps its arguments in registers.
 #[inline(always)]
-pub(crate) fn with_ctx_fast(fast: impl FnOnce(&mut Context) -> bool, f: impl FnOnce(&mut Context)) {
+pub(crate) fn with_ctx_fast(fast: impl FnOnce(&mut Context) -> bool, slow: impl FnOnce()) {
     let p = current_ptr();
-    if p.is_null() {
-        return;
+    if !p.is_null() {
+        // SAFETY: as in `with_ctx`.
+        let osm = unsafe { &mut *p };
+        if let Some(ctx) = osm.gl.as_mut() {
+            if fast(ctx) {
+                return;
+            }
+        }
     }
-    // SAFETY: as in `with_ctx`.
-    let osm = unsafe { &mut *p };
-    let Some(ctx) = osm.gl.as_mut() else {
-        return;
-    };
-    if !fast(ctx) {
-        guarded(ctx, (), f)
-    }
+    slow()
 }
 
 /// Runs a command that display lists compile (GL 1.5 §5.4). While a list

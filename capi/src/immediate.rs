@@ -11,17 +11,36 @@ use sgl::convert;
 
 #[inline(always)]
 fn vertex(x: f32, y: f32, z: f32, w: f32) {
-    with_ctx_fast(|c| c.vertex_fast(x, y, z, w), |c| c.vertex(x, y, z, w))
+    with_ctx_fast(|c| c.vertex_fast(x, y, z, w), || vertex_slow(x, y, z, w))
+}
+
+// The full commands, out of line: see `with_ctx_fast`.
+#[cold]
+#[inline(never)]
+fn vertex_slow(x: f32, y: f32, z: f32, w: f32) {
+    with_ctx((), |c| c.vertex(x, y, z, w))
 }
 
 #[inline(always)]
 fn color(r: f32, g: f32, b: f32, a: f32) {
-    with_ctx_fast(|c| c.color_fast(r, g, b, a), |c| c.color(r, g, b, a))
+    with_ctx_fast(|c| c.color_fast(r, g, b, a), || color_slow(r, g, b, a))
+}
+
+#[cold]
+#[inline(never)]
+fn color_slow(r: f32, g: f32, b: f32, a: f32) {
+    with_ctx((), |c| c.color(r, g, b, a))
 }
 
 #[inline(always)]
 fn normal(x: f32, y: f32, z: f32) {
-    with_ctx_fast(|c| c.normal_fast(x, y, z), |c| c.normal(x, y, z))
+    with_ctx_fast(|c| c.normal_fast(x, y, z), || normal_slow(x, y, z))
+}
+
+#[cold]
+#[inline(never)]
+fn normal_slow(x: f32, y: f32, z: f32) {
+    with_ctx((), |c| c.normal(x, y, z))
 }
 
 #[inline(always)]

@@ -74,7 +74,10 @@ impl Context {
     /// layer may call it outside its `catch_unwind`.
     #[inline]
     pub fn vertex_fast(&mut self, x: f32, y: f32, z: f32, w: f32) -> bool {
-        if !self.plain_vertex() || self.dl.compiling() || self.verts.try_reserve(1).is_err() {
+        // A full vector declines too: the general path grows it (once per
+        // doubling), so this path never allocates.
+        if !self.plain_vertex() || self.dl.compiling() || self.verts.len() == self.verts.capacity()
+        {
             return false;
         }
         self.verts.push(Vertex {

@@ -371,7 +371,7 @@ pub fn setup_line(a: &LineEnd, b: &LineEnd, cx: &LineCtx, pool: &mut Vec<Plane>)
         planes: start,
         flat: cx.flat.is_some(),
         state: cx.state,
-        aa: None,
+        aa: super::setup::NO_AA,
     })
 }
 
@@ -413,7 +413,7 @@ fn smooth_line(scene: &mut Scene, cx: &LineCtx, a: &LineEnd, b: &LineEnd) {
         ) else {
             continue;
         };
-        if let Some(mut t) = setup_tri(
+        if let Some(t) = setup_tri(
             &tv,
             idx.map(|i| attrs[i]),
             cx.flat,
@@ -423,13 +423,13 @@ fn smooth_line(scene: &mut Scene, cx: &LineCtx, a: &LineEnd, b: &LineEnd) {
             cx.state,
             &mut scene.planes,
         ) {
-            t.aa = Some(Aa::Line {
+            let aa = Aa::Line {
                 u: pu,
                 v: pl,
                 hw,
                 hl,
-            });
-            scene.add_tri(t);
+            };
+            scene.add_tri_aa(t, aa);
         }
     }
 }

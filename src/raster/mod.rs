@@ -21,7 +21,7 @@ pub(crate) static SIMD_OFF: AtomicBool = AtomicBool::new(false);
 use crate::framebuffer::{Framebuffer, Tile};
 use crate::math::unorm24;
 use fragment::FragState;
-use setup::{slot, Plane, Point, Prim, Quad, Rect, Tri};
+use setup::{slot, Aa, Plane, Point, Prim, Quad, Rect, Tri};
 
 /// A glClear restricted to a rectangle (scissor) with its masks.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,6 +47,9 @@ pub enum Cmd {
 pub struct Scene {
     pub states: Vec<FragState>,
     pub tris: Vec<Tri>,
+    /// Antialiasing coverage of smooth lines' and points' triangles
+    /// (`Tri::aa`).
+    pub aa: Vec<Aa>,
     /// Attribute planes of the triangles (`Tri::planes`).
     pub planes: Vec<Plane>,
     /// Set-up lines (their planes are in `planes` too).
@@ -88,6 +91,7 @@ impl Scene {
         Scene {
             states: Vec::new(),
             tris: Vec::new(),
+            aa: Vec::new(),
             planes: Vec::new(),
             lines: Vec::new(),
             points: Vec::new(),
@@ -123,6 +127,7 @@ impl Scene {
     pub fn reset(&mut self) {
         self.states.clear();
         self.tris.clear();
+        self.aa.clear();
         self.planes.clear();
         self.lines.clear();
         self.points.clear();
@@ -152,6 +157,12 @@ impl Scene {
         let ty0 = tile(r.y0).max(0);
         let tx1 = tile(r.x1 - 1).min(self.tiles_x - 1);
         let ty1 = tile(r.y1 - 1).min(self.tiles_y - 1);
+        if tx0 == tx1 && ty0 == ty1 {
+            // One tile, the usual case of small primitives.
+            self.bins[(ty0 * self.tiles_x + tx0) as usize].push(cmd);
+            self.cmd_count += 1;
+            return;
+        }
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 self.bins[(ty * self.tiles_x + tx) as usize].push(cmd);
@@ -166,6 +177,23 @@ impl Scene {
         let bb = t.bbox;
         self.tris.push(t);
         self.bin_rect(&bb, Cmd::Tri(idx));
+    }
+
+    /// [`Self::add_tri`] of a triangle with antialiasing coverage `aa`.
+    pub fn add_tri_aa(&mut self, mut t: Tri, aa: Aa) {
+        t.aa = self.aa.len() as u32;
+        self.aa.push(aa);
+        self.add_tri(t);
+    }
+
+    /// The antialiasing coverage of `p`, if it has one.
+    #[inline]
+    pub fn aa_of<const E: usize>(&self, p: &Prim<E>) -> Option<&Aa> {
+        if p.aa == setup::NO_AA {
+            None
+        } else {
+            self.aa.get(p.aa as usize)
+        }
     }
 
     pub fn add_quad(&mut self, q: Quad) {
@@ -250,13 +278,13 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let t = &scene.tris[i as usize];
                 let st = &scene.states[t.state as usize];
                 let planes = &scene.planes[t.planes as usize..][..st.varyings.count()];
-                raster_tri(t, planes, st, tile)
+                raster_tri(t, scene.aa_of(t), planes, st, tile)
             }
             Cmd::Line(i) => {
                 let q = &scene.lines[i as usize];
                 let st = &scene.states[q.state as usize];
                 let planes = &scene.planes[q.planes as usize..][..st.varyings.count()];
-                raster_tri(q, planes, st, tile)
+                raster_tri(q, scene.aa_of(q), planes, st, tile)
             }
             Cmd::Point(i) => {
                 let p = &scene.points[i as usize];
@@ -350,7 +378,13 @@ fn unorm24_v(z: f32) -> u32 {
 // Lane loops index several per-lane arrays at once.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &mut Tile) {
+fn raster_tri<const E: usize>(
+    t: &Prim<E>,
+    aa: Option<&Aa>,
+    p: &[Plane],
+    st: &FragState,
+    tile: &mut Tile,
+) {
     let r = t.bbox.intersect(&tile_rect(tile));
     if r.is_empty() {
         return;
@@ -364,7 +398,7 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    if t.aa.is_none() && fast::fits_ops(st) {
+    if aa.is_none() && fast::fits_ops(st) {
         // Triangles only (lines keep the row cut below).
         if let Some(t3) = (t as &dyn std::any::Any).downcast_ref::<setup::Tri>() {
             match tex.as_ref().map(|sh| sh.fast()) {
@@ -430,7 +464,7 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
             }
             // The polygon stipple masks polygons only (§3.5.2): not line
             // quads, nor the triangles of smooth lines and points.
-            if let (Some(s), 3, None) = (&st.stipple, E, &t.aa) {
+            if let (Some(s), 3, None) = (&st.stipple, E, aa) {
                 mask &= s.bits(x, y);
             }
             let step = BLOCK as i64;
@@ -445,7 +479,7 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
             // Smooth lines and points: the alpha factor per lane; a point
             // fragment outside its disc is discarded before any test.
             let mut cov = [1.0f32; BLOCK];
-            if let Some(aa) = &t.aa {
+            if let Some(aa) = aa {
                 for l in 0..n {
                     if mask & (1 << l) != 0 {
                         match aa.coverage(fx[l], fy) {
@@ -459,7 +493,7 @@ fn raster_tri<const E: usize>(t: &Prim<E>, p: &[Plane], st: &FragState, tile: &m
                     continue;
                 }
             }
-            let aa_on = t.aa.is_some();
+            let aa_on = aa.is_some();
             let fin = |rgba: [u8; 4], l: usize| {
                 if aa_on {
                     setup::apply_coverage(rgba, cov[l])

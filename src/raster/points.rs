@@ -106,7 +106,7 @@ pub fn smooth_point(
         ) else {
             continue;
         };
-        if let Some(mut tri) = setup_tri(
+        if let Some(tri) = setup_tri(
             &tv,
             [attrs; 3],
             None,
@@ -116,8 +116,7 @@ pub fn smooth_point(
             state,
             &mut scene.planes,
         ) {
-            tri.aa = Some(Aa::Point { s: ps, t: pt, k });
-            scene.add_tri(tri);
+            scene.add_tri_aa(tri, Aa::Point { s: ps, t: pt, k });
         }
     }
 }

@@ -208,9 +208,14 @@ pub struct Prim<const E: usize> {
     pub flat: bool,
     pub state: u32,
     /// Antialiasing coverage applied to the fragment's alpha (smooth
-    /// lines and points), see [`Aa`].
-    pub aa: Option<Aa>,
+    /// lines and points): the index of its [`Aa`] in the scene's `aa`
+    /// list, or [`NO_AA`]. Kept out of line: only smooth lines and points
+    /// have one, and it would make every triangle a quarter larger.
+    pub aa: u32,
 }
+
+/// [`Prim::aa`] of a primitive without antialiasing coverage.
+pub const NO_AA: u32 = u32::MAX;
 
 /// A set-up triangle.
 pub type Tri = Prim<3>;
@@ -463,7 +468,7 @@ pub fn setup_snapped(
         planes: start,
         flat: flat.is_some(),
         state,
-        aa: None,
+        aa: NO_AA,
     })
 }
 
