@@ -21,6 +21,12 @@ use std::sync::Arc;
 /// Largest framebuffer side a context accepts (GL_MAX_VIEWPORT_DIMS).
 pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 
+/// Vertices per chunk when a batch of independent primitives is
+/// transformed and assembled piecewise (a multiple of 2 and 3, so chunks
+/// hold whole points, lines and triangles): about 200 KB of transformed
+/// vertices, window positions and clip masks, which stay in the L2 cache.
+const CHUNK_VERTS: usize = 3072;
+
 /// The objects several contexts can share (OSMesa's share list, GL 1.5
 /// §3.8.12, §5.4 and §2.9): texture objects, display lists and buffer
 /// objects, before or after the contexts exist.
@@ -524,17 +530,44 @@ impl Context {
             let mut cv = std::mem::take(&mut self.clip_verts);
             crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
             self.texcoords_into(verts, &mut cv);
-            self.fog_into(verts, &mut cv);
-            self.secondary_into(lit, &mut cv);
+            self.fog_into(0, verts, &mut cv);
+            self.secondary_into(0, lit, &mut cv);
             self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
             self.clip_verts = cv;
         } else {
             // Untextured: a third of the attribute bytes to move.
             let mut cv = std::mem::take(&mut self.clip_verts_untextured);
-            crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
-            self.fog_into(verts, &mut cv);
-            self.secondary_into(lit, &mut cv);
-            self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
+            let independent = matches!(
+                mode,
+                Primitive::Triangles | Primitive::Lines | Primitive::Points
+            );
+            if independent
+                && elements.is_none()
+                && back_colors.is_none()
+                && sizes.is_none()
+                && !self.edge_flag_capture
+            {
+                // Independent primitives in chunks of whole primitives:
+                // each chunk's transformed vertices are still in the cache
+                // when assembly reads them, where a whole batch (200k
+                // triangles: 29 MB) streams through memory twice more.
+                // The primitives and their order are the same.
+                for start in (0..verts.len()).step_by(CHUNK_VERTS) {
+                    let end = (start + CHUNK_VERTS).min(verts.len());
+                    let vs = &verts[start..end];
+                    let lit_chunk = lit_colors
+                        .map(|l| l.get(start.min(l.len())..end.min(l.len())).unwrap_or(&[]));
+                    crate::tnl::transform(&mvp, vs, lit_chunk, &mut cv);
+                    self.fog_into(start, vs, &mut cv);
+                    self.secondary_into(start, lit, &mut cv);
+                    self.assemble(mode, &cv, None, None);
+                }
+            } else {
+                crate::tnl::transform(&mvp, verts, lit_colors, &mut cv);
+                self.fog_into(0, verts, &mut cv);
+                self.secondary_into(0, lit, &mut cv);
+                self.assemble_indexed(mode, &cv, back_colors, sizes.as_deref(), elements);
+            }
             self.clip_verts_untextured = cv;
         }
         self.lit_front = front;
@@ -748,12 +781,13 @@ impl Context {
 
     /// The recorded secondary colours, clamped (§2.14.8), into the
     /// secondary slots when the colour sum adds them without lighting.
-    fn secondary_into<const N: usize>(&self, lit: bool, cv: &mut [ClipVert<N>]) {
+    /// `cv` are the vertices from `base` on.
+    fn secondary_into<const N: usize>(&self, base: usize, lit: bool, cv: &mut [ClipVert<N>]) {
         use crate::raster::setup::slot;
         if lit || !self.st.enables.color_sum {
             return;
         }
-        for (c, s) in cv.iter_mut().zip(&self.sec_verts) {
+        for (c, s) in cv.iter_mut().zip(self.sec_verts.get(base..).unwrap_or(&[])) {
             for (d, &x) in c.v[slot::SECONDARY..slot::SECONDARY + 3].iter_mut().zip(s) {
                 *d = x.clamp(0.0, 1.0);
             }
@@ -763,13 +797,14 @@ impl Context {
     /// The fog distance of each vertex into its fog slot (§3.10): the
     /// recorded fog coordinate, or |z_eye| (the approximation Mesa uses,
     /// FINDINGS §7), interpolated per fragment.
-    fn fog_into<const N: usize>(&self, verts: &[Vertex], cv: &mut [ClipVert<N>]) {
+    /// `verts` and `cv` are the vertices from `base` on.
+    fn fog_into<const N: usize>(&self, base: usize, verts: &[Vertex], cv: &mut [ClipVert<N>]) {
         use crate::raster::setup::slot;
         if !self.st.fog.enabled {
             return;
         }
         if self.st.fog.coord_src {
-            for (c, &f) in cv.iter_mut().zip(&self.fog_verts) {
+            for (c, &f) in cv.iter_mut().zip(self.fog_verts.get(base..).unwrap_or(&[])) {
                 c.v[slot::FOG] = f;
             }
         } else {

@@ -1037,3 +1037,82 @@ fn edge_flag_arrays_drive_polygon_mode_line() {
     assert!(elements == want, "glDrawElements");
     assert!(element == want, "glArrayElement");
 }
+
+/// A large batch of independent primitives (more vertices than the front
+/// end's chunk, partly outside the view volume) gives the same image drawn
+/// with glDrawArrays, which transforms and assembles it in chunks, as with
+/// glDrawElements over the same vertices, which takes the whole batch at
+/// once: lit and unlit, with per-vertex fog coordinates and secondary
+/// colours (which the chunks index from their first vertex).
+#[test]
+fn large_batches_in_chunks_match_whole_batch_draws() {
+    const V: usize = 3 * 4001;
+    let mut r = Rng(0x0bad_cafe_f00d_1234);
+    let (mut pos, mut nrm, mut col, mut sec, mut fog) = (vec![], vec![], vec![], vec![], vec![]);
+    for i in 0..V {
+        // Small triangles, a tenth of them reaching far out of the window.
+        let far = i % 30 < 3;
+        let (cx, cy) = if i % 3 == 0 || far {
+            (r.f(-20.0, 84.0), r.f(-20.0, 84.0))
+        } else {
+            let k = pos.len() - 3 * (i % 3);
+            (pos[k] + r.f(-6.0, 6.0), pos[k + 1] + r.f(-6.0, 6.0))
+        };
+        pos.extend([cx, cy, r.f(-1.2, 1.2)]);
+        nrm.extend([r.f(-1.0, 1.0), r.f(-1.0, 1.0), 1.0]);
+        col.extend([r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.5, 1.0)]);
+        sec.extend([r.f(0.0, 0.5), r.f(0.0, 0.5), r.f(0.0, 0.5)]);
+        fog.push(r.f(0.0, 1.0));
+    }
+    let idx: Vec<u32> = (0..V as u32).collect();
+    for lit in [false, true] {
+        for mode in [Primitive::Triangles, Primitive::Lines, Primitive::Points] {
+            let draw = |elements: bool| {
+                let mut gl = ctx(64, 64);
+                scene(&mut gl, lit);
+                gl.enable(Cap::Blend).unwrap();
+                gl.blend_func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)
+                    .unwrap();
+                gl.enable(Cap::Fog).unwrap();
+                gl.fog(GL_FOG_MODE, &[GL_LINEAR as f32]).unwrap();
+                gl.fog(GL_FOG_COORDINATE_SOURCE, &[GL_FOG_COORDINATE as f32])
+                    .unwrap();
+                gl.fog(GL_FOG_COLOR, &[0.2, 0.6, 0.9, 1.0]).unwrap();
+                gl.vertex_pointer(3, ArrayType::Float, 0, ArrayPointer::floats(&pos))
+                    .unwrap();
+                gl.normal_pointer(ArrayType::Float, 0, ArrayPointer::floats(&nrm))
+                    .unwrap();
+                gl.color_pointer(4, ArrayType::Float, 0, ArrayPointer::floats(&col))
+                    .unwrap();
+                gl.secondary_color_pointer(3, ArrayType::Float, 0, ArrayPointer::floats(&sec))
+                    .unwrap();
+                gl.fog_coord_pointer(ArrayType::Float, 0, ArrayPointer::floats(&fog))
+                    .unwrap();
+                for a in [
+                    ClientArray::Vertex,
+                    ClientArray::Normal,
+                    ClientArray::Color,
+                    ClientArray::SecondaryColor,
+                    ClientArray::FogCoord,
+                ] {
+                    gl.enable_client_state(a).unwrap();
+                }
+                if elements {
+                    gl.draw_elements(mode, Elements::U32(&idx)).unwrap();
+                } else {
+                    gl.draw_arrays(mode, 0, V as i32).unwrap();
+                }
+                assert_eq!(gl.get_error(), None);
+                gl.finish().unwrap();
+                (gl.read_image().into_raw(), gl.depth_buffer())
+            };
+            let whole = draw(true);
+            let colors: std::collections::HashSet<&[u8]> = whole.0.chunks_exact(4).collect();
+            assert!(colors.len() > 100, "{mode:?} lit {lit}: a trivial image");
+            assert!(
+                draw(false) == whole,
+                "{mode:?} lit {lit}: chunked draw differs"
+            );
+        }
+    }
+}

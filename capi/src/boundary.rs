@@ -41,7 +41,8 @@ mod cache {
 
     impl Drop for Release {
         fn drop(&mut self) {
-            let _ = OWNER.compare_exchange(thread_pointer(), 0, Ordering::AcqRel, Ordering::Relaxed);
+            let _ =
+                OWNER.compare_exchange(thread_pointer(), 0, Ordering::AcqRel, Ordering::Relaxed);
         }
     }
 

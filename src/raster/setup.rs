@@ -295,9 +295,19 @@ pub fn linear_plane(v: &[WinVert; 3], a: [f32; 3]) -> Option<Plane> {
 
 /// Snap a raster coordinate to 1/256 px relative to the centre of pixel 0:
 /// `rne((v − 0.5)·256)` (FINDINGS §1.3).
+///
+/// `math::rne` written as a select instead of a branch (the same
+/// operations, and the same value: the rounded value where |x| < 2²³, x
+/// itself elsewhere), so that the six snaps of a triangle have no branch.
 #[inline(always)]
 pub fn snap(v: f32) -> i64 {
-    rne((v - 0.5) * 256.0) as i64
+    const TWO23: f32 = 8_388_608.0;
+    let x = (v - 0.5) * 256.0;
+    let a = x.abs();
+    let r = ((a + TWO23) - TWO23).copysign(x);
+    let r = if a < TWO23 { r } else { x };
+    debug_assert_eq!(r.to_bits(), rne(x).to_bits());
+    r as i64
 }
 
 /// Largest |snapped coordinate| setup accepts (keeps edge products in i64).
@@ -312,14 +322,17 @@ pub fn snapped_area(v: &[WinVert; 3]) -> i64 {
     (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
 }
 
+/// ⌊a / 256⌋: an arithmetic shift (what `a.div_euclid(256)` computes,
+/// without its remainder correction).
 #[inline(always)]
-fn floor_div(a: i64, b: i64) -> i64 {
-    a.div_euclid(b)
+fn floor_256(a: i64) -> i64 {
+    a >> 8
 }
 
+/// ⌈a / 256⌉.
 #[inline(always)]
-fn ceil_div(a: i64, b: i64) -> i64 {
-    -((-a).div_euclid(b))
+fn ceil_256(a: i64) -> i64 {
+    -((-a) >> 8)
 }
 
 /// The pixels whose centres a polygon with snapped vertices (`sx`, `sy`)
@@ -330,10 +343,10 @@ pub(crate) fn snapped_bbox(sx: &[i64], sy: &[i64]) -> Rect {
     let miny = *sy.iter().min().unwrap_or(&0);
     let maxy = *sy.iter().max().unwrap_or(&0);
     Rect {
-        x0: ceil_div(minx, 256) as i32,
-        y0: ceil_div(miny, 256) as i32,
-        x1: floor_div(maxx, 256) as i32 + 1,
-        y1: floor_div(maxy, 256) as i32 + 1,
+        x0: ceil_256(minx) as i32,
+        y0: ceil_256(miny) as i32,
+        x1: floor_256(maxx) as i32 + 1,
+        y1: floor_256(maxy) as i32 + 1,
     }
 }
 
@@ -361,10 +374,10 @@ fn edge(sxi: i64, syi: i64, sxj: i64, syj: i64, sign: i64) -> Edge {
     // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
     // iff the interior lies on the +x side, or, for a horizontal edge,
     // on the GL +y side (raster −y).
-    let tie_in = a > 0 || (a == 0 && b < 0);
-    if !tie_in {
-        c -= 1;
-    }
+    // (`&`/`|` rather than `&&`/`||`: edge directions are random, so a
+    // branch here is mispredicted half the time.)
+    let tie_in = (a > 0) | ((a == 0) & (b < 0));
+    c -= (!tie_in) as i64;
     Edge {
         a: a * 256,
         b: b * 256,
@@ -480,10 +493,10 @@ fn bbox3(sx: &[i64; 3], sy: &[i64; 3]) -> Rect {
     let miny = sy[0].min(sy[1]).min(sy[2]);
     let maxy = sy[0].max(sy[1]).max(sy[2]);
     Rect {
-        x0: ceil_div(minx, 256) as i32,
-        y0: ceil_div(miny, 256) as i32,
-        x1: floor_div(maxx, 256) as i32 + 1,
-        y1: floor_div(maxy, 256) as i32 + 1,
+        x0: ceil_256(minx) as i32,
+        y0: ceil_256(miny) as i32,
+        x1: floor_256(maxx) as i32 + 1,
+        y1: floor_256(maxy) as i32 + 1,
     }
 }
 
