@@ -43,10 +43,26 @@ pub fn transform<const N: usize>(
 ) {
     out.clear();
     match lit {
-        Some(lit) => out.extend(verts.iter().zip(lit).map(|(v, c)| ClipVert {
-            clip: mvp.transform(v.obj),
-            v: lit_attrs(c),
-        })),
+        Some(lit) => {
+            // Sized first and each vertex written in place: built on the
+            // stack and copied, the lit attribute vector (7 floats, written
+            // as two overlapping 16-byte stores) stalled every vertex on
+            // store-to-load forwarding. (Unlit vertices are faster built
+            // whole: there the zero fill would be the extra cost.)
+            let n = verts.len().min(lit.len());
+            out.resize(
+                n,
+                ClipVert {
+                    clip: [0.0; 4],
+                    v: [0.0; N],
+                },
+            );
+            for ((o, v), c) in out.iter_mut().zip(verts).zip(lit) {
+                o.clip = mvp.transform(v.obj);
+                o.v[slot::COLOR..slot::COLOR + 4].copy_from_slice(&c[..4]);
+                o.v[slot::SECONDARY..slot::SECONDARY + 3].copy_from_slice(&c[4..]);
+            }
+        }
         None => out.extend(verts.iter().map(|v| {
             let mut a = [0.0; N];
             for k in 0..4 {

@@ -295,19 +295,9 @@ pub fn linear_plane(v: &[WinVert; 3], a: [f32; 3]) -> Option<Plane> {
 
 /// Snap a raster coordinate to 1/256 px relative to the centre of pixel 0:
 /// `rne((v − 0.5)·256)` (FINDINGS §1.3).
-///
-/// `math::rne` written as a select instead of a branch (the same
-/// operations, and the same value: the rounded value where |x| < 2²³, x
-/// itself elsewhere), so that the six snaps of a triangle have no branch.
 #[inline(always)]
 pub fn snap(v: f32) -> i64 {
-    const TWO23: f32 = 8_388_608.0;
-    let x = (v - 0.5) * 256.0;
-    let a = x.abs();
-    let r = ((a + TWO23) - TWO23).copysign(x);
-    let r = if a < TWO23 { r } else { x };
-    debug_assert_eq!(r.to_bits(), rne(x).to_bits());
-    r as i64
+    rne((v - 0.5) * 256.0) as i64
 }
 
 /// Largest |snapped coordinate| setup accepts (keeps edge products in i64).
