@@ -81,6 +81,8 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
 
 /// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
 /// plane (Mesa's clip-mask layout).
+// `!(d >= 0.0)` is meant: it is true for NaN.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     let mut o = 0;
