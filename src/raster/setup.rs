@@ -208,9 +208,14 @@ pub struct Prim<const E: usize> {
     pub flat: bool,
     pub state: u32,
     /// Antialiasing coverage applied to the fragment's alpha (smooth
-    /// lines and points), see [`Aa`].
-    pub aa: Option<Aa>,
+    /// lines and points): the index of its [`Aa`] in the scene's `aa`
+    /// list, or [`NO_AA`]. Kept out of line: only smooth lines and points
+    /// have one, and it would make every triangle a quarter larger.
+    pub aa: u32,
 }
+
+/// [`Prim::aa`] of a primitive without antialiasing coverage.
+pub const NO_AA: u32 = u32::MAX;
 
 /// A set-up triangle.
 pub type Tri = Prim<3>;
@@ -307,14 +312,17 @@ pub fn snapped_area(v: &[WinVert; 3]) -> i64 {
     (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
 }
 
+/// ⌊a / 256⌋: an arithmetic shift (what `a.div_euclid(256)` computes,
+/// without its remainder correction).
 #[inline(always)]
-fn floor_div(a: i64, b: i64) -> i64 {
-    a.div_euclid(b)
+fn floor_256(a: i64) -> i64 {
+    a >> 8
 }
 
+/// ⌈a / 256⌉.
 #[inline(always)]
-fn ceil_div(a: i64, b: i64) -> i64 {
-    -((-a).div_euclid(b))
+fn ceil_256(a: i64) -> i64 {
+    -((-a) >> 8)
 }
 
 /// The pixels whose centres a polygon with snapped vertices (`sx`, `sy`)
@@ -325,10 +333,10 @@ pub(crate) fn snapped_bbox(sx: &[i64], sy: &[i64]) -> Rect {
     let miny = *sy.iter().min().unwrap_or(&0);
     let maxy = *sy.iter().max().unwrap_or(&0);
     Rect {
-        x0: ceil_div(minx, 256) as i32,
-        y0: ceil_div(miny, 256) as i32,
-        x1: floor_div(maxx, 256) as i32 + 1,
-        y1: floor_div(maxy, 256) as i32 + 1,
+        x0: ceil_256(minx) as i32,
+        y0: ceil_256(miny) as i32,
+        x1: floor_256(maxx) as i32 + 1,
+        y1: floor_256(maxy) as i32 + 1,
     }
 }
 
@@ -356,10 +364,10 @@ fn edge(sxi: i64, syi: i64, sxj: i64, syj: i64, sign: i64) -> Edge {
     // Fill rule (FINDINGS §1.2): a centre exactly on the edge is inside
     // iff the interior lies on the +x side, or, for a horizontal edge,
     // on the GL +y side (raster −y).
-    let tie_in = a > 0 || (a == 0 && b < 0);
-    if !tie_in {
-        c -= 1;
-    }
+    // (`&`/`|` rather than `&&`/`||`: edge directions are random, so a
+    // branch here is mispredicted half the time.)
+    let tie_in = (a > 0) | ((a == 0) & (b < 0));
+    c -= (!tie_in) as i64;
     Edge {
         a: a * 256,
         b: b * 256,
@@ -463,7 +471,7 @@ pub fn setup_snapped(
         planes: start,
         flat: flat.is_some(),
         state,
-        aa: None,
+        aa: NO_AA,
     })
 }
 
@@ -475,10 +483,10 @@ fn bbox3(sx: &[i64; 3], sy: &[i64; 3]) -> Rect {
     let miny = sy[0].min(sy[1]).min(sy[2]);
     let maxy = sy[0].max(sy[1]).max(sy[2]);
     Rect {
-        x0: ceil_div(minx, 256) as i32,
-        y0: ceil_div(miny, 256) as i32,
-        x1: floor_div(maxx, 256) as i32 + 1,
-        y1: floor_div(maxy, 256) as i32 + 1,
+        x0: ceil_256(minx) as i32,
+        y0: ceil_256(miny) as i32,
+        x1: floor_256(maxx) as i32 + 1,
+        y1: floor_256(maxy) as i32 + 1,
     }
 }
 
