@@ -94,6 +94,11 @@ impl<'a> Fast<'a> {
         {
             return None;
         }
+        // `max_c`/`min_c` clamp λ by these (a NaN bound takes the general
+        // path, whose `f32::max` ignores it).
+        if p.min_lod.is_nan() || p.max_lod.is_nan() {
+            return None;
+        }
         let base = p.base_level.max(0) as usize;
         let q = obj.last_level().unwrap_or(base);
         let mip = match p.min_filter {
@@ -270,7 +275,7 @@ impl<'a> Fast<'a> {
             let rx = dx0 * dx0 + dx1 * dx1;
             let ry = dy0 * dy0 + dy1 * dy1;
             let v = 0.5 * fast_log2(rx.max(ry)) + bias;
-            lambda[l] = v.max(lo).min(hi);
+            lambda[l] = min_c(max_c(v, lo), hi);
         }
         lambda
     }
@@ -302,7 +307,7 @@ impl<'a> Fast<'a> {
             }
             Mip::Nearest => {
                 for l in 0..N {
-                    a[l] = ((base + lambda[l] + 0.5).ceil() - 1.0).max(base).min(q);
+                    a[l] = min_c(max_c((base + lambda[l] + 0.5).ceil() - 1.0, base), q);
                 }
                 b = a;
             }
@@ -310,9 +315,9 @@ impl<'a> Fast<'a> {
                 for l in 0..N {
                     let lm = lambda[l];
                     let lb = base + lm;
-                    let d = lb.floor().max(base);
-                    a[l] = d.min(q);
-                    b[l] = (d + 1.0).min(q);
+                    let d = max_c(lb.floor(), base);
+                    a[l] = min_c(d, q);
+                    b[l] = min_c(d + 1.0, q);
                     // Zero at the top and when magnified.
                     let keep = !((lb >= q) | (lm <= cs)) as u32;
                     w[l] = weight8(lm - lm.floor()) & keep.wrapping_neg();
@@ -436,10 +441,25 @@ impl<'a> Fast<'a> {
         if !LIN {
             return self.gather(tx, &i00);
         }
-        let ta = self.gather(tx, &i00);
-        let tb = self.gather(tx, &i10);
-        let tc = self.gather(tx, &i01);
-        let te = self.gather(tx, &i11);
+        // Usually every lane's second texel of a row is the one after its
+        // first in memory (not at the right edge: there REPEAT wraps to 0
+        // and CLAMP_TO_EDGE repeats the last): then each row's two texels
+        // are one 8-byte load, half the loads of four gathers.
+        let mut apart = 0u32;
+        for l in 0..N {
+            apart |= (a1[l] ^ a0[l].wrapping_add(1)) as u32;
+        }
+        let (ta, tb, tc, te) = if apart == 0 {
+            let (ta, tb) = self.pairs(tx, &i00);
+            let (tc, te) = self.pairs(tx, &i01);
+            (ta, tb, tc, te)
+        } else {
+            let ta = self.gather(tx, &i00);
+            let tb = self.gather(tx, &i10);
+            let tc = self.gather(tx, &i01);
+            let te = self.gather(tx, &i11);
+            (ta, tb, tc, te)
+        };
         let mut out = [0u32; N];
         for l in 0..N {
             out[l] = lerp_px(
@@ -464,6 +484,19 @@ impl<'a> Fast<'a> {
         std::array::from_fn(|l| texel(t, idx[l] as u32 as usize))
     }
 
+    /// [`pairs`], by vector loads and shuffles when the CPU has AVX2.
+    #[inline(always)]
+    fn pairs(&self, t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index and
+            // its successor are in bounds of `t` (the caller's indices,
+            // as for `pairs`).
+            return unsafe { pairs_avx2(t, idx) };
+        }
+        pairs(t, idx)
+    }
+
     /// The texture environment (`TexEnv::apply` for one stage) and the
     /// conversion of the fragment colour (`fragment_color` without colour
     /// sum or fog).
@@ -481,12 +514,11 @@ impl<'a> Fast<'a> {
                 }
             }
         }
-        let mut ct = [[0.0f32; N]; 4];
-        for k in 0..4 {
-            for l in 0..N {
-                ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0);
-            }
-        }
+        // Channel k of the texel (only the channels the environment uses
+        // are converted).
+        let ct = |k: usize| -> F {
+            std::array::from_fn(|l| ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0))
+        };
         let base = if self.base_format == BaseFormat::Depth {
             BaseFormat::Luminance
         } else {
@@ -494,52 +526,47 @@ impl<'a> Fast<'a> {
         };
         let has_color = base != BaseFormat::Alpha;
         let has_alpha = !matches!(base, BaseFormat::Luminance | BaseFormat::Rgb);
-        let mut c = [[0.0f32; N]; 4];
+        // Whether the texture supplies channel k (colour or alpha).
+        let from_tex = |k: usize| if k < 3 { has_color } else { has_alpha };
+        // Channel-outer loops with the format tests outside them: every
+        // channel is one plain 8-lane loop (lane-outer loops with the tests
+        // inside vectorized across channels, with blends).
+        let mut c = cf;
         match self.mode {
             EnvMode::Modulate => {
-                for l in 0..N {
-                    for k in 0..3 {
-                        c[k][l] = if has_color {
-                            ct[k][l] * cf[k][l]
-                        } else {
-                            cf[k][l]
-                        };
+                for k in 0..4 {
+                    if from_tex(k) {
+                        let tk = ct(k);
+                        for l in 0..N {
+                            c[k][l] = tk[l] * cf[k][l];
+                        }
                     }
-                    c[3][l] = if has_alpha {
-                        ct[3][l] * cf[3][l]
-                    } else {
-                        cf[3][l]
-                    };
                 }
             }
             EnvMode::Replace => {
-                for l in 0..N {
-                    for k in 0..3 {
-                        c[k][l] = if has_color { ct[k][l] } else { cf[k][l] };
+                for k in 0..4 {
+                    if from_tex(k) {
+                        c[k] = ct(k);
                     }
-                    c[3][l] = if has_alpha { ct[3][l] } else { cf[3][l] };
                 }
             }
             _ => match self.base_format {
                 // DECAL (table 3.22; other formats pass the fragment on).
                 BaseFormat::Rgb => {
-                    for l in 0..N {
-                        for k in 0..3 {
-                            c[k][l] = ct[k][l];
-                        }
-                        c[3][l] = cf[3][l];
+                    for k in 0..3 {
+                        c[k] = ct(k);
                     }
                 }
                 BaseFormat::Rgba => {
-                    for l in 0..N {
-                        let at = ct[3][l];
-                        for k in 0..3 {
-                            c[k][l] = ct[k][l] * at + cf[k][l] * (1.0 - at);
+                    let at = ct(3);
+                    for k in 0..3 {
+                        let tk = ct(k);
+                        for l in 0..N {
+                            c[k][l] = tk[l] * at[l] + cf[k][l] * (1.0 - at[l]);
                         }
-                        c[3][l] = cf[3][l];
                     }
                 }
-                _ => c = cf,
+                _ => {}
             },
         }
         let mut u = [0u32; N];
@@ -579,6 +606,34 @@ fn texel(t: &[[u8; 4]], i: usize) -> u32 {
     u32::from_le_bytes(unsafe { *t.get_unchecked(i) })
 }
 
+/// Texels `idx[l]` and `idx[l] + 1` of a level for every lane, each
+/// index with its successor in the same row (`filter_at` checked
+/// `i1 = i0 + 1`, so idx + 1 = j·w + i0 + 1 is below w·h).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn pairs(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+    let mut v = [0u64; N];
+    for l in 0..N {
+        v[l] = texel_pair(t, idx[l] as u32 as usize);
+    }
+    (
+        std::array::from_fn(|l| v[l] as u32),
+        std::array::from_fn(|l| (v[l] >> 32) as u32),
+    )
+}
+
+/// Texels `i` and `i + 1` of a level as one little-endian u64 (texel `i`
+/// in the low half, as `texel` packs it).
+#[inline(always)]
+fn texel_pair(t: &[[u8; 4]], i: usize) -> u64 {
+    debug_assert!(i + 1 < t.len());
+    // SAFETY: the caller's i + 1 is below w·h (see `pairs`), which
+    // `Fast::new` checked is at most `t.len()`: the 8 bytes from texel i
+    // are inside `t` ([u8; 4] has alignment 1, the read is unaligned).
+    let b = unsafe { (t.as_ptr().add(i) as *const [u8; 8]).read_unaligned() };
+    u64::from_le_bytes(b)
+}
+
 /// Whether the CPU has AVX2 (the detection is cached by std).
 fn has_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
@@ -613,6 +668,41 @@ unsafe fn gather_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
     }
 }
 
+/// [`pairs`] with AVX2: two lanes' 8-byte pairs per 128-bit load pair,
+/// then one shuffle picks the first texels and one the second ones (LLVM
+/// otherwise splits the u64s in general registers).
+///
+/// # Safety
+/// The CPU has AVX2 and every `idx[l] + 1` is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn pairs_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+    use std::arch::x86_64::*;
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) + 1 < t.len()));
+    let p = t.as_ptr();
+    // SAFETY: every load reads the 8 bytes of texels idx[l] and
+    // idx[l] + 1, in bounds (the caller's contract; unaligned loads);
+    // __m256i and [u32; 8] have the same size.
+    unsafe {
+        let ld = |l: usize| _mm_loadl_epi64(p.add(idx[l] as u32 as usize) as *const __m128i);
+        let two = |l: usize| _mm_unpacklo_epi64(ld(l), ld(l + 1));
+        // 128-bit halves: lanes 0, 1 | 4, 5 and 2, 3 | 6, 7, so that the
+        // in-half shuffles below leave the lanes in order.
+        let lo = _mm256_castsi128_si256(two(0));
+        let v0 = _mm256_inserti128_si256::<1>(lo, two(4));
+        let lo = _mm256_castsi128_si256(two(2));
+        let v1 = _mm256_inserti128_si256::<1>(lo, two(6));
+        let (f0, f1) = (_mm256_castsi256_ps(v0), _mm256_castsi256_ps(v1));
+        let a = _mm256_castps_si256(_mm256_shuffle_ps::<0x88>(f0, f1));
+        let b = _mm256_castps_si256(_mm256_shuffle_ps::<0xdd>(f0, f1));
+        (
+            std::mem::transmute::<__m256i, [u32; N]>(a),
+            std::mem::transmute::<__m256i, [u32; N]>(b),
+        )
+    }
+}
+
 /// `fast_log2` of sample.rs without branches.
 #[inline(always)]
 fn fast_log2(x: f32) -> f32 {
@@ -630,6 +720,30 @@ fn fast_log2(x: f32) -> f32 {
 #[inline(always)]
 fn sel(c: bool, a: f32, b: f32) -> f32 {
     f32::from_bits(sel_u(c, a.to_bits(), b.to_bits()))
+}
+
+/// `x.max(c)` for a `c` that is not NaN (a NaN `x` gives `c`, as
+/// `f32::max` does): one `maxps`, where `f32::max` of a runtime `c` adds
+/// a NaN test and a blend. Of two zeros it returns `c`, whose sign no
+/// caller's result depends on (λ and the level numbers only feed
+/// comparisons, floors and integer conversions, which treat −0 as +0).
+#[inline(always)]
+fn max_c(x: f32, c: f32) -> f32 {
+    if x > c {
+        x
+    } else {
+        c
+    }
+}
+
+/// `x.min(c)` for a `c` that is not NaN (see [`max_c`]).
+#[inline(always)]
+fn min_c(x: f32, c: f32) -> f32 {
+    if x < c {
+        x
+    } else {
+        c
+    }
 }
 
 /// [`sel`] of integers.
@@ -756,6 +870,40 @@ mod tests {
         }
         assert_eq!(lerp_px(0xffff_ffff, 0xffff_ffff, 0), 0xffff_ffff);
         assert_eq!(lerp_px(0, 0xffff_ffff, 256), 0xffff_ffff);
+    }
+
+    #[test]
+    fn texel_pair_is_two_texels() {
+        let t: Vec<[u8; 4]> = (0..64u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let idx: [i32; N] = [0, 5, 17, 62, 31, 1, 40, 8];
+        let (a, b) = pairs(&t, &idx);
+        for l in 0..N {
+            let i = idx[l] as usize;
+            assert_eq!((a[l], b[l]), (texel(&t, i), texel(&t, i + 1)));
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_pairs_are_pairs() {
+        if !has_avx2() {
+            return;
+        }
+        let t: Vec<[u8; 4]> = (0..1000u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let mut r = 4321u32;
+        for _ in 0..1000 {
+            let idx: [i32; N] = std::array::from_fn(|_| {
+                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+                ((r >> 8) % (t.len() as u32 - 1)) as i32
+            });
+            // SAFETY: the CPU has AVX2 (checked above); indices + 1 < t.len().
+            let got = unsafe { pairs_avx2(&t, &idx) };
+            assert_eq!(got, pairs(&t, &idx));
+        }
     }
 
     #[cfg(target_arch = "x86_64")]
