@@ -58,6 +58,9 @@ pub struct Fast<'a> {
     h: [i32; LEVELS],
     wf: [f32; LEVELS],
     hf: [f32; LEVELS],
+    /// The largest width and height of the levels (as floats).
+    wmax: f32,
+    hmax: f32,
     texels: [&'a [[u8; 4]]; LEVELS],
     mode: EnvMode,
     base_format: BaseFormat,
@@ -175,6 +178,8 @@ impl<'a> Fast<'a> {
             h,
             wf: w.map(|v| v as f32),
             hf: h.map(|v| v as f32),
+            wmax: w.iter().copied().max().unwrap_or(1) as f32,
+            hmax: h.iter().copied().max().unwrap_or(1) as f32,
             texels,
             mode: s.env.mode,
             base_format: s.base,
@@ -182,20 +187,26 @@ impl<'a> Fast<'a> {
         })
     }
 
-    /// s, t and w (the 1/(1/w) colours are multiply by) of 8 pixels of row
-    /// `fy` at `fx` (`TexShader::coord`: s and t divided by q). The planes
-    /// are copied out first so the lane loops are plain vector code.
-    #[allow(clippy::needless_range_loop)]
+    /// s, t and w (the 1/(1/w) colours are multiply by) of M pixels of
+    /// row `fy` at `fx` (`TexShader::coord`: s and t divided by q). The
+    /// planes are copied out first so the lane loops are plain vector code.
+    #[allow(clippy::needless_range_loop, clippy::type_complexity)]
     #[inline(always)]
-    fn coord8(&self, p: &[Plane], oow: &Plane, fx: &F, fy: f32) -> (F, F, F) {
+    fn coord<const M: usize>(
+        &self,
+        p: &[Plane],
+        oow: &Plane,
+        fx: &[f32; M],
+        fy: f32,
+    ) -> ([f32; M], [f32; M], [f32; M]) {
         let b = self.first;
         let (ps, pt, pq, po) = (p[b], p[b + 1], p[b + 3], *oow);
         let (vo, vq) = (eval8(po, fx, fy), eval8(pq, fx, fy));
         let (vs, vt) = (eval8(ps, fx, fy), eval8(pt, fx, fy));
-        let mut s = [0.0f32; N];
-        let mut t = [0.0f32; N];
-        let mut w = [0.0f32; N];
-        for l in 0..N {
+        let mut s = [0.0f32; M];
+        let mut t = [0.0f32; M];
+        let mut w = [0.0f32; M];
+        for l in 0..M {
             w[l] = 1.0 / vo[l];
             let iq = 1.0 / (vq[l] * w[l]);
             s[l] = vs[l] * w[l] * iq;
@@ -212,18 +223,45 @@ impl<'a> Fast<'a> {
         let fy = y as f32;
         let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
         // Each lane's coordinates, and 1/w for its colour.
-        let (s, t, pw) = self.coord8(p, oow, &fx, fy);
-        let lambda = if self.need_lod {
-            self.lod(p, oow, x, y, &fx, &s, &t)
+        let (s, t, pw) = self.coord(p, oow, &fx, fy);
+        // The levels, weights and filters: when x is even (the usual
+        // case) lane pairs share a quad, so the LOD and the level choice
+        // run once per quad (4 lanes; in 8 lanes LLVM computes the 4
+        // distinct values anyway, and shuffles them between the steps).
+        let (d1, d2, wm, lin, uniform) = if self.need_lod && x & 1 == 0 {
+            let lambda = self.lod_even(p, oow, y, &fx, &s, &t);
+            let (d1, d2, wm, lin) = self.levels(&lambda);
+            let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
+            let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+            let uniform = same(&d1, &lin);
+            (widei(&d1), widei(&d2), wide(&wm), wide(&lin), uniform)
         } else {
-            [0.0; N]
+            let lambda = if self.need_lod {
+                self.lod_odd(p, oow, x, y)
+            } else {
+                [0.0; N]
+            };
+            let (d1, d2, wm, lin) = self.levels(&lambda);
+            let uniform = same(&d1, &lin);
+            (d1, d2, wm, lin, uniform)
         };
-        let (d1, d2, wm, lin) = self.levels(&lambda);
-        let t1 = self.filter(&s, &t, &d1, &lin);
+        // Every lane's coordinates are of moderate size (not NaN) at the
+        // largest level, so at every level (|s·w| grows with w). The bits
+        // of |v| order as the values do, and a NaN's are above all of them:
+        // |v| < 2²¹ is bits(|v|) < bits(2²¹), one integer maximum of lanes.
+        let mut top = 0u32;
+        for l in 0..N {
+            let a = (s[l] * self.wmax).to_bits() & 0x7fff_ffff;
+            let b = (t[l] * self.hmax).to_bits() & 0x7fff_ffff;
+            top = top.max(a.max(b));
+        }
+        let small = top < 2_097_152.0f32.to_bits();
+        let t1 = self.filter(&s, &t, &d1, &lin, uniform, small);
         let two = wm.iter().fold(0, |a, &b| a | b) != 0;
         let mut tx = t1;
         if two {
-            let t2 = self.filter(&s, &t, &d2, &lin);
+            // d2 is uniform when d1 is (see `levels`).
+            let t2 = self.filter(&s, &t, &d2, &lin, uniform, small);
             for l in 0..N {
                 tx[l] = lerp_px(t1[l], t2[l], wm[l]);
             }
@@ -231,41 +269,60 @@ impl<'a> Fast<'a> {
         self.env(p, &pw, &fx, fy, &tx, out);
     }
 
-    /// The level of detail of each lane's quad (FINDINGS §6.3), from its
-    /// top-left pixel and that pixel's right and lower neighbours; `s`, `t`
-    /// are this row's coordinates at `fx`.
+    /// The level of detail of the 4 quads of a block at an even `x`
+    /// (FINDINGS §6.3: from each quad's top-left pixel and that pixel's
+    /// right and lower neighbours); `s`, `t` are this row's coordinates
+    /// at `fx`. Both pixel rows of the quads are one row each (this one
+    /// and the other, whose left pixels are evaluated at the same (x, y)
+    /// as the general path's per-quad evaluation), so they are the same
+    /// values.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn lod_even(&self, p: &[Plane], oow: &Plane, y: i32, fx: &F, s: &F, t: &F) -> Q {
+        let even = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j]) };
+        let odd = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j + 1]) };
+        let fy = y as f32;
+        let fxe = even(fx);
+        let (s00, t00, s10, t10, s01, t01) = if y & 1 == 0 {
+            let (ns, nt, _) = self.coord(p, oow, &fxe, fy + 1.0);
+            (even(s), even(t), odd(s), odd(t), ns, nt)
+        } else {
+            let (ps, pt, _) = self.coord(p, oow, fx, fy - 1.0);
+            (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
+        };
+        self.lambda(&s00, &t00, &s10, &t10, &s01, &t01)
+    }
+
+    /// The level of detail of each lane's quad at an odd `x` (lane l's
+    /// quad starts at x + l rounded down to even).
+    #[inline(always)]
+    fn lod_odd(&self, p: &[Plane], oow: &Plane, x: i32, y: i32) -> F {
+        let qy = (y & !1) as f32;
+        let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
+        let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
+        let (a, b, _) = self.coord(p, oow, &qx, qy);
+        let (c, d, _) = self.coord(p, oow, &qx1, qy);
+        let (e, f, _) = self.coord(p, oow, &qx, qy + 1.0);
+        self.lambda(&a, &b, &c, &d, &e, &f)
+    }
+
+    /// λ (`Sampler::lambda`) from a quad's top-left (00), top-right (10)
+    /// and bottom-left (01) coordinates, per lane.
     #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
-    fn lod(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, fx: &F, s: &F, t: &F) -> F {
-        // Lane l's quad starts at lane l & !1 when x is even.
-        let even = |v: &F| -> F { std::array::from_fn(|l| v[l & !1]) };
-        let odd = |v: &F| -> F { std::array::from_fn(|l| v[l | 1]) };
-        let fy = y as f32;
-        // The quads' top-left, top-right and bottom-left coordinates: when
-        // x is even, both pixel rows of the quads are one 8-lane row each
-        // (this one and the other), evaluated at the same (x, y) as the
-        // general path's per-quad evaluation, so they are the same values.
-        let (s00, t00, s10, t10, s01, t01) = if x & 1 == 0 {
-            if y & 1 == 0 {
-                let (ns, nt, _) = self.coord8(p, oow, fx, fy + 1.0);
-                (even(s), even(t), odd(s), odd(t), even(&ns), even(&nt))
-            } else {
-                let (ps, pt, _) = self.coord8(p, oow, fx, fy - 1.0);
-                (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
-            }
-        } else {
-            let qy = (y & !1) as f32;
-            let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
-            let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
-            let (a, b, _) = self.coord8(p, oow, &qx, qy);
-            let (c, d, _) = self.coord8(p, oow, &qx1, qy);
-            let (e, f, _) = self.coord8(p, oow, &qx, qy + 1.0);
-            (a, b, c, d, e, f)
-        };
+    fn lambda<const M: usize>(
+        &self,
+        s00: &[f32; M],
+        t00: &[f32; M],
+        s10: &[f32; M],
+        t10: &[f32; M],
+        s01: &[f32; M],
+        t01: &[f32; M],
+    ) -> [f32; M] {
         let (sz0, sz1) = (self.size[0], self.size[1]);
         let (bias, lo, hi) = (self.bias, self.min_lod, self.max_lod);
-        let mut lambda = [0.0f32; N];
-        for l in 0..N {
+        let mut lambda = [0.0f32; M];
+        for l in 0..M {
             let dx0 = (s10[l] - s00[l]) * sz0;
             let dy0 = (s01[l] - s00[l]) * sz0;
             let dx1 = (t10[l] - t00[l]) * sz1;
@@ -294,25 +351,28 @@ impl<'a> Fast<'a> {
     /// - a magnified lane's d2 is never used: its weight is 0.
     #[allow(clippy::needless_range_loop, clippy::type_complexity)]
     #[inline(always)]
-    fn levels(&self, lambda: &F) -> ([i32; N], [i32; N], [u32; N], [u32; N]) {
-        let mut a = [0.0f32; N];
-        let mut b = [0.0f32; N];
-        let mut w = [0u32; N];
+    fn levels<const M: usize>(
+        &self,
+        lambda: &[f32; M],
+    ) -> ([i32; M], [i32; M], [u32; M], [u32; M]) {
+        let mut a = [0.0f32; M];
+        let mut b = [0.0f32; M];
+        let mut w = [0u32; M];
         let (base, q) = (self.base, self.q);
         let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
         match self.mip {
             Mip::None => {
-                a = [base; N];
-                b = [base; N];
+                a = [base; M];
+                b = [base; M];
             }
             Mip::Nearest => {
-                for l in 0..N {
+                for l in 0..M {
                     a[l] = min_c(max_c((base + lambda[l] + 0.5).ceil() - 1.0, base), q);
                 }
                 b = a;
             }
             Mip::Linear => {
-                for l in 0..N {
+                for l in 0..M {
                     let lm = lambda[l];
                     let lb = base + lm;
                     let d = max_c(lb.floor(), base);
@@ -324,10 +384,10 @@ impl<'a> Fast<'a> {
                 }
             }
         }
-        let mut d1 = [0i32; N];
-        let mut d2 = [0i32; N];
-        let mut lin = [0u32; N];
-        for l in 0..N {
+        let mut d1 = [0i32; M];
+        let mut d2 = [0i32; M];
+        let mut lin = [0u32; M];
+        for l in 0..M {
             // Selected levels are integers in [base, q] ⊂ [0, 15].
             d1[l] = small_int(a[l]);
             d2[l] = small_int(b[l]);
@@ -342,24 +402,29 @@ impl<'a> Fast<'a> {
     /// one with equal corners and zero weights).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn filter(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+    fn filter(
+        &self,
+        s: &F,
+        t: &F,
+        d: &[i32; N],
+        lin: &[u32; N],
+        uniform: bool,
+        small: bool,
+    ) -> [u32; N] {
         // Usually every lane of a block reads the same level with the same
-        // filter: then the sizes and wrap modes are constants of the loops.
-        let mut diff = 0;
-        for l in 0..N {
-            diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
-        }
-        if diff == 0 {
+        // filter (`uniform`): then the sizes and wrap modes are constants
+        // of the loops.
+        if uniform {
             let k = d[0] as usize & (LEVELS - 1);
             return match (self.repeat, lin[0] != 0) {
-                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k),
-                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k),
-                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k),
-                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k),
-                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k),
-                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k),
-                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k),
-                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k),
+                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k, small),
+                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k, small),
+                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k, small),
+                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k, small),
+                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k, small),
+                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k, small),
+                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k, small),
+                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k, small),
             };
         }
         self.filter_mixed(s, t, d, lin)
@@ -398,6 +463,7 @@ impl<'a> Fast<'a> {
         s: &F,
         t: &F,
         k: usize,
+        small: bool,
     ) -> [u32; N] {
         let (w, wf, h, hf) = (self.w[k], self.wf[k], self.h[k], self.hf[k]);
         let tx = self.texels[k];
@@ -408,13 +474,7 @@ impl<'a> Fast<'a> {
         let mut ws = [0u32; N];
         let mut wt = [0u32; N];
         // Coordinates of moderate size (not NaN) take the float floor.
-        let lim = 2_097_152.0;
-        let mut big = 0u32;
-        for l in 0..N {
-            let ok = ((s[l] * wf).abs() < lim) & ((t[l] * hf).abs() < lim);
-            big |= !ok as u32;
-        }
-        if big == 0 {
+        if small {
             for l in 0..N {
                 (a0[l], a1[l], ws[l]) = axis_small(s[l], w, wf, RS, LIN);
                 (b0[l], b1[l], wt[l]) = axis_small(t[l], h, hf, RT, LIN);
@@ -585,12 +645,26 @@ impl<'a> Fast<'a> {
 /// Eight lanes of f32.
 type F = [f32; N];
 
-/// `Plane::eval` of 8 pixels of row `fy` at `fx`.
+/// One f32 per 2×2 quad of a block at an even x.
+type Q = [f32; N / 2];
+
+/// Whether every lane has the same level and filter.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn eval8(pl: Plane, fx: &F, fy: f32) -> F {
-    let mut o = [0.0f32; N];
-    for l in 0..N {
+fn same<const M: usize>(d: &[i32; M], lin: &[u32; M]) -> bool {
+    let mut diff = 0;
+    for l in 0..M {
+        diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
+    }
+    diff == 0
+}
+
+/// `Plane::eval` of M pixels of row `fy` at `fx`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn eval8<const M: usize>(pl: Plane, fx: &[f32; M], fy: f32) -> [f32; M] {
+    let mut o = [0.0f32; M];
+    for l in 0..M {
         o[l] = pl.eval(fx[l], fy);
     }
     o
