@@ -890,10 +890,19 @@ fn axis_small(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u3
     let s = if repeat { s } else { s.clamp(0.0, 1.0) };
     let u = s * nf;
     let ul = u - 0.5;
+    // The clamps are `f32::clamp` and `Ord::clamp` without their
+    // `min <= max` assertions (n ≥ 1), whose panic branches kept the
+    // CLAMP_TO_EDGE lane loops scalar.
     let ul = if repeat {
         ul
     } else {
-        ul.clamp(0.0, (n - 1) as f32)
+        let hi = (n - 1) as f32;
+        let ul = if ul < 0.0 { 0.0 } else { ul };
+        if ul > hi {
+            hi
+        } else {
+            ul
+        }
     };
     let u = if lin { ul } else { u };
     let f = u.floor();
@@ -904,7 +913,7 @@ fn axis_small(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u3
         if repeat {
             i & (n - 1)
         } else {
-            i.clamp(0, n - 1)
+            i.max(0).min(n - 1)
         }
     };
     (wrap(i0), wrap(i1), w)
