@@ -200,7 +200,9 @@ impl<'a> Fast<'a> {
         fy: f32,
     ) -> ([f32; M], [f32; M], [f32; M]) {
         let b = self.first;
-        let (ps, pt, pq, po) = (p[b], p[b + 1], p[b + 3], *oow);
+        // One bounds check for the four planes of the unit.
+        let pl = &p[b..b + 4];
+        let (ps, pt, pq, po) = (pl[0], pl[1], pl[3], *oow);
         let (vo, vq) = (eval8(po, fx, fy), eval8(pq, fx, fy));
         let (vs, vt) = (eval8(ps, fx, fy), eval8(pt, fx, fy));
         let mut s = [0.0f32; M];
@@ -563,6 +565,7 @@ impl<'a> Fast<'a> {
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn env(&self, p: &[Plane], pw: &F, fx: &F, fy: f32, t: &[u32; N], out: &mut [[u8; 4]; N]) {
+        let p = &p[..4];
         let mut cf = [[0.0f32; N]; 4];
         for k in 0..4 {
             if self.flat {
