@@ -58,6 +58,9 @@ pub struct Fast<'a> {
     h: [i32; LEVELS],
     wf: [f32; LEVELS],
     hf: [f32; LEVELS],
+    /// The largest width and height of the levels (as floats).
+    wmax: f32,
+    hmax: f32,
     texels: [&'a [[u8; 4]]; LEVELS],
     mode: EnvMode,
     base_format: BaseFormat,
@@ -92,6 +95,11 @@ impl<'a> Fast<'a> {
             .iter()
             .all(|w| matches!(w, Wrap::Repeat | Wrap::ClampToEdge))
         {
+            return None;
+        }
+        // `max_c`/`min_c` clamp λ by these (a NaN bound takes the general
+        // path, whose `f32::max` ignores it).
+        if p.min_lod.is_nan() || p.max_lod.is_nan() {
             return None;
         }
         let base = p.base_level.max(0) as usize;
@@ -170,6 +178,8 @@ impl<'a> Fast<'a> {
             h,
             wf: w.map(|v| v as f32),
             hf: h.map(|v| v as f32),
+            wmax: w.iter().copied().max().unwrap_or(1) as f32,
+            hmax: h.iter().copied().max().unwrap_or(1) as f32,
             texels,
             mode: s.env.mode,
             base_format: s.base,
@@ -177,20 +187,28 @@ impl<'a> Fast<'a> {
         })
     }
 
-    /// s, t and w (the 1/(1/w) colours are multiply by) of 8 pixels of row
-    /// `fy` at `fx` (`TexShader::coord`: s and t divided by q). The planes
-    /// are copied out first so the lane loops are plain vector code.
-    #[allow(clippy::needless_range_loop)]
+    /// s, t and w (the 1/(1/w) colours are multiply by) of M pixels of
+    /// row `fy` at `fx` (`TexShader::coord`: s and t divided by q). The
+    /// planes are copied out first so the lane loops are plain vector code.
+    #[allow(clippy::needless_range_loop, clippy::type_complexity)]
     #[inline(always)]
-    fn coord8(&self, p: &[Plane], oow: &Plane, fx: &F, fy: f32) -> (F, F, F) {
+    fn coord<const M: usize>(
+        &self,
+        p: &[Plane],
+        oow: &Plane,
+        fx: &[f32; M],
+        fy: f32,
+    ) -> ([f32; M], [f32; M], [f32; M]) {
         let b = self.first;
-        let (ps, pt, pq, po) = (p[b], p[b + 1], p[b + 3], *oow);
+        // One bounds check for the four planes of the unit.
+        let pl = &p[b..b + 4];
+        let (ps, pt, pq, po) = (pl[0], pl[1], pl[3], *oow);
         let (vo, vq) = (eval8(po, fx, fy), eval8(pq, fx, fy));
         let (vs, vt) = (eval8(ps, fx, fy), eval8(pt, fx, fy));
-        let mut s = [0.0f32; N];
-        let mut t = [0.0f32; N];
-        let mut w = [0.0f32; N];
-        for l in 0..N {
+        let mut s = [0.0f32; M];
+        let mut t = [0.0f32; M];
+        let mut w = [0.0f32; M];
+        for l in 0..M {
             w[l] = 1.0 / vo[l];
             let iq = 1.0 / (vq[l] * w[l]);
             s[l] = vs[l] * w[l] * iq;
@@ -207,18 +225,45 @@ impl<'a> Fast<'a> {
         let fy = y as f32;
         let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
         // Each lane's coordinates, and 1/w for its colour.
-        let (s, t, pw) = self.coord8(p, oow, &fx, fy);
-        let lambda = if self.need_lod {
-            self.lod(p, oow, x, y, &fx, &s, &t)
+        let (s, t, pw) = self.coord(p, oow, &fx, fy);
+        // The levels, weights and filters: when x is even (the usual
+        // case) lane pairs share a quad, so the LOD and the level choice
+        // run once per quad (4 lanes; in 8 lanes LLVM computes the 4
+        // distinct values anyway, and shuffles them between the steps).
+        let (d1, d2, wm, lin, uniform) = if self.need_lod && x & 1 == 0 {
+            let lambda = self.lod_even(p, oow, y, &fx, &s, &t);
+            let (d1, d2, wm, lin) = self.levels(&lambda);
+            let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
+            let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+            let uniform = same(&d1, &lin);
+            (widei(&d1), widei(&d2), wide(&wm), wide(&lin), uniform)
         } else {
-            [0.0; N]
+            let lambda = if self.need_lod {
+                self.lod_odd(p, oow, x, y)
+            } else {
+                [0.0; N]
+            };
+            let (d1, d2, wm, lin) = self.levels(&lambda);
+            let uniform = same(&d1, &lin);
+            (d1, d2, wm, lin, uniform)
         };
-        let (d1, d2, wm, lin) = self.levels(&lambda);
-        let t1 = self.filter(&s, &t, &d1, &lin);
+        // Every lane's coordinates are of moderate size (not NaN) at the
+        // largest level, so at every level (|s·w| grows with w). The bits
+        // of |v| order as the values do, and a NaN's are above all of them:
+        // |v| < 2²¹ is bits(|v|) < bits(2²¹), one integer maximum of lanes.
+        let mut top = 0u32;
+        for l in 0..N {
+            let a = (s[l] * self.wmax).to_bits() & 0x7fff_ffff;
+            let b = (t[l] * self.hmax).to_bits() & 0x7fff_ffff;
+            top = top.max(a.max(b));
+        }
+        let small = top < 2_097_152.0f32.to_bits();
+        let t1 = self.filter(&s, &t, &d1, &lin, uniform, small);
         let two = wm.iter().fold(0, |a, &b| a | b) != 0;
         let mut tx = t1;
         if two {
-            let t2 = self.filter(&s, &t, &d2, &lin);
+            // d2 is uniform when d1 is (see `levels`).
+            let t2 = self.filter(&s, &t, &d2, &lin, uniform, small);
             for l in 0..N {
                 tx[l] = lerp_px(t1[l], t2[l], wm[l]);
             }
@@ -226,41 +271,60 @@ impl<'a> Fast<'a> {
         self.env(p, &pw, &fx, fy, &tx, out);
     }
 
-    /// The level of detail of each lane's quad (FINDINGS §6.3), from its
-    /// top-left pixel and that pixel's right and lower neighbours; `s`, `t`
-    /// are this row's coordinates at `fx`.
+    /// The level of detail of the 4 quads of a block at an even `x`
+    /// (FINDINGS §6.3: from each quad's top-left pixel and that pixel's
+    /// right and lower neighbours); `s`, `t` are this row's coordinates
+    /// at `fx`. Both pixel rows of the quads are one row each (this one
+    /// and the other, whose left pixels are evaluated at the same (x, y)
+    /// as the general path's per-quad evaluation), so they are the same
+    /// values.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn lod_even(&self, p: &[Plane], oow: &Plane, y: i32, fx: &F, s: &F, t: &F) -> Q {
+        let even = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j]) };
+        let odd = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j + 1]) };
+        let fy = y as f32;
+        let fxe = even(fx);
+        let (s00, t00, s10, t10, s01, t01) = if y & 1 == 0 {
+            let (ns, nt, _) = self.coord(p, oow, &fxe, fy + 1.0);
+            (even(s), even(t), odd(s), odd(t), ns, nt)
+        } else {
+            let (ps, pt, _) = self.coord(p, oow, fx, fy - 1.0);
+            (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
+        };
+        self.lambda(&s00, &t00, &s10, &t10, &s01, &t01)
+    }
+
+    /// The level of detail of each lane's quad at an odd `x` (lane l's
+    /// quad starts at x + l rounded down to even).
+    #[inline(always)]
+    fn lod_odd(&self, p: &[Plane], oow: &Plane, x: i32, y: i32) -> F {
+        let qy = (y & !1) as f32;
+        let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
+        let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
+        let (a, b, _) = self.coord(p, oow, &qx, qy);
+        let (c, d, _) = self.coord(p, oow, &qx1, qy);
+        let (e, f, _) = self.coord(p, oow, &qx, qy + 1.0);
+        self.lambda(&a, &b, &c, &d, &e, &f)
+    }
+
+    /// λ (`Sampler::lambda`) from a quad's top-left (00), top-right (10)
+    /// and bottom-left (01) coordinates, per lane.
     #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
-    fn lod(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, fx: &F, s: &F, t: &F) -> F {
-        // Lane l's quad starts at lane l & !1 when x is even.
-        let even = |v: &F| -> F { std::array::from_fn(|l| v[l & !1]) };
-        let odd = |v: &F| -> F { std::array::from_fn(|l| v[l | 1]) };
-        let fy = y as f32;
-        // The quads' top-left, top-right and bottom-left coordinates: when
-        // x is even, both pixel rows of the quads are one 8-lane row each
-        // (this one and the other), evaluated at the same (x, y) as the
-        // general path's per-quad evaluation, so they are the same values.
-        let (s00, t00, s10, t10, s01, t01) = if x & 1 == 0 {
-            if y & 1 == 0 {
-                let (ns, nt, _) = self.coord8(p, oow, fx, fy + 1.0);
-                (even(s), even(t), odd(s), odd(t), even(&ns), even(&nt))
-            } else {
-                let (ps, pt, _) = self.coord8(p, oow, fx, fy - 1.0);
-                (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
-            }
-        } else {
-            let qy = (y & !1) as f32;
-            let qx: F = std::array::from_fn(|l| ((x + l as i32) & !1) as f32);
-            let qx1: F = std::array::from_fn(|l| qx[l] + 1.0);
-            let (a, b, _) = self.coord8(p, oow, &qx, qy);
-            let (c, d, _) = self.coord8(p, oow, &qx1, qy);
-            let (e, f, _) = self.coord8(p, oow, &qx, qy + 1.0);
-            (a, b, c, d, e, f)
-        };
+    fn lambda<const M: usize>(
+        &self,
+        s00: &[f32; M],
+        t00: &[f32; M],
+        s10: &[f32; M],
+        t10: &[f32; M],
+        s01: &[f32; M],
+        t01: &[f32; M],
+    ) -> [f32; M] {
         let (sz0, sz1) = (self.size[0], self.size[1]);
         let (bias, lo, hi) = (self.bias, self.min_lod, self.max_lod);
-        let mut lambda = [0.0f32; N];
-        for l in 0..N {
+        let mut lambda = [0.0f32; M];
+        for l in 0..M {
             let dx0 = (s10[l] - s00[l]) * sz0;
             let dy0 = (s01[l] - s00[l]) * sz0;
             let dx1 = (t10[l] - t00[l]) * sz1;
@@ -270,7 +334,7 @@ impl<'a> Fast<'a> {
             let rx = dx0 * dx0 + dx1 * dx1;
             let ry = dy0 * dy0 + dy1 * dy1;
             let v = 0.5 * fast_log2(rx.max(ry)) + bias;
-            lambda[l] = v.max(lo).min(hi);
+            lambda[l] = min_c(max_c(v, lo), hi);
         }
         lambda
     }
@@ -289,40 +353,43 @@ impl<'a> Fast<'a> {
     /// - a magnified lane's d2 is never used: its weight is 0.
     #[allow(clippy::needless_range_loop, clippy::type_complexity)]
     #[inline(always)]
-    fn levels(&self, lambda: &F) -> ([i32; N], [i32; N], [u32; N], [u32; N]) {
-        let mut a = [0.0f32; N];
-        let mut b = [0.0f32; N];
-        let mut w = [0u32; N];
+    fn levels<const M: usize>(
+        &self,
+        lambda: &[f32; M],
+    ) -> ([i32; M], [i32; M], [u32; M], [u32; M]) {
+        let mut a = [0.0f32; M];
+        let mut b = [0.0f32; M];
+        let mut w = [0u32; M];
         let (base, q) = (self.base, self.q);
         let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
         match self.mip {
             Mip::None => {
-                a = [base; N];
-                b = [base; N];
+                a = [base; M];
+                b = [base; M];
             }
             Mip::Nearest => {
-                for l in 0..N {
-                    a[l] = ((base + lambda[l] + 0.5).ceil() - 1.0).max(base).min(q);
+                for l in 0..M {
+                    a[l] = min_c(max_c((base + lambda[l] + 0.5).ceil() - 1.0, base), q);
                 }
                 b = a;
             }
             Mip::Linear => {
-                for l in 0..N {
+                for l in 0..M {
                     let lm = lambda[l];
                     let lb = base + lm;
-                    let d = lb.floor().max(base);
-                    a[l] = d.min(q);
-                    b[l] = (d + 1.0).min(q);
+                    let d = max_c(lb.floor(), base);
+                    a[l] = min_c(d, q);
+                    b[l] = min_c(d + 1.0, q);
                     // Zero at the top and when magnified.
                     let keep = !((lb >= q) | (lm <= cs)) as u32;
                     w[l] = weight8(lm - lm.floor()) & keep.wrapping_neg();
                 }
             }
         }
-        let mut d1 = [0i32; N];
-        let mut d2 = [0i32; N];
-        let mut lin = [0u32; N];
-        for l in 0..N {
+        let mut d1 = [0i32; M];
+        let mut d2 = [0i32; M];
+        let mut lin = [0u32; M];
+        for l in 0..M {
             // Selected levels are integers in [base, q] ⊂ [0, 15].
             d1[l] = small_int(a[l]);
             d2[l] = small_int(b[l]);
@@ -337,24 +404,29 @@ impl<'a> Fast<'a> {
     /// one with equal corners and zero weights).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn filter(&self, s: &F, t: &F, d: &[i32; N], lin: &[u32; N]) -> [u32; N] {
+    fn filter(
+        &self,
+        s: &F,
+        t: &F,
+        d: &[i32; N],
+        lin: &[u32; N],
+        uniform: bool,
+        small: bool,
+    ) -> [u32; N] {
         // Usually every lane of a block reads the same level with the same
-        // filter: then the sizes and wrap modes are constants of the loops.
-        let mut diff = 0;
-        for l in 0..N {
-            diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
-        }
-        if diff == 0 {
+        // filter (`uniform`): then the sizes and wrap modes are constants
+        // of the loops.
+        if uniform {
             let k = d[0] as usize & (LEVELS - 1);
             return match (self.repeat, lin[0] != 0) {
-                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k),
-                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k),
-                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k),
-                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k),
-                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k),
-                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k),
-                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k),
-                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k),
+                ([true, true], true) => self.filter_at::<true, true, true>(s, t, k, small),
+                ([true, true], false) => self.filter_at::<true, true, false>(s, t, k, small),
+                ([true, false], true) => self.filter_at::<true, false, true>(s, t, k, small),
+                ([true, false], false) => self.filter_at::<true, false, false>(s, t, k, small),
+                ([false, true], true) => self.filter_at::<false, true, true>(s, t, k, small),
+                ([false, true], false) => self.filter_at::<false, true, false>(s, t, k, small),
+                ([false, false], true) => self.filter_at::<false, false, true>(s, t, k, small),
+                ([false, false], false) => self.filter_at::<false, false, false>(s, t, k, small),
             };
         }
         self.filter_mixed(s, t, d, lin)
@@ -393,6 +465,7 @@ impl<'a> Fast<'a> {
         s: &F,
         t: &F,
         k: usize,
+        small: bool,
     ) -> [u32; N] {
         let (w, wf, h, hf) = (self.w[k], self.wf[k], self.h[k], self.hf[k]);
         let tx = self.texels[k];
@@ -403,13 +476,7 @@ impl<'a> Fast<'a> {
         let mut ws = [0u32; N];
         let mut wt = [0u32; N];
         // Coordinates of moderate size (not NaN) take the float floor.
-        let lim = 2_097_152.0;
-        let mut big = 0u32;
-        for l in 0..N {
-            let ok = ((s[l] * wf).abs() < lim) & ((t[l] * hf).abs() < lim);
-            big |= !ok as u32;
-        }
-        if big == 0 {
+        if small {
             for l in 0..N {
                 (a0[l], a1[l], ws[l]) = axis_small(s[l], w, wf, RS, LIN);
                 (b0[l], b1[l], wt[l]) = axis_small(t[l], h, hf, RT, LIN);
@@ -436,10 +503,25 @@ impl<'a> Fast<'a> {
         if !LIN {
             return self.gather(tx, &i00);
         }
-        let ta = self.gather(tx, &i00);
-        let tb = self.gather(tx, &i10);
-        let tc = self.gather(tx, &i01);
-        let te = self.gather(tx, &i11);
+        // Usually every lane's second texel of a row is the one after its
+        // first in memory (not at the right edge: there REPEAT wraps to 0
+        // and CLAMP_TO_EDGE repeats the last): then each row's two texels
+        // are one 8-byte load, half the loads of four gathers.
+        let mut apart = 0u32;
+        for l in 0..N {
+            apart |= (a1[l] ^ a0[l].wrapping_add(1)) as u32;
+        }
+        let (ta, tb, tc, te) = if apart == 0 {
+            let (ta, tb) = self.pairs(tx, &i00);
+            let (tc, te) = self.pairs(tx, &i01);
+            (ta, tb, tc, te)
+        } else {
+            let ta = self.gather(tx, &i00);
+            let tb = self.gather(tx, &i10);
+            let tc = self.gather(tx, &i01);
+            let te = self.gather(tx, &i11);
+            (ta, tb, tc, te)
+        };
         let mut out = [0u32; N];
         for l in 0..N {
             out[l] = lerp_px(
@@ -464,12 +546,26 @@ impl<'a> Fast<'a> {
         std::array::from_fn(|l| texel(t, idx[l] as u32 as usize))
     }
 
+    /// [`pairs`], by vector loads and shuffles when the CPU has AVX2.
+    #[inline(always)]
+    fn pairs(&self, t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index and
+            // its successor are in bounds of `t` (the caller's indices,
+            // as for `pairs`).
+            return unsafe { pairs_avx2(t, idx) };
+        }
+        pairs(t, idx)
+    }
+
     /// The texture environment (`TexEnv::apply` for one stage) and the
     /// conversion of the fragment colour (`fragment_color` without colour
     /// sum or fog).
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn env(&self, p: &[Plane], pw: &F, fx: &F, fy: f32, t: &[u32; N], out: &mut [[u8; 4]; N]) {
+        let p = &p[..4];
         let mut cf = [[0.0f32; N]; 4];
         for k in 0..4 {
             if self.flat {
@@ -481,12 +577,11 @@ impl<'a> Fast<'a> {
                 }
             }
         }
-        let mut ct = [[0.0f32; N]; 4];
-        for k in 0..4 {
-            for l in 0..N {
-                ct[k][l] = ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0);
-            }
-        }
+        // Channel k of the texel (only the channels the environment uses
+        // are converted).
+        let ct = |k: usize| -> F {
+            std::array::from_fn(|l| ((t[l] >> (8 * k)) & 0xff) as i32 as f32 * (1.0 / 255.0))
+        };
         let base = if self.base_format == BaseFormat::Depth {
             BaseFormat::Luminance
         } else {
@@ -494,52 +589,47 @@ impl<'a> Fast<'a> {
         };
         let has_color = base != BaseFormat::Alpha;
         let has_alpha = !matches!(base, BaseFormat::Luminance | BaseFormat::Rgb);
-        let mut c = [[0.0f32; N]; 4];
+        // Whether the texture supplies channel k (colour or alpha).
+        let from_tex = |k: usize| if k < 3 { has_color } else { has_alpha };
+        // Channel-outer loops with the format tests outside them: every
+        // channel is one plain 8-lane loop (lane-outer loops with the tests
+        // inside vectorized across channels, with blends).
+        let mut c = cf;
         match self.mode {
             EnvMode::Modulate => {
-                for l in 0..N {
-                    for k in 0..3 {
-                        c[k][l] = if has_color {
-                            ct[k][l] * cf[k][l]
-                        } else {
-                            cf[k][l]
-                        };
+                for k in 0..4 {
+                    if from_tex(k) {
+                        let tk = ct(k);
+                        for l in 0..N {
+                            c[k][l] = tk[l] * cf[k][l];
+                        }
                     }
-                    c[3][l] = if has_alpha {
-                        ct[3][l] * cf[3][l]
-                    } else {
-                        cf[3][l]
-                    };
                 }
             }
             EnvMode::Replace => {
-                for l in 0..N {
-                    for k in 0..3 {
-                        c[k][l] = if has_color { ct[k][l] } else { cf[k][l] };
+                for k in 0..4 {
+                    if from_tex(k) {
+                        c[k] = ct(k);
                     }
-                    c[3][l] = if has_alpha { ct[3][l] } else { cf[3][l] };
                 }
             }
             _ => match self.base_format {
                 // DECAL (table 3.22; other formats pass the fragment on).
                 BaseFormat::Rgb => {
-                    for l in 0..N {
-                        for k in 0..3 {
-                            c[k][l] = ct[k][l];
-                        }
-                        c[3][l] = cf[3][l];
+                    for k in 0..3 {
+                        c[k] = ct(k);
                     }
                 }
                 BaseFormat::Rgba => {
-                    for l in 0..N {
-                        let at = ct[3][l];
-                        for k in 0..3 {
-                            c[k][l] = ct[k][l] * at + cf[k][l] * (1.0 - at);
+                    let at = ct(3);
+                    for k in 0..3 {
+                        let tk = ct(k);
+                        for l in 0..N {
+                            c[k][l] = tk[l] * at[l] + cf[k][l] * (1.0 - at[l]);
                         }
-                        c[3][l] = cf[3][l];
                     }
                 }
-                _ => c = cf,
+                _ => {}
             },
         }
         let mut u = [0u32; N];
@@ -558,12 +648,26 @@ impl<'a> Fast<'a> {
 /// Eight lanes of f32.
 type F = [f32; N];
 
-/// `Plane::eval` of 8 pixels of row `fy` at `fx`.
+/// One f32 per 2×2 quad of a block at an even x.
+type Q = [f32; N / 2];
+
+/// Whether every lane has the same level and filter.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn eval8(pl: Plane, fx: &F, fy: f32) -> F {
-    let mut o = [0.0f32; N];
-    for l in 0..N {
+fn same<const M: usize>(d: &[i32; M], lin: &[u32; M]) -> bool {
+    let mut diff = 0;
+    for l in 0..M {
+        diff |= (d[l] ^ d[0]) as u32 | (lin[l] ^ lin[0]);
+    }
+    diff == 0
+}
+
+/// `Plane::eval` of M pixels of row `fy` at `fx`.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn eval8<const M: usize>(pl: Plane, fx: &[f32; M], fy: f32) -> [f32; M] {
+    let mut o = [0.0f32; M];
+    for l in 0..M {
         o[l] = pl.eval(fx[l], fy);
     }
     o
@@ -577,6 +681,34 @@ fn texel(t: &[[u8; 4]], i: usize) -> u32 {
     // [0, h) (wrapped or clamped by `axis`/`axis_small`), and `Fast::new`
     // admits a level only if it holds at least w·h texels.
     u32::from_le_bytes(unsafe { *t.get_unchecked(i) })
+}
+
+/// Texels `idx[l]` and `idx[l] + 1` of a level for every lane, each
+/// index with its successor in the same row (`filter_at` checked
+/// `i1 = i0 + 1`, so idx + 1 = j·w + i0 + 1 is below w·h).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn pairs(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+    let mut v = [0u64; N];
+    for l in 0..N {
+        v[l] = texel_pair(t, idx[l] as u32 as usize);
+    }
+    (
+        std::array::from_fn(|l| v[l] as u32),
+        std::array::from_fn(|l| (v[l] >> 32) as u32),
+    )
+}
+
+/// Texels `i` and `i + 1` of a level as one little-endian u64 (texel `i`
+/// in the low half, as `texel` packs it).
+#[inline(always)]
+fn texel_pair(t: &[[u8; 4]], i: usize) -> u64 {
+    debug_assert!(i + 1 < t.len());
+    // SAFETY: the caller's i + 1 is below w·h (see `pairs`), which
+    // `Fast::new` checked is at most `t.len()`: the 8 bytes from texel i
+    // are inside `t` ([u8; 4] has alignment 1, the read is unaligned).
+    let b = unsafe { (t.as_ptr().add(i) as *const [u8; 8]).read_unaligned() };
+    u64::from_le_bytes(b)
 }
 
 /// Whether the CPU has AVX2 (the detection is cached by std).
@@ -613,6 +745,41 @@ unsafe fn gather_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> [u32; N] {
     }
 }
 
+/// [`pairs`] with AVX2: two lanes' 8-byte pairs per 128-bit load pair,
+/// then one shuffle picks the first texels and one the second ones (LLVM
+/// otherwise splits the u64s in general registers).
+///
+/// # Safety
+/// The CPU has AVX2 and every `idx[l] + 1` is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn pairs_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
+    use std::arch::x86_64::*;
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) + 1 < t.len()));
+    let p = t.as_ptr();
+    // SAFETY: every load reads the 8 bytes of texels idx[l] and
+    // idx[l] + 1, in bounds (the caller's contract; unaligned loads);
+    // __m256i and [u32; 8] have the same size.
+    unsafe {
+        let ld = |l: usize| _mm_loadl_epi64(p.add(idx[l] as u32 as usize) as *const __m128i);
+        let two = |l: usize| _mm_unpacklo_epi64(ld(l), ld(l + 1));
+        // 128-bit halves: lanes 0, 1 | 4, 5 and 2, 3 | 6, 7, so that the
+        // in-half shuffles below leave the lanes in order.
+        let lo = _mm256_castsi128_si256(two(0));
+        let v0 = _mm256_inserti128_si256::<1>(lo, two(4));
+        let lo = _mm256_castsi128_si256(two(2));
+        let v1 = _mm256_inserti128_si256::<1>(lo, two(6));
+        let (f0, f1) = (_mm256_castsi256_ps(v0), _mm256_castsi256_ps(v1));
+        let a = _mm256_castps_si256(_mm256_shuffle_ps::<0x88>(f0, f1));
+        let b = _mm256_castps_si256(_mm256_shuffle_ps::<0xdd>(f0, f1));
+        (
+            std::mem::transmute::<__m256i, [u32; N]>(a),
+            std::mem::transmute::<__m256i, [u32; N]>(b),
+        )
+    }
+}
+
 /// `fast_log2` of sample.rs without branches.
 #[inline(always)]
 fn fast_log2(x: f32) -> f32 {
@@ -630,6 +797,30 @@ fn fast_log2(x: f32) -> f32 {
 #[inline(always)]
 fn sel(c: bool, a: f32, b: f32) -> f32 {
     f32::from_bits(sel_u(c, a.to_bits(), b.to_bits()))
+}
+
+/// `x.max(c)` for a `c` that is not NaN (a NaN `x` gives `c`, as
+/// `f32::max` does): one `maxps`, where `f32::max` of a runtime `c` adds
+/// a NaN test and a blend. Of two zeros it returns `c`, whose sign no
+/// caller's result depends on (λ and the level numbers only feed
+/// comparisons, floors and integer conversions, which treat −0 as +0).
+#[inline(always)]
+fn max_c(x: f32, c: f32) -> f32 {
+    if x > c {
+        x
+    } else {
+        c
+    }
+}
+
+/// `x.min(c)` for a `c` that is not NaN (see [`max_c`]).
+#[inline(always)]
+fn min_c(x: f32, c: f32) -> f32 {
+    if x < c {
+        x
+    } else {
+        c
+    }
 }
 
 /// [`sel`] of integers.
@@ -702,10 +893,19 @@ fn axis_small(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u3
     let s = if repeat { s } else { s.clamp(0.0, 1.0) };
     let u = s * nf;
     let ul = u - 0.5;
+    // The clamps are `f32::clamp` and `Ord::clamp` without their
+    // `min <= max` assertions (n ≥ 1), whose panic branches kept the
+    // CLAMP_TO_EDGE lane loops scalar.
     let ul = if repeat {
         ul
     } else {
-        ul.clamp(0.0, (n - 1) as f32)
+        let hi = (n - 1) as f32;
+        let ul = if ul < 0.0 { 0.0 } else { ul };
+        if ul > hi {
+            hi
+        } else {
+            ul
+        }
     };
     let u = if lin { ul } else { u };
     let f = u.floor();
@@ -716,7 +916,7 @@ fn axis_small(s: f32, n: i32, nf: f32, repeat: bool, lin: bool) -> (i32, i32, u3
         if repeat {
             i & (n - 1)
         } else {
-            i.clamp(0, n - 1)
+            i.max(0).min(n - 1)
         }
     };
     (wrap(i0), wrap(i1), w)
@@ -756,6 +956,40 @@ mod tests {
         }
         assert_eq!(lerp_px(0xffff_ffff, 0xffff_ffff, 0), 0xffff_ffff);
         assert_eq!(lerp_px(0, 0xffff_ffff, 256), 0xffff_ffff);
+    }
+
+    #[test]
+    fn texel_pair_is_two_texels() {
+        let t: Vec<[u8; 4]> = (0..64u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let idx: [i32; N] = [0, 5, 17, 62, 31, 1, 40, 8];
+        let (a, b) = pairs(&t, &idx);
+        for l in 0..N {
+            let i = idx[l] as usize;
+            assert_eq!((a[l], b[l]), (texel(&t, i), texel(&t, i + 1)));
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_pairs_are_pairs() {
+        if !has_avx2() {
+            return;
+        }
+        let t: Vec<[u8; 4]> = (0..1000u32)
+            .map(|i| (i * 2_654_435_761).to_le_bytes())
+            .collect();
+        let mut r = 4321u32;
+        for _ in 0..1000 {
+            let idx: [i32; N] = std::array::from_fn(|_| {
+                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+                ((r >> 8) % (t.len() as u32 - 1)) as i32
+            });
+            // SAFETY: the CPU has AVX2 (checked above); indices + 1 < t.len().
+            let got = unsafe { pairs_avx2(&t, &idx) };
+            assert_eq!(got, pairs(&t, &idx));
+        }
     }
 
     #[cfg(target_arch = "x86_64")]
