@@ -32,7 +32,7 @@ pub(super) fn fits_ops(st: &FragState) -> bool {
     st.fog.is_none()
         && st.alpha_test.is_none()
         && st.logic_op.is_none()
-        && st.blend.is_none_or(|b| LinearBlend::new(&b).is_some())
+        && st.blend.is_none_or(|b| LinearBlend::exists(&b))
         && !st.varyings.color_sum
         && st.stipple.is_none()
         // An occlusion query counts in the generic path's write_color.
@@ -50,9 +50,13 @@ pub(super) fn raster_tri(
     r: Rect,
     flat: Option<[u8; 4]>,
 ) {
-    let flat = flat.map(u32::from_le_bytes);
-    let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
-    run(t, st, tile, r, Plain { t, p, flat, w })
+    match flat {
+        Some(c) => run(t, st, tile, r, Flat(u32::from_le_bytes(c))),
+        None => {
+            let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
+            run(t, st, tile, r, Smooth { t, p, w })
+        }
+    }
 }
 
 /// The colours of a block of 8 pixels from `x` in row `fy` (`fx`: the
@@ -63,23 +67,31 @@ pub(super) trait Shade: Copy {
     fn shade(&self, x: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK];
 }
 
-/// Untextured: the flat colour or the smooth one.
+/// Untextured, flat: the converted colour. Flat and smooth are two types
+/// (not an `Option` matched per block) so that each has its own loop.
 #[derive(Clone, Copy)]
-struct Plain<'a> {
+struct Flat(u32);
+
+impl Shade for Flat {
+    #[inline(always)]
+    fn shade(&self, _: i32, _: f32, _: &[f32; BLOCK], _: bool) -> [u32; BLOCK] {
+        [self.0; BLOCK]
+    }
+}
+
+/// Untextured, smooth: the colour planes.
+#[derive(Clone, Copy)]
+struct Smooth<'a> {
     t: &'a Tri,
     p: &'a [Plane],
-    flat: Option<u32>,
     /// The constant 1/w, if it is constant.
     w: Option<f32>,
 }
 
-impl Shade for Plain<'_> {
+impl Shade for Smooth<'_> {
     #[inline(always)]
     fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK] {
-        match self.flat {
-            Some(c) => [c; BLOCK],
-            None => smooth(self.t, self.p, fx, fy, self.w, simd),
-        }
+        smooth(self.t, self.p, fx, fy, self.w, simd)
     }
 }
 
@@ -114,13 +126,47 @@ pub(super) fn raster_tri_tex(
 }
 
 /// Rasterizes `t` within `r` with the per-fragment operations of `st`,
-/// 8 pixels at a time. The uniform state (depth function, stencil
-/// function and operations, blend) is matched once per block, so each arm
-/// is straight-line lane code the compiler turns into vector instructions.
-// Lane loops index several per-lane arrays at once.
-#[allow(clippy::needless_range_loop)]
+/// 8 pixels at a time: by `avx2::run` where the CPU has AVX2 (and the
+/// edge values fit 32 bits, as they do but for huge triangles on large
+/// tiles), else by the portable loop.
 #[inline(always)]
 fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
+    let Some(cover) = Cover::new(&t.edges, &r) else {
+        return;
+    };
+    let sten = st.stencil.as_ref().map(StencilBlock::new);
+    let blend = st.blend.as_ref().and_then(Blender::new);
+    #[cfg(target_arch = "x86_64")]
+    if avx2_available()
+        && cover.narrow
+        // The AVX2 loop reads the depth and stencil buffers unchecked
+        // where the colour index is in range.
+        && (!st.depth_test || tile.depth.len() == tile.color.len())
+        && (sten.is_none() || tile.stencil.len() == tile.color.len())
+    {
+        // SAFETY: the CPU has AVX2 and FMA (`avx2_available`).
+        return unsafe { avx2::run(t, st, tile, r, shade, &cover, blend.as_ref(), sten.as_ref()) };
+    }
+    run_portable(t, st, tile, r, shade, &cover, blend.as_ref(), sten.as_ref())
+}
+
+/// The portable form of [`run`]. The uniform state (depth function,
+/// stencil function and operations, blend) is matched once per block, so
+/// each arm is straight-line lane code the compiler turns into vector
+/// instructions.
+// Lane loops index several per-lane arrays at once.
+#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[inline(always)]
+fn run_portable(
+    t: &Tri,
+    st: &FragState,
+    tile: &mut Tile,
+    r: Rect,
+    shade: impl Shade,
+    cover: &Cover,
+    blend: Option<&Blender>,
+    sten: Option<&StencilBlock>,
+) {
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
     let Tile {
         color,
@@ -130,22 +176,17 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
     } = tile;
     let ztest = st.depth_test.then_some(st.depth_func);
     let write_z = st.depth_test && st.depth_write;
-    let sten = st.stencil.as_ref().map(StencilBlock::new);
     let cmask = st.color_mask;
-    let blend = st.blend.as_ref().and_then(Blender::new);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
-    let simd = avx2_available();
-    let Some(cover) = Cover::new(&t.edges, &r) else {
-        return;
-    };
+    let simd = false;
     for y in r.y0..r.y1 {
-        let mut v = cover.row(&t.edges, r.x0, y);
+        let mut v = cover.row(r.x0, y);
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
         let mut x = r.x0;
         while x < r.x1 {
             let n = ((r.x1 - x) as usize).min(BLOCK);
-            let mut m = cover.block(&mut v, n, simd);
+            let mut m = cover.block(&mut v, n);
             let bx = x;
             let i0 = (row + x as isize) as usize;
             x += BLOCK as i32;
@@ -157,7 +198,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
                 let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
-                tail(t, st, bufs, i0, bx, fy, &m, shade, blend.as_ref(), simd);
+                tail(t, st, bufs, i0, bx, fy, &m, shade, blend, simd);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
@@ -165,19 +206,19 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 fx[l] = bx as f32 + lanes[l];
             }
             let z = match ztest {
-                Some(_) => zvals(&t.z, &fx, fy, simd),
+                Some(_) => zvals(&t.z, &fx, fy),
                 None => [0; BLOCK],
             };
-            if let Some(s) = &sten {
+            if let Some(s) = sten {
                 // The stencil test and its operations with the depth
                 // result (§4.1.5–4.1.6).
                 let sb: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
                 let d = ztest
                     .map(|_| <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap());
-                s.run(sb, d, ztest, write_z, &z, &mut m, simd);
+                s.run(sb, d, ztest, write_z, &z, &mut m);
             } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
-                depth_block(f, &z, d, write_z, &mut m, simd);
+                depth_block(f, &z, d, write_z, &mut m);
             }
             // No colour to write (a stencil or depth-only pass): no
             // shading either.
@@ -186,11 +227,11 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             }
             let c = shade.shade(bx, fy, &fx, simd);
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
-            let c = match &blend {
+            let c = match blend {
                 Some(b) => b.apply(&c, cb, simd),
                 None => c,
             };
-            write_block(cb, &c, &m, cmask, simd);
+            write_block(cb, &c, &m, cmask);
         }
     }
 }
@@ -204,13 +245,7 @@ fn avx2_available() -> bool {
 /// The block's depth values: unorm24 of the z plane.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32, simd: bool) -> [u32; BLOCK] {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::zvals(zp, fx, fy) };
-    }
-    let _ = simd;
+fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
     let mut z = [0u32; BLOCK];
     for l in 0..BLOCK {
         z[l] = unorm24_v(zp.eval(fx[l], fy));
@@ -228,14 +263,7 @@ fn depth_block(
     d: &mut [u32; BLOCK],
     write: bool,
     m: &mut [u32; BLOCK],
-    simd: bool,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::depth(f, z, d, write, m) };
-    }
-    let _ = simd;
     let pass = compare(f, z, d);
     for l in 0..BLOCK {
         m[l] &= pass[l];
@@ -250,13 +278,7 @@ fn depth_block(
 /// The masked colour write: lanes in `m`, bytes in `cmask`.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32, simd: bool) {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::write(cb, c, m, cmask) };
-    }
-    let _ = simd;
+fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32) {
     for l in 0..BLOCK {
         let w = m[l] & cmask;
         cb[l] = (c[l] & w) | (cb[l] & !w);
@@ -264,18 +286,17 @@ fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask:
 }
 
 /// The edge tests of a triangle over one rectangle (its bounding box in a
-/// tile). An edge that the whole rectangle is inside of is dropped (its
-/// lanes all pass); the others are evaluated in 32 bits when their values
-/// over the rectangle fit (an edge crossing a tile spans at most
-/// |a|·w + |b|·h), else in 64 bits as set up. Signs, and so coverage, are
-/// the set-up edge functions' exactly.
+/// tile). An edge that the whole rectangle is inside of is dropped (made
+/// zero: its lanes all pass); the others are evaluated in 32 bits when
+/// their values over the rectangle fit (an edge crossing a tile spans at
+/// most |a|·w + |b|·h), else in 64 bits. Signs, and so coverage, are the
+/// set-up edge functions' exactly.
 struct Cover {
-    /// Per-lane offsets a·l of each edge (0 for dropped edges).
+    /// The edges, divided by 256 where that keeps their signs (see
+    /// [`Cover::new`]); zero for dropped edges.
+    e: [super::setup::Edge; 3],
+    /// Per-lane offsets a·l of each edge, for the 32-bit lanes.
     o32: [[i32; BLOCK]; 3],
-    o64: [[i64; BLOCK]; 3],
-    /// a·BLOCK of each edge.
-    step: [i64; 3],
-    active: [bool; 3],
     narrow: bool,
 }
 
@@ -289,9 +310,21 @@ enum RowVals {
 impl Cover {
     /// None when the rectangle is wholly outside an edge.
     fn new(edges: &[super::setup::Edge; 3], r: &Rect) -> Option<Self> {
-        let mut active = [true; 3];
         let mut narrow = true;
-        for (i, e) in edges.iter().enumerate() {
+        let mut e = *edges;
+        for e in &mut e {
+            // Set-up edges have a and b in whole pixels (multiples of 256),
+            // E = 256·k + c with k = (a·x + b·y)/256 an integer, so
+            // E ≥ 0 ⟺ k ≥ −c/256 ⟺ k + ⌊c/256⌋ ≥ 0: the same sign with
+            // values 256 times smaller, which fit 32 bits even for
+            // full-window triangles.
+            if e.a % 256 == 0 && e.b % 256 == 0 {
+                *e = super::setup::Edge {
+                    a: e.a / 256,
+                    b: e.b / 256,
+                    c: e.c >> 8,
+                };
+            }
             // E is linear, so its extremes over the rectangle are at
             // corners: the first corner's value plus the negative (for
             // the minimum) or positive (maximum) steps across it.
@@ -303,33 +336,24 @@ impl Cover {
             let lo = c0 + dx.min(0) + dy.min(0);
             let hi = c0 + dx.max(0) + dy.max(0);
             if lo >= 0 {
-                active[i] = false;
+                *e = super::setup::Edge { a: 0, b: 0, c: 0 };
             } else if hi < 0 {
                 return None;
             } else if lo.abs().max(hi.abs()) + e.a.abs() * 2 * BLOCK as i64 >= 1 << 31 {
                 narrow = false;
             }
         }
-        let a = |i: usize| if active[i] { edges[i].a } else { 0 };
         Some(Cover {
-            o32: std::array::from_fn(|i| std::array::from_fn(|l| (a(i) * l as i64) as i32)),
-            o64: std::array::from_fn(|i| std::array::from_fn(|l| a(i) * l as i64)),
-            step: std::array::from_fn(|i| a(i) * BLOCK as i64),
-            active,
+            e,
+            o32: std::array::from_fn(|i| std::array::from_fn(|l| (e[i].a * l as i64) as i32)),
             narrow,
         })
     }
 
     /// The edge values at (x, y), the start of a row.
     #[inline(always)]
-    fn row(&self, edges: &[super::setup::Edge; 3], x: i32, y: i32) -> RowVals {
-        let v: [i64; 3] = std::array::from_fn(|i| {
-            if self.active[i] {
-                edges[i].eval(x, y)
-            } else {
-                0
-            }
-        });
+    fn row(&self, x: i32, y: i32) -> RowVals {
+        let v: [i64; 3] = std::array::from_fn(|i| self.e[i].eval(x, y));
         if self.narrow {
             RowVals::Narrow(v.map(|v| v as i32))
         } else {
@@ -337,40 +361,40 @@ impl Cover {
         }
     }
 
+    /// The 32-bit edge values at (x, y) (for a `narrow` cover).
+    #[inline(always)]
+    fn row32(&self, x: i32, y: i32) -> [i32; 3] {
+        std::array::from_fn(|i| self.e[i].eval(x, y) as i32)
+    }
+
     /// The coverage masks of the block at `v` (its first `n` lanes in the
     /// rectangle), stepping `v` to the next block.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn block(&self, v: &mut RowVals, n: usize, simd: bool) -> [u32; BLOCK] {
+    fn block(&self, v: &mut RowVals, n: usize) -> [u32; BLOCK] {
         let mut m = [0u32; BLOCK];
+        let step = |i: usize| self.e[i].a * BLOCK as i64;
         match v {
             RowVals::Narrow(v) => {
-                #[cfg(target_arch = "x86_64")]
-                if simd {
-                    // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-                    m = unsafe { avx2::cover(v, &self.o32, &LANES_BELOW[n]) };
-                }
-                if !simd || cfg!(not(target_arch = "x86_64")) {
-                    let o = &self.o32;
-                    for l in 0..BLOCK {
-                        let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
-                        m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
-                    }
+                let o = &self.o32;
+                for l in 0..BLOCK {
+                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
                 }
                 // The step past the rectangle's last block may leave the
                 // range; that value is never used.
                 for i in 0..3 {
-                    v[i] = v[i].wrapping_add(self.step[i] as i32);
+                    v[i] = v[i].wrapping_add(step(i) as i32);
                 }
             }
             RowVals::Wide(v) => {
-                let o = &self.o64;
                 for l in 0..BLOCK {
-                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    let e = |i: usize| v[i] + self.e[i].a * l as i64;
+                    let s = e(0) | e(1) | e(2);
                     m[l] = (((!s as u64) >> 63) as u32).wrapping_neg() & LANES_BELOW[n][l];
                 }
                 for i in 0..3 {
-                    v[i] += self.step[i];
+                    v[i] += step(i);
                 }
             }
         }
@@ -452,14 +476,7 @@ impl StencilBlock {
         write_z: bool,
         z: &[u32; BLOCK],
         m: &mut [u32; BLOCK],
-        simd: bool,
     ) {
-        #[cfg(target_arch = "x86_64")]
-        if simd {
-            // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-            return unsafe { avx2::stencil(&self.s, self.writes, sb, d, ztest, write_z, z, m) };
-        }
-        let _ = simd;
         let s = &self.s;
         let v: [u32; BLOCK] = std::array::from_fn(|l| sb[l] as u32);
         let vm = s.value_mask as u32;
@@ -554,7 +571,10 @@ fn smooth(
 /// nearest even; so the results are identical.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{CompareFunc, Plane, StencilOp, StencilState, Tri, BLOCK};
+    use super::{
+        Blender, CompareFunc, Cover, FragState, Plane, Rect, Shade, StencilBlock, StencilOp,
+        StencilState, Tile, Tri, BLOCK,
+    };
     use std::arch::x86_64::*;
 
     #[inline(always)]
@@ -569,36 +589,194 @@ mod avx2 {
         unsafe { _mm256_storeu_si256(v.as_mut_ptr() as *mut __m256i, x) }
     }
 
-    /// `Cover::block`'s 32-bit lanes: inside iff no edge value is negative.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn cover(v: &[i32; 3], o: &[[i32; BLOCK]; 3], below: &[u32; BLOCK]) -> [u32; BLOCK] {
-        // SAFETY: each `o[i]` is 8 i32s, read unaligned.
-        let oi = |i: usize| unsafe { _mm256_loadu_si256(o[i].as_ptr() as *const __m256i) };
-        let e = |i: usize| _mm256_add_epi32(_mm256_set1_epi32(v[i]), oi(i));
-        let s = _mm256_or_si256(_mm256_or_si256(e(0), e(1)), e(2));
-        let mut m = [0u32; BLOCK];
-        store(
-            &mut m,
-            _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), load(below)),
-        );
-        m
+    /// `super::run` on AVX2, for 32-bit edge values (`cover.narrow`) and
+    /// depth and stencil buffers as long as the colour buffer (both
+    /// checked by the caller). The block's masks, edge values and pixels
+    /// stay in registers; the depth function is a type parameter (the
+    /// commonest two as their compare, see [`run_depth`]), so the block
+    /// loop is straight-line code for them.
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn run<S: Shade>(
+        t: &Tri,
+        st: &FragState,
+        tile: &mut Tile,
+        r: Rect,
+        shade: S,
+        cover: &Cover,
+        blend: Option<&Blender>,
+        sten: Option<&StencilBlock>,
+    ) {
+        let args = (t, st, tile, r, shade, cover, blend, sten);
+        match st.depth_test.then_some(st.depth_func) {
+            None => run_depth::<S, NO_DEPTH>(args),
+            Some(CompareFunc::Less) => run_depth::<S, LESS>(args),
+            Some(CompareFunc::Lequal) => run_depth::<S, LEQUAL>(args),
+            Some(_) => run_depth::<S, OTHER>(args),
+        }
     }
 
-    /// `unorm24_v` of the z plane on the block's lanes.
+    /// `run_depth`'s depth-test forms.
+    const NO_DEPTH: u8 = 0;
+    const LESS: u8 = 1;
+    const LEQUAL: u8 = 2;
+    /// Any function, matched per block.
+    const OTHER: u8 = 3;
+
+    type RunArgs<'a, 'b, S> = (
+        &'a Tri,
+        &'a FragState,
+        &'b mut Tile,
+        Rect,
+        S,
+        &'a Cover,
+        Option<&'a Blender>,
+        Option<&'a StencilBlock>,
+    );
+
+    /// [`run`] with the depth test `D`.
+    #[target_feature(enable = "avx2,fma")]
+    fn run_depth<S: Shade, const D: u8>(
+        (t, st, tile, r, shade, cover, blend, sten): RunArgs<'_, '_, S>,
+    ) {
+        let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
+        let Tile {
+            color,
+            depth,
+            stencil,
+            ..
+        } = tile;
+        let len = color.len();
+        let ztest = st.depth_test.then_some(st.depth_func);
+        let write_z = st.depth_test && st.depth_write;
+        let cmask = st.color_mask;
+        let cm = _mm256_set1_epi32(cmask as i32);
+        let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        let eight = _mm256_set1_epi32(BLOCK as i32);
+        let x1 = _mm256_set1_epi32(r.x1);
+        // Narrow: a·l and a·8 fit 32 bits; the step past the rectangle's
+        // last block may wrap, and that value is never used.
+        let a: [__m256i; 3] = std::array::from_fn(|i| _mm256_set1_epi32(cover.e[i].a as i32));
+        let o = a.map(|a| _mm256_mullo_epi32(a, lanes));
+        let step = a.map(|a| _mm256_slli_epi32::<3>(a));
+        let zp = &t.z;
+        let (zdx, za0, zdy) = (
+            _mm256_set1_ps(zp.dadx),
+            _mm256_set1_ps(zp.a0),
+            _mm256_set1_ps(zp.dady),
+        );
+        for y in r.y0..r.y1 {
+            let v = cover.row32(r.x0, y);
+            let mut e: [__m256i; 3] =
+                std::array::from_fn(|i| _mm256_add_epi32(_mm256_set1_epi32(v[i]), o[i]));
+            let fy = y as f32;
+            let vy = _mm256_set1_ps(fy);
+            let row = ((y - ty0) * tw - tx0) as isize;
+            let mut xv = _mm256_add_epi32(_mm256_set1_epi32(r.x0), lanes);
+            let mut x = r.x0;
+            while x < r.x1 {
+                // Inside iff no edge value is negative, and in the rectangle.
+                let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+                let mut m =
+                    _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), _mm256_cmpgt_epi32(x1, xv));
+                let (bx, bxv) = (x, xv);
+                x += BLOCK as i32;
+                xv = _mm256_add_epi32(xv, eight);
+                for i in 0..3 {
+                    e[i] = _mm256_add_epi32(e[i], step[i]);
+                }
+                if _mm256_testz_si256(m, m) != 0 {
+                    continue;
+                }
+                let i0 = (row + bx as isize) as usize;
+                if i0 + BLOCK > len {
+                    let mut ma = [0u32; BLOCK];
+                    store(&mut ma, m);
+                    let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
+                    super::tail(t, st, bufs, i0, bx, fy, &ma, shade, blend, true);
+                    continue;
+                }
+                // The pixels' x: `bx as f32 + l` in the portable loop, the
+                // same exact integers (coordinates are below
+                // context::MAX_SIZE = 16384 < 2^24).
+                let fxv = _mm256_cvtepi32_ps(bxv);
+                let zv = if D == NO_DEPTH {
+                    _mm256_setzero_si256()
+                } else {
+                    zvals(zdx, za0, zdy, fxv, vy)
+                };
+                if let Some(sb) = sten {
+                    // The stencil test and its operations with the depth
+                    // result (§4.1.5–4.1.6).
+                    let (mut ma, mut za) = ([0u32; BLOCK], [0u32; BLOCK]);
+                    store(&mut ma, m);
+                    store(&mut za, zv);
+                    let sbuf: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
+                    let d = ztest.map(|_| {
+                        <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap()
+                    });
+                    stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, &za, &mut ma);
+                    m = load(&ma);
+                } else if D != NO_DEPTH {
+                    // SAFETY: i0 + 8 <= len, the depth buffer's length
+                    // (checked by the caller with the depth test on).
+                    let dp = unsafe { depth.as_mut_ptr().add(i0) } as *mut __m256i;
+                    // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
+                    let dv = unsafe { _mm256_loadu_si256(dp) };
+                    let pass = match D {
+                        LESS => _mm256_cmpgt_epi32(dv, zv),
+                        LEQUAL => {
+                            _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), _mm256_set1_epi32(-1))
+                        }
+                        _ => compare(st.depth_func, zv, dv),
+                    };
+                    m = _mm256_and_si256(m, pass);
+                    if write_z {
+                        // SAFETY: as the load.
+                        unsafe { _mm256_storeu_si256(dp, select(m, zv, dv)) };
+                    }
+                }
+                // No colour to write (a stencil or depth-only pass): no
+                // shading either.
+                if cmask == 0 || _mm256_testz_si256(m, m) != 0 {
+                    continue;
+                }
+                let mut fx = [0.0f32; BLOCK];
+                // SAFETY: `fx` is 8 floats, written unaligned.
+                unsafe { _mm256_storeu_ps(fx.as_mut_ptr(), fxv) };
+                let c = load(&shade.shade(bx, fy, &fx, true));
+                // SAFETY: i0 + 8 <= len, the colour buffer's length.
+                let cp = unsafe { color.as_mut_ptr().add(i0) } as *mut __m256i;
+                // SAFETY: 8 u32s in the buffer from `cp`, unaligned.
+                let dc = unsafe { _mm256_loadu_si256(cp) };
+                let c = match blend {
+                    None => c,
+                    Some(Blender::Over) => blend_v(true, c, dc),
+                    Some(Blender::Additive) => blend_v(false, c, dc),
+                    Some(Blender::Linear(lb)) => {
+                        let (mut sa, mut da) = ([0u32; BLOCK], [0u32; BLOCK]);
+                        store(&mut sa, c);
+                        store(&mut da, dc);
+                        load(&lb.apply(&sa, &da))
+                    }
+                };
+                let w = _mm256_and_si256(m, cm);
+                // SAFETY: as the load.
+                unsafe { _mm256_storeu_si256(cp, select(w, c, dc)) };
+            }
+        }
+    }
+
+    /// `unorm24_v` of the z plane at the lanes (x, y).
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    pub(super) fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
-        // SAFETY: `fx` is 8 floats, read unaligned.
-        let x = unsafe { _mm256_loadu_ps(fx.as_ptr()) };
-        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dadx), x, _mm256_set1_ps(zp.a0));
-        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dady), _mm256_set1_ps(fy), v);
+    fn zvals(dadx: __m256, a0: __m256, dady: __m256, x: __m256, y: __m256) -> __m256i {
+        let v = _mm256_fmadd_ps(dadx, x, a0);
+        let v = _mm256_fmadd_ps(dady, y, v);
         let v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
         let v = _mm256_mul_ps(v, _mm256_set1_ps(16_777_215.0));
         let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
-        let mut z = [0u32; BLOCK];
-        store(&mut z, _mm256_cvtps_epi32(v));
-        z
+        _mm256_cvtps_epi32(v)
     }
 
     /// `super::compare` (a incoming, b stored; values below 2^31).
@@ -629,7 +807,7 @@ mod avx2 {
     #[target_feature(enable = "avx2")]
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn stencil(
+    fn stencil_block(
         s: &StencilState,
         writes: bool,
         sb: &mut [u8; BLOCK],
@@ -680,40 +858,6 @@ mod avx2 {
         }
     }
 
-    /// `depth_block`: 24-bit values, so the signed compares are exact.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn depth(
-        f: CompareFunc,
-        z: &[u32; BLOCK],
-        d: &mut [u32; BLOCK],
-        write: bool,
-        m: &mut [u32; BLOCK],
-    ) {
-        let (zv, dv) = (load(z), load(d));
-        let pass = compare(f, zv, dv);
-        let mv = _mm256_and_si256(load(m), pass);
-        store(m, mv);
-        if write {
-            store(
-                d,
-                _mm256_or_si256(_mm256_and_si256(zv, mv), _mm256_andnot_si256(mv, dv)),
-            );
-        }
-    }
-
-    /// `write_block`.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn write(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32) {
-        let w = _mm256_and_si256(load(m), _mm256_set1_epi32(cmask as i32));
-        let o = _mm256_or_si256(
-            _mm256_and_si256(load(c), w),
-            _mm256_andnot_si256(w, load(cb)),
-        );
-        store(cb, o);
-    }
-
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     pub(super) fn smooth(
@@ -761,14 +905,16 @@ mod avx2 {
     #[target_feature(enable = "avx2")]
     #[inline]
     pub(super) fn blend(over: bool, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
-        // SAFETY: `s` and `d` are 8 u32s, read unaligned.
-        let (sv, dv) = unsafe {
-            (
-                _mm256_loadu_si256(s.as_ptr() as *const __m256i),
-                _mm256_loadu_si256(d.as_ptr() as *const __m256i),
-            )
-        };
-        let o = if over {
+        let mut out = [0u32; BLOCK];
+        store(&mut out, blend_v(over, load(s), load(d)));
+        out
+    }
+
+    /// [`blend`] on registers.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn blend_v(over: bool, sv: __m256i, dv: __m256i) -> __m256i {
+        if over {
             let z = _mm256_setzero_si256();
             let (c128, c255) = (_mm256_set1_epi16(128), _mm256_set1_epi16(255));
             let mul8 = |x: __m256i, y: __m256i| {
@@ -786,11 +932,7 @@ mod avx2 {
             _mm256_packus_epi16(lo, hi)
         } else {
             _mm256_adds_epu8(sv, dv)
-        };
-        let mut out = [0u32; BLOCK];
-        // SAFETY: `out` is 8 u32s, written unaligned.
-        unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, o) };
-        out
+        }
     }
 }
 
@@ -841,12 +983,11 @@ enum Blender {
 impl Blender {
     fn new(b: &Blend) -> Option<Self> {
         use BlendFactor::*;
-        let lb = LinearBlend::new(b)?;
         let same = |s, d| b.src_rgb == s && b.src_a == s && b.dst_rgb == d && b.dst_a == d;
         Some(match b.eq {
             BlendEq::Add if same(SrcAlpha, OneMinusSrcAlpha) => Blender::Over,
             BlendEq::Add if same(One, One) => Blender::Additive,
-            _ => Blender::Linear(lb),
+            _ => Blender::Linear(LinearBlend::new(b)?),
         })
     }
 
@@ -926,6 +1067,12 @@ struct LinearBlend {
 }
 
 impl LinearBlend {
+    /// Whether [`LinearBlend::new`] has a form for `b` (without building
+    /// it): GL_SRC_ALPHA_SATURATE is linear on alpha only.
+    fn exists(b: &Blend) -> bool {
+        b.src_rgb != BlendFactor::SrcAlphaSaturate && b.dst_rgb != BlendFactor::SrcAlphaSaturate
+    }
+
     fn new(b: &Blend) -> Option<Self> {
         let k = |f: BlendFactor, ch: usize| -> Option<[i32; 5]> {
             let c = b.color[ch] as i32;
@@ -1045,6 +1192,7 @@ mod tests {
                         eq,
                         color: [10, 128, 250, 77],
                     };
+                    assert_eq!(LinearBlend::new(&b).is_some(), LinearBlend::exists(&b));
                     let Some(lb) = LinearBlend::new(&b) else {
                         assert!(sf == SrcAlphaSaturate || df == SrcAlphaSaturate);
                         continue;
