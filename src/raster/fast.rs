@@ -54,6 +54,8 @@ pub(super) fn raster_tri(
         Some(c) => run(t, st, tile, r, Flat(u32::from_le_bytes(c))),
         None => {
             let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
+            // The four colour planes as an array: no bounds checks per block.
+            let p: &[Plane; 4] = p[..4].try_into().unwrap();
             run(t, st, tile, r, Smooth { t, p, w })
         }
     }
@@ -83,7 +85,7 @@ impl Shade for Flat {
 #[derive(Clone, Copy)]
 struct Smooth<'a> {
     t: &'a Tri,
-    p: &'a [Plane],
+    p: &'a [Plane; 4],
     /// The constant 1/w, if it is constant.
     w: Option<f32>,
 }
@@ -179,14 +181,26 @@ fn run_portable(
     let cmask = st.color_mask;
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
     let simd = false;
+    let o = cover.offsets();
+    let skips = Cover::skips(&r);
     for y in r.y0..r.y1 {
-        let mut v = cover.row(r.x0, y);
+        let mut v64 = cover.row64(r.x0, y);
+        let (mut x, mut x_end) = (r.x0, r.x1);
+        if skips {
+            // Only the blocks that may be covered.
+            let (kx, end) = cover.span(v64.map(|v| v as f64), r.x1 - r.x0);
+            for i in 0..3 {
+                v64[i] += cover.e[i].a * kx as i64;
+            }
+            x += kx;
+            x_end = r.x0 + end;
+        }
+        let mut v = cover.vals(v64);
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
-        let mut x = r.x0;
-        while x < r.x1 {
+        while x < x_end {
             let n = ((r.x1 - x) as usize).min(BLOCK);
-            let mut m = cover.block(&mut v, n);
+            let mut m = cover.block(&mut v, n, &o);
             let bx = x;
             let i0 = (row + x as isize) as usize;
             x += BLOCK as i32;
@@ -295,9 +309,14 @@ struct Cover {
     /// The edges, divided by 256 where that keeps their signs (see
     /// [`Cover::new`]); zero for dropped edges.
     e: [super::setup::Edge; 3],
-    /// Per-lane offsets a·l of each edge, for the 32-bit lanes.
-    o32: [[i32; BLOCK]; 3],
     narrow: bool,
+    /// −1/a of the edges whose value grows along a row (a > 0), where a
+    /// row's covered run starts; 0 for the others. See [`Cover::span`].
+    neg_inv_a: [f64; 3],
+    /// 1/−a of the edges whose value falls along a row (a < 0), where the
+    /// run ends, and 0 for the others, which add +∞ instead (`end_inf`).
+    inv_neg_a: [f64; 3],
+    end_inf: [f64; 3],
 }
 
 /// An edge's values along a row: 32-bit or 64-bit.
@@ -318,10 +337,12 @@ impl Cover {
             // E ≥ 0 ⟺ k ≥ −c/256 ⟺ k + ⌊c/256⌋ ≥ 0: the same sign with
             // values 256 times smaller, which fit 32 bits even for
             // full-window triangles.
-            if e.a % 256 == 0 && e.b % 256 == 0 {
+            if (e.a | e.b) & 255 == 0 {
+                // (Exact shifts: a and b are multiples of 256, c rounds
+                // down.)
                 *e = super::setup::Edge {
-                    a: e.a / 256,
-                    b: e.b / 256,
+                    a: e.a >> 8,
+                    b: e.b >> 8,
                     c: e.c >> 8,
                 };
             }
@@ -343,17 +364,63 @@ impl Cover {
                 narrow = false;
             }
         }
+        let neg_inv_a = e.map(|e| if e.a > 0 { -1.0 / e.a as f64 } else { 0.0 });
+        let inv_neg_a = e.map(|e| if e.a < 0 { 1.0 / -e.a as f64 } else { 0.0 });
+        let end_inf = e.map(|e| if e.a < 0 { 0.0 } else { f64::INFINITY });
         Some(Cover {
             e,
-            o32: std::array::from_fn(|i| std::array::from_fn(|l| (e[i].a * l as i64) as i32)),
             narrow,
+            neg_inv_a,
+            inv_neg_a,
+            end_inf,
         })
     }
 
-    /// The edge values at (x, y), the start of a row.
+    /// Whether rows of `r` are worth [`Cover::span`]: wider than two
+    /// blocks (on narrower ones it costs more than the empty blocks).
     #[inline(always)]
-    fn row(&self, x: i32, y: i32) -> RowVals {
-        let v: [i64; 3] = std::array::from_fn(|i| self.e[i].eval(x, y));
+    fn skips(r: &Rect) -> bool {
+        r.x1 - r.x0 > 2 * BLOCK as i32
+    }
+
+    /// The pixels of a row of `width` pixels (`v`: the edge values at its
+    /// first pixel) that may be covered: from 8k (whole blocks before it
+    /// hold none) to `end` (exclusive). An edge with a > 0 and v < 0 is
+    /// first inside at pixel s = ⌈−v/a⌉; t = `v·(−1/a)` in f64 is within
+    /// 2^-40 of −v/a while it is below `width` (at most 256), so
+    /// 8k ≤ t − 1 < s for k = ⌊(t − 1)/8⌋; and t ≥ `width` means
+    /// s ≥ `width` > 8k for k = ⌊(width − 1)/8⌋. Likewise an edge with
+    /// a < 0 is last inside at ⌊v/−a⌋ < ⌊t'⌋ + 2 for its t' = `v·(1/−a)`.
+    #[inline(always)]
+    fn span(&self, v: [f64; 3], width: i32) -> (i32, i32) {
+        // Plain compares: no value is NaN (v and the factors are finite).
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        let min = |a: f64, b: f64| if a < b { a } else { b };
+        let (n, r, inf) = (&self.neg_inv_a, &self.inv_neg_a, &self.end_inf);
+        let w = width as f64;
+        let t = max(max(v[0] * n[0], v[1] * n[1]), v[2] * n[2]);
+        // (× 1/8 is exact, and truncation floors the non-negative value.)
+        let k = (max(min(t, w) - 1.0, 0.0) * 0.125) as i32;
+        let e = |i: usize| v[i] * r[i] + inf[i];
+        let t = min(min(e(0), e(1)), e(2));
+        let end = max(min(t.floor() + 2.0, w), 0.0) as i32;
+        (k * BLOCK as i32, end)
+    }
+
+    /// Per-lane offsets a·l of each edge, for the 32-bit lanes.
+    fn offsets(&self) -> [[i32; BLOCK]; 3] {
+        std::array::from_fn(|i| std::array::from_fn(|l| (self.e[i].a * l as i64) as i32))
+    }
+
+    /// The edge values at (x, y).
+    #[inline(always)]
+    fn row64(&self, x: i32, y: i32) -> [i64; 3] {
+        std::array::from_fn(|i| self.e[i].eval(x, y))
+    }
+
+    /// Edge values `v` in the cover's width.
+    #[inline(always)]
+    fn vals(&self, v: [i64; 3]) -> RowVals {
         if self.narrow {
             RowVals::Narrow(v.map(|v| v as i32))
         } else {
@@ -368,15 +435,14 @@ impl Cover {
     }
 
     /// The coverage masks of the block at `v` (its first `n` lanes in the
-    /// rectangle), stepping `v` to the next block.
+    /// rectangle; `o`: [`Cover::offsets`]), stepping `v` to the next block.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn block(&self, v: &mut RowVals, n: usize) -> [u32; BLOCK] {
+    fn block(&self, v: &mut RowVals, n: usize, o: &[[i32; BLOCK]; 3]) -> [u32; BLOCK] {
         let mut m = [0u32; BLOCK];
         let step = |i: usize| self.e[i].a * BLOCK as i64;
         match v {
             RowVals::Narrow(v) => {
-                let o = &self.o32;
                 for l in 0..BLOCK {
                     let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
                     m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
@@ -531,7 +597,7 @@ fn stencil_op(op: StencilOp, v: &[u32; BLOCK], reference: u32) -> [u32; BLOCK] {
 #[inline(always)]
 fn smooth(
     t: &Tri,
-    p: &[Plane],
+    p: &[Plane; 4],
     fx: &[f32; BLOCK],
     fy: f32,
     w: Option<f32>,
@@ -608,19 +674,19 @@ mod avx2 {
         sten: Option<&StencilBlock>,
     ) {
         let args = (t, st, tile, r, shade, cover, blend, sten);
-        match st.depth_test.then_some(st.depth_func) {
-            None => run_depth::<S, NO_DEPTH>(args),
-            Some(CompareFunc::Less) => run_depth::<S, LESS>(args),
-            Some(CompareFunc::Lequal) => run_depth::<S, LEQUAL>(args),
-            Some(_) => run_depth::<S, OTHER>(args),
+        match (st.depth_test.then_some(st.depth_func), st.depth_write) {
+            (None, _) => run_depth::<S, NO_DEPTH>(args),
+            (Some(CompareFunc::Less), true) => run_depth::<S, LESS_WRITE>(args),
+            (Some(CompareFunc::Lequal), true) => run_depth::<S, LEQUAL_WRITE>(args),
+            (Some(_), _) => run_depth::<S, OTHER>(args),
         }
     }
 
-    /// `run_depth`'s depth-test forms.
+    /// `run_depth`'s depth-test forms: none, GL_LESS or GL_LEQUAL with the
+    /// depth write, any function with or without it (matched per block).
     const NO_DEPTH: u8 = 0;
-    const LESS: u8 = 1;
-    const LEQUAL: u8 = 2;
-    /// Any function, matched per block.
+    const LESS_WRITE: u8 = 1;
+    const LEQUAL_WRITE: u8 = 2;
     const OTHER: u8 = 3;
 
     type RunArgs<'a, 'b, S> = (
@@ -665,16 +731,36 @@ mod avx2 {
             _mm256_set1_ps(zp.a0),
             _mm256_set1_ps(zp.dady),
         );
+        // The edge values at the first pixel of a row, stepped by b from
+        // row to row, and to the first block by a (32-bit wrapping
+        // arithmetic gives the exact values, which fit).
+        let mut v_row = cover.row32(r.x0, r.y0);
+        let (ea, eb) = (cover.e.map(|e| e.a as i32), cover.e.map(|e| e.b as i32));
+        let mut row = ((r.y0 - ty0) * tw - tx0) as isize;
+        let skips = Cover::skips(&r);
         for y in r.y0..r.y1 {
-            let v = cover.row32(r.x0, y);
+            let mut v = v_row;
+            for i in 0..3 {
+                v_row[i] = v_row[i].wrapping_add(eb[i]);
+            }
+            let (mut x, mut x_end) = (r.x0, r.x1);
+            if skips {
+                // Only the blocks that may be covered.
+                let (kx, end) = cover.span(v.map(|v| v as f64), r.x1 - r.x0);
+                for i in 0..3 {
+                    v[i] = v[i].wrapping_add(ea[i].wrapping_mul(kx));
+                }
+                x += kx;
+                x_end = r.x0 + end;
+            }
             let mut e: [__m256i; 3] =
                 std::array::from_fn(|i| _mm256_add_epi32(_mm256_set1_epi32(v[i]), o[i]));
+            let this_row = row;
+            row += tw as isize;
             let fy = y as f32;
             let vy = _mm256_set1_ps(fy);
-            let row = ((y - ty0) * tw - tx0) as isize;
-            let mut xv = _mm256_add_epi32(_mm256_set1_epi32(r.x0), lanes);
-            let mut x = r.x0;
-            while x < r.x1 {
+            let mut xv = _mm256_add_epi32(_mm256_set1_epi32(x), lanes);
+            while x < x_end {
                 // Inside iff no edge value is negative, and in the rectangle.
                 let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
                 let mut m =
@@ -685,10 +771,10 @@ mod avx2 {
                 for i in 0..3 {
                     e[i] = _mm256_add_epi32(e[i], step[i]);
                 }
-                if _mm256_testz_si256(m, m) != 0 {
+                if none(m) {
                     continue;
                 }
-                let i0 = (row + bx as isize) as usize;
+                let i0 = (this_row + bx as isize) as usize;
                 if i0 + BLOCK > len {
                     let mut ma = [0u32; BLOCK];
                     store(&mut ma, m);
@@ -724,21 +810,21 @@ mod avx2 {
                     // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
                     let dv = unsafe { _mm256_loadu_si256(dp) };
                     let pass = match D {
-                        LESS => _mm256_cmpgt_epi32(dv, zv),
-                        LEQUAL => {
+                        LESS_WRITE => _mm256_cmpgt_epi32(dv, zv),
+                        LEQUAL_WRITE => {
                             _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), _mm256_set1_epi32(-1))
                         }
                         _ => compare(st.depth_func, zv, dv),
                     };
                     m = _mm256_and_si256(m, pass);
-                    if write_z {
+                    if D != OTHER || write_z {
                         // SAFETY: as the load.
                         unsafe { _mm256_storeu_si256(dp, select(m, zv, dv)) };
                     }
                 }
                 // No colour to write (a stencil or depth-only pass): no
                 // shading either.
-                if cmask == 0 || _mm256_testz_si256(m, m) != 0 {
+                if cmask == 0 || none(m) {
                     continue;
                 }
                 let mut fx = [0.0f32; BLOCK];
@@ -765,6 +851,15 @@ mod avx2 {
                 unsafe { _mm256_storeu_si256(cp, select(w, c, dc)) };
             }
         }
+    }
+
+    /// Whether no lane of the mask `m` (each all ones or zeros) is set. The
+    /// sign bits by `movemask`: LLVM turns `_mm256_testz_si256` on masks
+    /// into a longer reduction.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn none(m: __m256i) -> bool {
+        _mm256_movemask_ps(_mm256_castsi256_ps(m)) == 0
     }
 
     /// `unorm24_v` of the z plane at the lanes (x, y).
@@ -862,7 +957,7 @@ mod avx2 {
     #[inline]
     pub(super) fn smooth(
         t: &Tri,
-        p: &[Plane],
+        p: &[Plane; 4],
         fx: &[f32; BLOCK],
         fy: f32,
         w: Option<f32>,
@@ -884,7 +979,7 @@ mod avx2 {
             _mm256_set1_ps(255.0),
         );
         let mut c = _mm256_setzero_si256();
-        for (k, pl) in p[..4].iter().enumerate() {
+        for (k, pl) in p.iter().enumerate() {
             let v = _mm256_mul_ps(eval(pl), w);
             let v = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(v, zero), one), s255);
             let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
@@ -1144,6 +1239,99 @@ impl LinearBlend {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `Cover`'s block masks, with the edges divided by 256 and in 32-bit
+    /// lanes (when they fit) or 64-bit ones, and the span of a row it
+    /// limits the blocks to, against the set-up edge
+    /// functions themselves, over random triangles from a few pixels to
+    /// far past any window (subpixel coordinates up to ±2^30) and random
+    /// rectangles.
+    #[test]
+    fn cover_is_the_edge_functions() {
+        let mut x = 0x9E37_79B9u32;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            x
+        };
+        let (mut narrow, mut only_wide, mut inside, mut skipped) = (0, 0, 0, 0);
+        for k in 0..3000 {
+            let span = 1i64 << (10 + k % 21);
+            let mut v = |far: bool| {
+                // The first vertex near the rectangles, so that long
+                // edges cross them too.
+                if far {
+                    (rnd() as i64 % span) - span / 2 + 16 * 256
+                } else {
+                    (rnd() % (128 * 256)) as i64
+                }
+            };
+            let (sx, sy) = ([v(false), v(true), v(true)], [v(false), v(true), v(true)]);
+            let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
+            let mut edges = super::super::setup::make_edges(&sx, &sy, area > 0);
+            if k % 7 == 0 {
+                // Not whole pixels: the undivided form.
+                edges[0].a += 1;
+            }
+            let (x0, y0) = ((rnd() % 64) as i32, (rnd() % 64) as i32);
+            let r = Rect {
+                x0,
+                y0,
+                x1: x0 + 1 + (rnd() % 64) as i32,
+                y1: y0 + 1 + (rnd() % 64) as i32,
+            };
+            let want = |x: i32, y: i32| edges.iter().all(|e| e.eval(x, y) >= 0);
+            let Some(c) = Cover::new(&edges, &r) else {
+                for y in r.y0..r.y1 {
+                    for x in r.x0..r.x1 {
+                        assert!(!want(x, y), "culled but ({x}, {y}) is inside");
+                    }
+                }
+                continue;
+            };
+            only_wide += !c.narrow as usize;
+            let forms = [c.narrow.then_some(true), Some(false)];
+            for narrow_form in forms.into_iter().flatten() {
+                let c = Cover {
+                    narrow: narrow_form,
+                    ..c
+                };
+                narrow += narrow_form as usize;
+                let o = c.offsets();
+                for y in r.y0..r.y1 {
+                    // The pixels outside `span` are not covered.
+                    let (kx, end) = c.span(c.row64(r.x0, y).map(|v| v as f64), r.x1 - r.x0);
+                    assert!(kx % BLOCK as i32 == 0 && kx >= 0 && end <= r.x1 - r.x0);
+                    skipped += (kx + (r.x1 - r.x0 - end)) as usize;
+                    for px in r.x0..r.x1 {
+                        if px < r.x0 + kx || px >= r.x0 + end {
+                            assert!(!want(px, y), "outside the span: ({px}, {y})");
+                        }
+                    }
+                    let mut v = c.vals(c.row64(r.x0, y));
+                    let mut x = r.x0;
+                    while x < r.x1 {
+                        let n = ((r.x1 - x) as usize).min(BLOCK);
+                        let m = c.block(&mut v, n, &o);
+                        for l in 0..BLOCK {
+                            let px = x + l as i32;
+                            let w = px < r.x1 && want(px, y);
+                            inside += w as usize;
+                            assert_eq!(m[l] != 0, w, "({px}, {y}) narrow {narrow_form}");
+                        }
+                        x += BLOCK as i32;
+                    }
+                }
+            }
+        }
+        // Both forms ran (the 64-bit one on every rectangle, and alone
+        // where the values do not fit 32 bits), on covered pixels.
+        assert!(
+            narrow > 300 && only_wide > 50 && inside > 100_000 && skipped > 1000,
+            "{narrow} {only_wide} {inside} {skipped}"
+        );
+    }
 
     /// Every factor pair and equation against `fragment::blend` on a
     /// spread of colours.
