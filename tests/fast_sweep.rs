@@ -3,9 +3,10 @@
 //! mask, stencil function, reference, masks and the three operations,
 //! blend factors and equations (every linear factor, the constant colour),
 //! colour masks, flat and smooth shading, perspective and orthographic
-//! triangles. The alpha test with GL_ALWAYS changes nothing but routes
-//! every triangle through the generic path, so the two renders must give
-//! bit-identical colour, depth and stencil buffers.
+//! triangles, on 16- and 64-pixel tiles. The alpha test with GL_ALWAYS
+//! changes nothing but routes every triangle through the generic path, so
+//! the two renders must give bit-identical colour, depth and stencil
+//! buffers.
 
 mod common;
 
@@ -180,7 +181,9 @@ fn render(seed: u64, generic: bool) -> Buffers {
         .depth_bits(24)
         .stencil_bits(8)
         .threads(2)
-        .tile_size(16)
+        // Small tiles put many triangle edges through tiles; large ones
+        // give the kernel rows long enough to limit to the edges' span.
+        .tile_size(if seed % 2 == 0 { 16 } else { 64 })
         .build()
         .unwrap();
     if generic {

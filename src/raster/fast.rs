@@ -2,15 +2,19 @@
 //! test, logic op, colour sum, polygon stipple or occlusion query — the
 //! depth test (any function, with or without the write), the stencil test
 //! and its operations, linear blending and the colour mask. A block of 8
-//! pixels is tested, shaded, blended and written with whole-block selects;
-//! the uniform state is matched once per block, and the steps the compiler
-//! would vectorize across a pixel's channels have explicit AVX2 forms
-//! (`mod avx2`). Textured triangles the 8-lane textured kernel handles
-//! (textured/fast.rs) run through the same loop with that kernel as their
-//! shading. The arithmetic is the generic path's
+//! pixels is tested, shaded, blended and written with whole-block selects.
+//! Where the CPU has AVX2, `avx2::run` keeps a block's masks, edge values
+//! and pixels in registers, with the depth test as a type parameter (none,
+//! GL_LESS or GL_LEQUAL with the write, any other) and flat and smooth
+//! shading as two types, so the commonest blocks are straight-line code;
+//! elsewhere `run_portable` matches the uniform state once per block.
+//! Both divide the edges by 256 (same signs, 32-bit lanes even for
+//! full-window triangles, `Cover`) and limit long rows to the span the
+//! edges allow (`Cover::span`). Textured triangles the 8-lane textured
+//! kernel handles (textured/fast.rs) run through the same loops with that
+//! kernel as their shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
-//! (tests/invariance.rs, tests/textured_fast.rs).
-
+//! (tests/fast_sweep.rs, tests/invariance.rs, tests/textured_fast.rs).
 use super::fragment::{mul8, Blend, BlendEq, FragState, StencilOp, StencilState};
 use super::setup::{Plane, Rect, Tri};
 use super::{unorm24_v, unorm8_v, BLOCK};
@@ -376,11 +380,12 @@ impl Cover {
         })
     }
 
-    /// Whether rows of `r` are worth [`Cover::span`]: wider than two
-    /// blocks (on narrower ones it costs more than the empty blocks).
+    /// Whether rows of `r` are worth [`Cover::span`]: wider than five
+    /// blocks (it costs about as much as four empty blocks, so on narrower
+    /// rows, as most of glxgears' are, it costs more than it saves).
     #[inline(always)]
     fn skips(r: &Rect) -> bool {
-        r.x1 - r.x0 > 2 * BLOCK as i32
+        r.x1 - r.x0 > 5 * BLOCK as i32
     }
 
     /// The pixels of a row of `width` pixels (`v`: the edge values at its
