@@ -183,7 +183,7 @@ fn render(seed: u64, generic: bool) -> Buffers {
         .threads(2)
         // Small tiles put many triangle edges through tiles; large ones
         // give the kernel rows long enough to limit to the edges' span.
-        .tile_size(if seed % 2 == 0 { 16 } else { 64 })
+        .tile_size(if seed.is_multiple_of(2) { 16 } else { 64 })
         .build()
         .unwrap();
     if generic {

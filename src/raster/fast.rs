@@ -15,6 +15,7 @@
 //! kernel as their shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
 //! (tests/fast_sweep.rs, tests/invariance.rs, tests/textured_fast.rs).
+
 use super::fragment::{mul8, Blend, BlendEq, FragState, StencilOp, StencilState};
 use super::setup::{Plane, Rect, Tri};
 use super::{unorm24_v, unorm8_v, BLOCK};
@@ -1252,6 +1253,7 @@ mod tests {
     /// far past any window (subpixel coordinates up to ±2^30) and random
     /// rectangles.
     #[test]
+    #[allow(clippy::needless_range_loop)]
     fn cover_is_the_edge_functions() {
         let mut x = 0x9E37_79B9u32;
         let mut rnd = move || {
