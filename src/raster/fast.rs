@@ -800,15 +800,11 @@ mod avx2 {
                 if let Some(sb) = sten {
                     // The stencil test and its operations with the depth
                     // result (§4.1.5–4.1.6).
-                    let (mut ma, mut za) = ([0u32; BLOCK], [0u32; BLOCK]);
-                    store(&mut ma, m);
-                    store(&mut za, zv);
                     let sbuf: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
                     let d = ztest.map(|_| {
                         <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap()
                     });
-                    stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, &za, &mut ma);
-                    m = load(&ma);
+                    m = stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, zv, m);
                 } else if D != NO_DEPTH {
                     // SAFETY: i0 + 8 <= len, the depth buffer's length
                     // (checked by the caller with the depth test on).
@@ -904,7 +900,9 @@ mod avx2 {
         unsafe { _mm256_or_si256(_mm256_and_si256(x, m), _mm256_andnot_si256(m, y)) }
     }
 
-    /// `StencilBlock::run`: the same tests, operations and selects.
+    /// `StencilBlock::run`: the same tests, operations and selects, on
+    /// the depth values `zv` and the covered lanes `mv`; returns the lanes
+    /// that pass.
     #[target_feature(enable = "avx2")]
     #[inline]
     #[allow(clippy::too_many_arguments)]
@@ -915,20 +913,18 @@ mod avx2 {
         d: Option<&mut [u32; BLOCK]>,
         ztest: Option<CompareFunc>,
         write_z: bool,
-        z: &[u32; BLOCK],
-        m: &mut [u32; BLOCK],
-    ) {
+        zv: __m256i,
+        mv: __m256i,
+    ) -> __m256i {
         // SAFETY: `sb` is 8 bytes, read unaligned.
         let v = _mm256_cvtepu8_epi32(unsafe { _mm_loadl_epi64(sb.as_ptr() as *const __m128i) });
         let vm = _mm256_set1_epi32(s.value_mask as i32);
         let r = _mm256_set1_epi32((s.reference & s.value_mask) as i32);
         let spass = compare(s.func, r, _mm256_and_si256(v, vm));
-        let zv = load(z);
         let zpass = match (ztest, &d) {
             (Some(f), Some(d)) => compare(f, zv, load(d)),
             _ => _mm256_set1_epi32(-1),
         };
-        let mv = load(m);
         if writes {
             let c255 = _mm256_set1_epi32(255);
             let one = _mm256_set1_epi32(1);
@@ -945,18 +941,23 @@ mod avx2 {
             let nz = select(zpass, op(s.ops[2]), op(s.ops[1]));
             let n = select(spass, nz, op(s.ops[0]));
             let w = select(_mm256_set1_epi32(s.write_mask as i32), n, v);
-            let mut out = [0u32; BLOCK];
-            store(&mut out, select(mv, w, v));
-            for (b, o) in sb.iter_mut().zip(out) {
-                *b = o as u8;
-            }
+            // Each lane's low byte (`as u8`), in lane order: bytes 0, 4,
+            // 8, 12 of each 128-bit half, then the halves' first words.
+            let lo_bytes = _mm256_setr_epi8(
+                0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 4, 8, 12, -1, -1,
+                -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+            );
+            let b = _mm256_shuffle_epi8(select(mv, w, v), lo_bytes);
+            let b = _mm_unpacklo_epi32(_mm256_castsi256_si128(b), _mm256_extracti128_si256::<1>(b));
+            // SAFETY: `sb` is 8 bytes, written unaligned.
+            unsafe { _mm_storel_epi64(sb.as_mut_ptr() as *mut __m128i, b) };
         }
         let mv = _mm256_and_si256(mv, _mm256_and_si256(spass, zpass));
-        store(m, mv);
         if let (true, Some(d)) = (write_z, d) {
             let dv = load(d);
             store(d, select(mv, zv, dv));
         }
+        mv
     }
 
     #[target_feature(enable = "avx2,fma")]
