@@ -2,14 +2,19 @@
 //! test, logic op, colour sum, polygon stipple or occlusion query — the
 //! depth test (any function, with or without the write), the stencil test
 //! and its operations, linear blending and the colour mask. A block of 8
-//! pixels is tested, shaded, blended and written with whole-block selects;
-//! the uniform state is matched once per block, and the steps the compiler
-//! would vectorize across a pixel's channels have explicit AVX2 forms
-//! (`mod avx2`). Textured triangles the 8-lane textured kernel handles
-//! (textured/fast.rs) run through the same loop with that kernel as their
-//! shading. The arithmetic is the generic path's
+//! pixels is tested, shaded, blended and written with whole-block selects.
+//! Where the CPU has AVX2, `avx2::run` keeps a block's masks, edge values
+//! and pixels in registers, with the depth test as a type parameter (none,
+//! GL_LESS or GL_LEQUAL with the write, any other) and flat and smooth
+//! shading as two types, so the commonest blocks are straight-line code;
+//! elsewhere `run_portable` matches the uniform state once per block.
+//! Both divide the edges by 256 (same signs, 32-bit lanes even for
+//! full-window triangles, `Cover`) and limit long rows to the span the
+//! edges allow (`Cover::span`). Textured triangles the 8-lane textured
+//! kernel handles (textured/fast.rs) run through the same loops with that
+//! kernel as their shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
-//! (tests/invariance.rs, tests/textured_fast.rs).
+//! (tests/fast_sweep.rs, tests/invariance.rs, tests/textured_fast.rs).
 
 use super::fragment::{mul8, Blend, BlendEq, FragState, StencilOp, StencilState};
 use super::setup::{Plane, Rect, Tri};
@@ -32,7 +37,7 @@ pub(super) fn fits_ops(st: &FragState) -> bool {
     st.fog.is_none()
         && st.alpha_test.is_none()
         && st.logic_op.is_none()
-        && st.blend.is_none_or(|b| LinearBlend::new(&b).is_some())
+        && st.blend.is_none_or(|b| LinearBlend::exists(&b))
         && !st.varyings.color_sum
         && st.stipple.is_none()
         // An occlusion query counts in the generic path's write_color.
@@ -50,9 +55,15 @@ pub(super) fn raster_tri(
     r: Rect,
     flat: Option<[u8; 4]>,
 ) {
-    let flat = flat.map(u32::from_le_bytes);
-    let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
-    run(t, st, tile, r, Plain { t, p, flat, w })
+    match flat {
+        Some(c) => run(t, st, tile, r, Flat(u32::from_le_bytes(c))),
+        None => {
+            let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
+            // The four colour planes as an array: no bounds checks per block.
+            let p: &[Plane; 4] = p[..4].try_into().unwrap();
+            run(t, st, tile, r, Smooth { t, p, w })
+        }
+    }
 }
 
 /// The colours of a block of 8 pixels from `x` in row `fy` (`fx`: the
@@ -63,23 +74,31 @@ pub(super) trait Shade: Copy {
     fn shade(&self, x: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK];
 }
 
-/// Untextured: the flat colour or the smooth one.
+/// Untextured, flat: the converted colour. Flat and smooth are two types
+/// (not an `Option` matched per block) so that each has its own loop.
 #[derive(Clone, Copy)]
-struct Plain<'a> {
+struct Flat(u32);
+
+impl Shade for Flat {
+    #[inline(always)]
+    fn shade(&self, _: i32, _: f32, _: &[f32; BLOCK], _: bool) -> [u32; BLOCK] {
+        [self.0; BLOCK]
+    }
+}
+
+/// Untextured, smooth: the colour planes.
+#[derive(Clone, Copy)]
+struct Smooth<'a> {
     t: &'a Tri,
-    p: &'a [Plane],
-    flat: Option<u32>,
+    p: &'a [Plane; 4],
     /// The constant 1/w, if it is constant.
     w: Option<f32>,
 }
 
-impl Shade for Plain<'_> {
+impl Shade for Smooth<'_> {
     #[inline(always)]
     fn shade(&self, _: i32, fy: f32, fx: &[f32; BLOCK], simd: bool) -> [u32; BLOCK] {
-        match self.flat {
-            Some(c) => [c; BLOCK],
-            None => smooth(self.t, self.p, fx, fy, self.w, simd),
-        }
+        smooth(self.t, self.p, fx, fy, self.w, simd)
     }
 }
 
@@ -114,13 +133,47 @@ pub(super) fn raster_tri_tex(
 }
 
 /// Rasterizes `t` within `r` with the per-fragment operations of `st`,
-/// 8 pixels at a time. The uniform state (depth function, stencil
-/// function and operations, blend) is matched once per block, so each arm
-/// is straight-line lane code the compiler turns into vector instructions.
-// Lane loops index several per-lane arrays at once.
-#[allow(clippy::needless_range_loop)]
+/// 8 pixels at a time: by `avx2::run` where the CPU has AVX2 (and the
+/// edge values fit 32 bits, as they do but for huge triangles on large
+/// tiles), else by the portable loop.
 #[inline(always)]
 fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
+    let Some(cover) = Cover::new(&t.edges, &r) else {
+        return;
+    };
+    let sten = st.stencil.as_ref().map(StencilBlock::new);
+    let blend = st.blend.as_ref().and_then(Blender::new);
+    #[cfg(target_arch = "x86_64")]
+    if avx2_available()
+        && cover.narrow
+        // The AVX2 loop reads the depth and stencil buffers unchecked
+        // where the colour index is in range.
+        && (!st.depth_test || tile.depth.len() == tile.color.len())
+        && (sten.is_none() || tile.stencil.len() == tile.color.len())
+    {
+        // SAFETY: the CPU has AVX2 and FMA (`avx2_available`).
+        return unsafe { avx2::run(t, st, tile, r, shade, &cover, blend.as_ref(), sten.as_ref()) };
+    }
+    run_portable(t, st, tile, r, shade, &cover, blend.as_ref(), sten.as_ref())
+}
+
+/// The portable form of [`run`]. The uniform state (depth function,
+/// stencil function and operations, blend) is matched once per block, so
+/// each arm is straight-line lane code the compiler turns into vector
+/// instructions.
+// Lane loops index several per-lane arrays at once.
+#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
+#[inline(always)]
+fn run_portable(
+    t: &Tri,
+    st: &FragState,
+    tile: &mut Tile,
+    r: Rect,
+    shade: impl Shade,
+    cover: &Cover,
+    blend: Option<&Blender>,
+    sten: Option<&StencilBlock>,
+) {
     let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
     let Tile {
         color,
@@ -130,22 +183,29 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
     } = tile;
     let ztest = st.depth_test.then_some(st.depth_func);
     let write_z = st.depth_test && st.depth_write;
-    let sten = st.stencil.as_ref().map(StencilBlock::new);
     let cmask = st.color_mask;
-    let blend = st.blend.as_ref().and_then(Blender::new);
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
-    let simd = avx2_available();
-    let Some(cover) = Cover::new(&t.edges, &r) else {
-        return;
-    };
+    let simd = false;
+    let o = cover.offsets();
+    let skips = Cover::skips(&r);
     for y in r.y0..r.y1 {
-        let mut v = cover.row(&t.edges, r.x0, y);
+        let mut v64 = cover.row64(r.x0, y);
+        let (mut x, mut x_end) = (r.x0, r.x1);
+        if skips {
+            // Only the blocks that may be covered.
+            let (kx, end) = cover.span(v64.map(|v| v as f64), r.x1 - r.x0);
+            for i in 0..3 {
+                v64[i] += cover.e[i].a * kx as i64;
+            }
+            x += kx;
+            x_end = r.x0 + end;
+        }
+        let mut v = cover.vals(v64);
         let fy = y as f32;
         let row = ((y - ty0) * tw - tx0) as isize;
-        let mut x = r.x0;
-        while x < r.x1 {
+        while x < x_end {
             let n = ((r.x1 - x) as usize).min(BLOCK);
-            let mut m = cover.block(&mut v, n, simd);
+            let mut m = cover.block(&mut v, n, &o);
             let bx = x;
             let i0 = (row + x as isize) as usize;
             x += BLOCK as i32;
@@ -157,7 +217,7 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             // are this tile's, which this thread owns).
             if i0 + BLOCK > color.len() {
                 let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
-                tail(t, st, bufs, i0, bx, fy, &m, shade, blend.as_ref(), simd);
+                tail(t, st, bufs, i0, bx, fy, &m, shade, blend, simd);
                 continue;
             }
             let mut fx = [0.0f32; BLOCK];
@@ -165,19 +225,19 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
                 fx[l] = bx as f32 + lanes[l];
             }
             let z = match ztest {
-                Some(_) => zvals(&t.z, &fx, fy, simd),
+                Some(_) => zvals(&t.z, &fx, fy),
                 None => [0; BLOCK],
             };
-            if let Some(s) = &sten {
+            if let Some(s) = sten {
                 // The stencil test and its operations with the depth
                 // result (§4.1.5–4.1.6).
                 let sb: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
                 let d = ztest
                     .map(|_| <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap());
-                s.run(sb, d, ztest, write_z, &z, &mut m, simd);
+                s.run(sb, d, ztest, write_z, &z, &mut m);
             } else if let Some(f) = ztest {
                 let d: &mut [u32; BLOCK] = (&mut depth[i0..i0 + BLOCK]).try_into().unwrap();
-                depth_block(f, &z, d, write_z, &mut m, simd);
+                depth_block(f, &z, d, write_z, &mut m);
             }
             // No colour to write (a stencil or depth-only pass): no
             // shading either.
@@ -186,11 +246,11 @@ fn run(t: &Tri, st: &FragState, tile: &mut Tile, r: Rect, shade: impl Shade) {
             }
             let c = shade.shade(bx, fy, &fx, simd);
             let cb: &mut [u32; BLOCK] = (&mut color[i0..i0 + BLOCK]).try_into().unwrap();
-            let c = match &blend {
+            let c = match blend {
                 Some(b) => b.apply(&c, cb, simd),
                 None => c,
             };
-            write_block(cb, &c, &m, cmask, simd);
+            write_block(cb, &c, &m, cmask);
         }
     }
 }
@@ -204,13 +264,7 @@ fn avx2_available() -> bool {
 /// The block's depth values: unorm24 of the z plane.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32, simd: bool) -> [u32; BLOCK] {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::zvals(zp, fx, fy) };
-    }
-    let _ = simd;
+fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
     let mut z = [0u32; BLOCK];
     for l in 0..BLOCK {
         z[l] = unorm24_v(zp.eval(fx[l], fy));
@@ -228,14 +282,7 @@ fn depth_block(
     d: &mut [u32; BLOCK],
     write: bool,
     m: &mut [u32; BLOCK],
-    simd: bool,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::depth(f, z, d, write, m) };
-    }
-    let _ = simd;
     let pass = compare(f, z, d);
     for l in 0..BLOCK {
         m[l] &= pass[l];
@@ -250,13 +297,7 @@ fn depth_block(
 /// The masked colour write: lanes in `m`, bytes in `cmask`.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32, simd: bool) {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-        return unsafe { avx2::write(cb, c, m, cmask) };
-    }
-    let _ = simd;
+fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32) {
     for l in 0..BLOCK {
         let w = m[l] & cmask;
         cb[l] = (c[l] & w) | (cb[l] & !w);
@@ -264,19 +305,23 @@ fn write_block(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask:
 }
 
 /// The edge tests of a triangle over one rectangle (its bounding box in a
-/// tile). An edge that the whole rectangle is inside of is dropped (its
-/// lanes all pass); the others are evaluated in 32 bits when their values
-/// over the rectangle fit (an edge crossing a tile spans at most
-/// |a|·w + |b|·h), else in 64 bits as set up. Signs, and so coverage, are
-/// the set-up edge functions' exactly.
+/// tile). An edge that the whole rectangle is inside of is dropped (made
+/// zero: its lanes all pass); the others are evaluated in 32 bits when
+/// their values over the rectangle fit (an edge crossing a tile spans at
+/// most |a|·w + |b|·h), else in 64 bits. Signs, and so coverage, are the
+/// set-up edge functions' exactly.
 struct Cover {
-    /// Per-lane offsets a·l of each edge (0 for dropped edges).
-    o32: [[i32; BLOCK]; 3],
-    o64: [[i64; BLOCK]; 3],
-    /// a·BLOCK of each edge.
-    step: [i64; 3],
-    active: [bool; 3],
+    /// The edges, divided by 256 where that keeps their signs (see
+    /// [`Cover::new`]); zero for dropped edges.
+    e: [super::setup::Edge; 3],
     narrow: bool,
+    /// −1/a of the edges whose value grows along a row (a > 0), where a
+    /// row's covered run starts; 0 for the others. See [`Cover::span`].
+    neg_inv_a: [f64; 3],
+    /// 1/−a of the edges whose value falls along a row (a < 0), where the
+    /// run ends, and 0 for the others, which add +∞ instead (`end_inf`).
+    inv_neg_a: [f64; 3],
+    end_inf: [f64; 3],
 }
 
 /// An edge's values along a row: 32-bit or 64-bit.
@@ -289,9 +334,23 @@ enum RowVals {
 impl Cover {
     /// None when the rectangle is wholly outside an edge.
     fn new(edges: &[super::setup::Edge; 3], r: &Rect) -> Option<Self> {
-        let mut active = [true; 3];
         let mut narrow = true;
-        for (i, e) in edges.iter().enumerate() {
+        let mut e = *edges;
+        for e in &mut e {
+            // Set-up edges have a and b in whole pixels (multiples of 256),
+            // E = 256·k + c with k = (a·x + b·y)/256 an integer, so
+            // E ≥ 0 ⟺ k ≥ −c/256 ⟺ k + ⌊c/256⌋ ≥ 0: the same sign with
+            // values 256 times smaller, which fit 32 bits even for
+            // full-window triangles.
+            if (e.a | e.b) & 255 == 0 {
+                // (Exact shifts: a and b are multiples of 256, c rounds
+                // down.)
+                *e = super::setup::Edge {
+                    a: e.a >> 8,
+                    b: e.b >> 8,
+                    c: e.c >> 8,
+                };
+            }
             // E is linear, so its extremes over the rectangle are at
             // corners: the first corner's value plus the negative (for
             // the minimum) or positive (maximum) steps across it.
@@ -303,33 +362,71 @@ impl Cover {
             let lo = c0 + dx.min(0) + dy.min(0);
             let hi = c0 + dx.max(0) + dy.max(0);
             if lo >= 0 {
-                active[i] = false;
+                *e = super::setup::Edge { a: 0, b: 0, c: 0 };
             } else if hi < 0 {
                 return None;
             } else if lo.abs().max(hi.abs()) + e.a.abs() * 2 * BLOCK as i64 >= 1 << 31 {
                 narrow = false;
             }
         }
-        let a = |i: usize| if active[i] { edges[i].a } else { 0 };
+        let neg_inv_a = e.map(|e| if e.a > 0 { -1.0 / e.a as f64 } else { 0.0 });
+        let inv_neg_a = e.map(|e| if e.a < 0 { 1.0 / -e.a as f64 } else { 0.0 });
+        let end_inf = e.map(|e| if e.a < 0 { 0.0 } else { f64::INFINITY });
         Some(Cover {
-            o32: std::array::from_fn(|i| std::array::from_fn(|l| (a(i) * l as i64) as i32)),
-            o64: std::array::from_fn(|i| std::array::from_fn(|l| a(i) * l as i64)),
-            step: std::array::from_fn(|i| a(i) * BLOCK as i64),
-            active,
+            e,
             narrow,
+            neg_inv_a,
+            inv_neg_a,
+            end_inf,
         })
     }
 
-    /// The edge values at (x, y), the start of a row.
+    /// Whether rows of `r` are worth [`Cover::span`]: wider than five
+    /// blocks (it costs about as much as four empty blocks, so on narrower
+    /// rows, as most of glxgears' are, it costs more than it saves).
     #[inline(always)]
-    fn row(&self, edges: &[super::setup::Edge; 3], x: i32, y: i32) -> RowVals {
-        let v: [i64; 3] = std::array::from_fn(|i| {
-            if self.active[i] {
-                edges[i].eval(x, y)
-            } else {
-                0
-            }
-        });
+    fn skips(r: &Rect) -> bool {
+        r.x1 - r.x0 > 5 * BLOCK as i32
+    }
+
+    /// The pixels of a row of `width` pixels (`v`: the edge values at its
+    /// first pixel) that may be covered: from 8k (whole blocks before it
+    /// hold none) to `end` (exclusive). An edge with a > 0 and v < 0 is
+    /// first inside at pixel s = ⌈−v/a⌉; t = `v·(−1/a)` in f64 is within
+    /// 2^-40 of −v/a while it is below `width` (at most 256), so
+    /// 8k ≤ t − 1 < s for k = ⌊(t − 1)/8⌋; and t ≥ `width` means
+    /// s ≥ `width` > 8k for k = ⌊(width − 1)/8⌋. Likewise an edge with
+    /// a < 0 is last inside at ⌊v/−a⌋ < ⌊t'⌋ + 2 for its t' = `v·(1/−a)`.
+    #[inline(always)]
+    fn span(&self, v: [f64; 3], width: i32) -> (i32, i32) {
+        // Plain compares: no value is NaN (v and the factors are finite).
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        let min = |a: f64, b: f64| if a < b { a } else { b };
+        let (n, r, inf) = (&self.neg_inv_a, &self.inv_neg_a, &self.end_inf);
+        let w = width as f64;
+        let t = max(max(v[0] * n[0], v[1] * n[1]), v[2] * n[2]);
+        // (× 1/8 is exact, and truncation floors the non-negative value.)
+        let k = (max(min(t, w) - 1.0, 0.0) * 0.125) as i32;
+        let e = |i: usize| v[i] * r[i] + inf[i];
+        let t = min(min(e(0), e(1)), e(2));
+        let end = max(min(t.floor() + 2.0, w), 0.0) as i32;
+        (k * BLOCK as i32, end)
+    }
+
+    /// Per-lane offsets a·l of each edge, for the 32-bit lanes.
+    fn offsets(&self) -> [[i32; BLOCK]; 3] {
+        std::array::from_fn(|i| std::array::from_fn(|l| (self.e[i].a * l as i64) as i32))
+    }
+
+    /// The edge values at (x, y).
+    #[inline(always)]
+    fn row64(&self, x: i32, y: i32) -> [i64; 3] {
+        std::array::from_fn(|i| self.e[i].eval(x, y))
+    }
+
+    /// Edge values `v` in the cover's width.
+    #[inline(always)]
+    fn vals(&self, v: [i64; 3]) -> RowVals {
         if self.narrow {
             RowVals::Narrow(v.map(|v| v as i32))
         } else {
@@ -337,40 +434,39 @@ impl Cover {
         }
     }
 
+    /// The 32-bit edge values at (x, y) (for a `narrow` cover).
+    #[inline(always)]
+    fn row32(&self, x: i32, y: i32) -> [i32; 3] {
+        std::array::from_fn(|i| self.e[i].eval(x, y) as i32)
+    }
+
     /// The coverage masks of the block at `v` (its first `n` lanes in the
-    /// rectangle), stepping `v` to the next block.
+    /// rectangle; `o`: [`Cover::offsets`]), stepping `v` to the next block.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
-    fn block(&self, v: &mut RowVals, n: usize, simd: bool) -> [u32; BLOCK] {
+    fn block(&self, v: &mut RowVals, n: usize, o: &[[i32; BLOCK]; 3]) -> [u32; BLOCK] {
         let mut m = [0u32; BLOCK];
+        let step = |i: usize| self.e[i].a * BLOCK as i64;
         match v {
             RowVals::Narrow(v) => {
-                #[cfg(target_arch = "x86_64")]
-                if simd {
-                    // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-                    m = unsafe { avx2::cover(v, &self.o32, &LANES_BELOW[n]) };
-                }
-                if !simd || cfg!(not(target_arch = "x86_64")) {
-                    let o = &self.o32;
-                    for l in 0..BLOCK {
-                        let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
-                        m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
-                    }
+                for l in 0..BLOCK {
+                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    m[l] = !((s >> 31) as u32) & LANES_BELOW[n][l];
                 }
                 // The step past the rectangle's last block may leave the
                 // range; that value is never used.
                 for i in 0..3 {
-                    v[i] = v[i].wrapping_add(self.step[i] as i32);
+                    v[i] = v[i].wrapping_add(step(i) as i32);
                 }
             }
             RowVals::Wide(v) => {
-                let o = &self.o64;
                 for l in 0..BLOCK {
-                    let s = (v[0] + o[0][l]) | (v[1] + o[1][l]) | (v[2] + o[2][l]);
+                    let e = |i: usize| v[i] + self.e[i].a * l as i64;
+                    let s = e(0) | e(1) | e(2);
                     m[l] = (((!s as u64) >> 63) as u32).wrapping_neg() & LANES_BELOW[n][l];
                 }
                 for i in 0..3 {
-                    v[i] += self.step[i];
+                    v[i] += step(i);
                 }
             }
         }
@@ -452,14 +548,7 @@ impl StencilBlock {
         write_z: bool,
         z: &[u32; BLOCK],
         m: &mut [u32; BLOCK],
-        simd: bool,
     ) {
-        #[cfg(target_arch = "x86_64")]
-        if simd {
-            // SAFETY: `simd` is set only when the CPU has AVX2 and FMA.
-            return unsafe { avx2::stencil(&self.s, self.writes, sb, d, ztest, write_z, z, m) };
-        }
-        let _ = simd;
         let s = &self.s;
         let v: [u32; BLOCK] = std::array::from_fn(|l| sb[l] as u32);
         let vm = s.value_mask as u32;
@@ -514,7 +603,7 @@ fn stencil_op(op: StencilOp, v: &[u32; BLOCK], reference: u32) -> [u32; BLOCK] {
 #[inline(always)]
 fn smooth(
     t: &Tri,
-    p: &[Plane],
+    p: &[Plane; 4],
     fx: &[f32; BLOCK],
     fy: f32,
     w: Option<f32>,
@@ -554,7 +643,10 @@ fn smooth(
 /// nearest even; so the results are identical.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{CompareFunc, Plane, StencilOp, StencilState, Tri, BLOCK};
+    use super::{
+        Blender, CompareFunc, Cover, FragState, Plane, Rect, Shade, StencilBlock, StencilOp,
+        StencilState, Tile, Tri, BLOCK,
+    };
     use std::arch::x86_64::*;
 
     #[inline(always)]
@@ -569,36 +661,219 @@ mod avx2 {
         unsafe { _mm256_storeu_si256(v.as_mut_ptr() as *mut __m256i, x) }
     }
 
-    /// `Cover::block`'s 32-bit lanes: inside iff no edge value is negative.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn cover(v: &[i32; 3], o: &[[i32; BLOCK]; 3], below: &[u32; BLOCK]) -> [u32; BLOCK] {
-        // SAFETY: each `o[i]` is 8 i32s, read unaligned.
-        let oi = |i: usize| unsafe { _mm256_loadu_si256(o[i].as_ptr() as *const __m256i) };
-        let e = |i: usize| _mm256_add_epi32(_mm256_set1_epi32(v[i]), oi(i));
-        let s = _mm256_or_si256(_mm256_or_si256(e(0), e(1)), e(2));
-        let mut m = [0u32; BLOCK];
-        store(
-            &mut m,
-            _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), load(below)),
-        );
-        m
+    /// `super::run` on AVX2, for 32-bit edge values (`cover.narrow`) and
+    /// depth and stencil buffers as long as the colour buffer (both
+    /// checked by the caller). The block's masks, edge values and pixels
+    /// stay in registers; the depth function is a type parameter (the
+    /// commonest two as their compare, see [`run_depth`]), so the block
+    /// loop is straight-line code for them.
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn run<S: Shade>(
+        t: &Tri,
+        st: &FragState,
+        tile: &mut Tile,
+        r: Rect,
+        shade: S,
+        cover: &Cover,
+        blend: Option<&Blender>,
+        sten: Option<&StencilBlock>,
+    ) {
+        let args = (t, st, tile, r, shade, cover, blend, sten);
+        match (st.depth_test.then_some(st.depth_func), st.depth_write) {
+            (None, _) => run_depth::<S, NO_DEPTH>(args),
+            (Some(CompareFunc::Less), true) => run_depth::<S, LESS_WRITE>(args),
+            (Some(CompareFunc::Lequal), true) => run_depth::<S, LEQUAL_WRITE>(args),
+            (Some(_), _) => run_depth::<S, OTHER>(args),
+        }
     }
 
-    /// `unorm24_v` of the z plane on the block's lanes.
+    /// `run_depth`'s depth-test forms: none, GL_LESS or GL_LEQUAL with the
+    /// depth write, any function with or without it (matched per block).
+    const NO_DEPTH: u8 = 0;
+    const LESS_WRITE: u8 = 1;
+    const LEQUAL_WRITE: u8 = 2;
+    const OTHER: u8 = 3;
+
+    type RunArgs<'a, 'b, S> = (
+        &'a Tri,
+        &'a FragState,
+        &'b mut Tile,
+        Rect,
+        S,
+        &'a Cover,
+        Option<&'a Blender>,
+        Option<&'a StencilBlock>,
+    );
+
+    /// [`run`] with the depth test `D`.
+    #[target_feature(enable = "avx2,fma")]
+    fn run_depth<S: Shade, const D: u8>(
+        (t, st, tile, r, shade, cover, blend, sten): RunArgs<'_, '_, S>,
+    ) {
+        let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
+        let Tile {
+            color,
+            depth,
+            stencil,
+            ..
+        } = tile;
+        let len = color.len();
+        let ztest = st.depth_test.then_some(st.depth_func);
+        let write_z = st.depth_test && st.depth_write;
+        let cmask = st.color_mask;
+        let cm = _mm256_set1_epi32(cmask as i32);
+        let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        let eight = _mm256_set1_epi32(BLOCK as i32);
+        let x1 = _mm256_set1_epi32(r.x1);
+        // Narrow: a·l and a·8 fit 32 bits; the step past the rectangle's
+        // last block may wrap, and that value is never used.
+        let a: [__m256i; 3] = std::array::from_fn(|i| _mm256_set1_epi32(cover.e[i].a as i32));
+        let o = a.map(|a| _mm256_mullo_epi32(a, lanes));
+        let step = a.map(|a| _mm256_slli_epi32::<3>(a));
+        let zp = &t.z;
+        let (zdx, za0, zdy) = (
+            _mm256_set1_ps(zp.dadx),
+            _mm256_set1_ps(zp.a0),
+            _mm256_set1_ps(zp.dady),
+        );
+        // The edge values at the first pixel of a row, stepped by b from
+        // row to row, and to the first block by a (32-bit wrapping
+        // arithmetic gives the exact values, which fit).
+        let mut v_row = cover.row32(r.x0, r.y0);
+        let (ea, eb) = (cover.e.map(|e| e.a as i32), cover.e.map(|e| e.b as i32));
+        let mut row = ((r.y0 - ty0) * tw - tx0) as isize;
+        let skips = Cover::skips(&r);
+        for y in r.y0..r.y1 {
+            let mut v = v_row;
+            for i in 0..3 {
+                v_row[i] = v_row[i].wrapping_add(eb[i]);
+            }
+            let (mut x, mut x_end) = (r.x0, r.x1);
+            if skips {
+                // Only the blocks that may be covered.
+                let (kx, end) = cover.span(v.map(|v| v as f64), r.x1 - r.x0);
+                for i in 0..3 {
+                    v[i] = v[i].wrapping_add(ea[i].wrapping_mul(kx));
+                }
+                x += kx;
+                x_end = r.x0 + end;
+            }
+            let mut e: [__m256i; 3] =
+                std::array::from_fn(|i| _mm256_add_epi32(_mm256_set1_epi32(v[i]), o[i]));
+            let this_row = row;
+            row += tw as isize;
+            let fy = y as f32;
+            let vy = _mm256_set1_ps(fy);
+            let mut xv = _mm256_add_epi32(_mm256_set1_epi32(x), lanes);
+            while x < x_end {
+                // Inside iff no edge value is negative, and in the rectangle.
+                let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+                let mut m =
+                    _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), _mm256_cmpgt_epi32(x1, xv));
+                let (bx, bxv) = (x, xv);
+                x += BLOCK as i32;
+                xv = _mm256_add_epi32(xv, eight);
+                for i in 0..3 {
+                    e[i] = _mm256_add_epi32(e[i], step[i]);
+                }
+                if none(m) {
+                    continue;
+                }
+                let i0 = (this_row + bx as isize) as usize;
+                if i0 + BLOCK > len {
+                    let mut ma = [0u32; BLOCK];
+                    store(&mut ma, m);
+                    let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
+                    super::tail(t, st, bufs, i0, bx, fy, &ma, shade, blend, true);
+                    continue;
+                }
+                // The pixels' x: `bx as f32 + l` in the portable loop, the
+                // same exact integers (coordinates are below
+                // context::MAX_SIZE = 16384 < 2^24).
+                let fxv = _mm256_cvtepi32_ps(bxv);
+                let zv = if D == NO_DEPTH {
+                    _mm256_setzero_si256()
+                } else {
+                    zvals(zdx, za0, zdy, fxv, vy)
+                };
+                if let Some(sb) = sten {
+                    // The stencil test and its operations with the depth
+                    // result (§4.1.5–4.1.6).
+                    let sbuf: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
+                    let d = ztest.map(|_| {
+                        <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap()
+                    });
+                    m = stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, zv, m);
+                } else if D != NO_DEPTH {
+                    // SAFETY: i0 + 8 <= len, the depth buffer's length
+                    // (checked by the caller with the depth test on).
+                    let dp = unsafe { depth.as_mut_ptr().add(i0) } as *mut __m256i;
+                    // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
+                    let dv = unsafe { _mm256_loadu_si256(dp) };
+                    let pass = match D {
+                        LESS_WRITE => _mm256_cmpgt_epi32(dv, zv),
+                        LEQUAL_WRITE => {
+                            _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), _mm256_set1_epi32(-1))
+                        }
+                        _ => compare(st.depth_func, zv, dv),
+                    };
+                    m = _mm256_and_si256(m, pass);
+                    if D != OTHER || write_z {
+                        // SAFETY: as the load.
+                        unsafe { _mm256_storeu_si256(dp, select(m, zv, dv)) };
+                    }
+                }
+                // No colour to write (a stencil or depth-only pass): no
+                // shading either.
+                if cmask == 0 || none(m) {
+                    continue;
+                }
+                let mut fx = [0.0f32; BLOCK];
+                // SAFETY: `fx` is 8 floats, written unaligned.
+                unsafe { _mm256_storeu_ps(fx.as_mut_ptr(), fxv) };
+                let c = load(&shade.shade(bx, fy, &fx, true));
+                // SAFETY: i0 + 8 <= len, the colour buffer's length.
+                let cp = unsafe { color.as_mut_ptr().add(i0) } as *mut __m256i;
+                // SAFETY: 8 u32s in the buffer from `cp`, unaligned.
+                let dc = unsafe { _mm256_loadu_si256(cp) };
+                let c = match blend {
+                    None => c,
+                    Some(Blender::Over) => blend_v(true, c, dc),
+                    Some(Blender::Additive) => blend_v(false, c, dc),
+                    Some(Blender::Linear(lb)) => {
+                        let (mut sa, mut da) = ([0u32; BLOCK], [0u32; BLOCK]);
+                        store(&mut sa, c);
+                        store(&mut da, dc);
+                        load(&lb.apply(&sa, &da))
+                    }
+                };
+                let w = _mm256_and_si256(m, cm);
+                // SAFETY: as the load.
+                unsafe { _mm256_storeu_si256(cp, select(w, c, dc)) };
+            }
+        }
+    }
+
+    /// Whether no lane of the mask `m` (each all ones or zeros) is set. The
+    /// sign bits by `movemask`: LLVM turns `_mm256_testz_si256` on masks
+    /// into a longer reduction.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn none(m: __m256i) -> bool {
+        _mm256_movemask_ps(_mm256_castsi256_ps(m)) == 0
+    }
+
+    /// `unorm24_v` of the z plane at the lanes (x, y).
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    pub(super) fn zvals(zp: &Plane, fx: &[f32; BLOCK], fy: f32) -> [u32; BLOCK] {
-        // SAFETY: `fx` is 8 floats, read unaligned.
-        let x = unsafe { _mm256_loadu_ps(fx.as_ptr()) };
-        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dadx), x, _mm256_set1_ps(zp.a0));
-        let v = _mm256_fmadd_ps(_mm256_set1_ps(zp.dady), _mm256_set1_ps(fy), v);
+    fn zvals(dadx: __m256, a0: __m256, dady: __m256, x: __m256, y: __m256) -> __m256i {
+        let v = _mm256_fmadd_ps(dadx, x, a0);
+        let v = _mm256_fmadd_ps(dady, y, v);
         let v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
         let v = _mm256_mul_ps(v, _mm256_set1_ps(16_777_215.0));
         let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
-        let mut z = [0u32; BLOCK];
-        store(&mut z, _mm256_cvtps_epi32(v));
-        z
+        _mm256_cvtps_epi32(v)
     }
 
     /// `super::compare` (a incoming, b stored; values below 2^31).
@@ -625,31 +900,31 @@ mod avx2 {
         unsafe { _mm256_or_si256(_mm256_and_si256(x, m), _mm256_andnot_si256(m, y)) }
     }
 
-    /// `StencilBlock::run`: the same tests, operations and selects.
+    /// `StencilBlock::run`: the same tests, operations and selects, on
+    /// the depth values `zv` and the covered lanes `mv`; returns the lanes
+    /// that pass.
     #[target_feature(enable = "avx2")]
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn stencil(
+    fn stencil_block(
         s: &StencilState,
         writes: bool,
         sb: &mut [u8; BLOCK],
         d: Option<&mut [u32; BLOCK]>,
         ztest: Option<CompareFunc>,
         write_z: bool,
-        z: &[u32; BLOCK],
-        m: &mut [u32; BLOCK],
-    ) {
+        zv: __m256i,
+        mv: __m256i,
+    ) -> __m256i {
         // SAFETY: `sb` is 8 bytes, read unaligned.
         let v = _mm256_cvtepu8_epi32(unsafe { _mm_loadl_epi64(sb.as_ptr() as *const __m128i) });
         let vm = _mm256_set1_epi32(s.value_mask as i32);
         let r = _mm256_set1_epi32((s.reference & s.value_mask) as i32);
         let spass = compare(s.func, r, _mm256_and_si256(v, vm));
-        let zv = load(z);
         let zpass = match (ztest, &d) {
             (Some(f), Some(d)) => compare(f, zv, load(d)),
             _ => _mm256_set1_epi32(-1),
         };
-        let mv = load(m);
         if writes {
             let c255 = _mm256_set1_epi32(255);
             let one = _mm256_set1_epi32(1);
@@ -666,59 +941,30 @@ mod avx2 {
             let nz = select(zpass, op(s.ops[2]), op(s.ops[1]));
             let n = select(spass, nz, op(s.ops[0]));
             let w = select(_mm256_set1_epi32(s.write_mask as i32), n, v);
-            let mut out = [0u32; BLOCK];
-            store(&mut out, select(mv, w, v));
-            for (b, o) in sb.iter_mut().zip(out) {
-                *b = o as u8;
-            }
+            // Each lane's low byte (`as u8`), in lane order: bytes 0, 4,
+            // 8, 12 of each 128-bit half, then the halves' first words.
+            let lo_bytes = _mm256_setr_epi8(
+                0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 4, 8, 12, -1, -1,
+                -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+            );
+            let b = _mm256_shuffle_epi8(select(mv, w, v), lo_bytes);
+            let b = _mm_unpacklo_epi32(_mm256_castsi256_si128(b), _mm256_extracti128_si256::<1>(b));
+            // SAFETY: `sb` is 8 bytes, written unaligned.
+            unsafe { _mm_storel_epi64(sb.as_mut_ptr() as *mut __m128i, b) };
         }
         let mv = _mm256_and_si256(mv, _mm256_and_si256(spass, zpass));
-        store(m, mv);
         if let (true, Some(d)) = (write_z, d) {
             let dv = load(d);
             store(d, select(mv, zv, dv));
         }
-    }
-
-    /// `depth_block`: 24-bit values, so the signed compares are exact.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn depth(
-        f: CompareFunc,
-        z: &[u32; BLOCK],
-        d: &mut [u32; BLOCK],
-        write: bool,
-        m: &mut [u32; BLOCK],
-    ) {
-        let (zv, dv) = (load(z), load(d));
-        let pass = compare(f, zv, dv);
-        let mv = _mm256_and_si256(load(m), pass);
-        store(m, mv);
-        if write {
-            store(
-                d,
-                _mm256_or_si256(_mm256_and_si256(zv, mv), _mm256_andnot_si256(mv, dv)),
-            );
-        }
-    }
-
-    /// `write_block`.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    pub(super) fn write(cb: &mut [u32; BLOCK], c: &[u32; BLOCK], m: &[u32; BLOCK], cmask: u32) {
-        let w = _mm256_and_si256(load(m), _mm256_set1_epi32(cmask as i32));
-        let o = _mm256_or_si256(
-            _mm256_and_si256(load(c), w),
-            _mm256_andnot_si256(w, load(cb)),
-        );
-        store(cb, o);
+        mv
     }
 
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     pub(super) fn smooth(
         t: &Tri,
-        p: &[Plane],
+        p: &[Plane; 4],
         fx: &[f32; BLOCK],
         fy: f32,
         w: Option<f32>,
@@ -740,7 +986,7 @@ mod avx2 {
             _mm256_set1_ps(255.0),
         );
         let mut c = _mm256_setzero_si256();
-        for (k, pl) in p[..4].iter().enumerate() {
+        for (k, pl) in p.iter().enumerate() {
             let v = _mm256_mul_ps(eval(pl), w);
             let v = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(v, zero), one), s255);
             let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
@@ -761,14 +1007,16 @@ mod avx2 {
     #[target_feature(enable = "avx2")]
     #[inline]
     pub(super) fn blend(over: bool, s: &[u32; BLOCK], d: &[u32; BLOCK]) -> [u32; BLOCK] {
-        // SAFETY: `s` and `d` are 8 u32s, read unaligned.
-        let (sv, dv) = unsafe {
-            (
-                _mm256_loadu_si256(s.as_ptr() as *const __m256i),
-                _mm256_loadu_si256(d.as_ptr() as *const __m256i),
-            )
-        };
-        let o = if over {
+        let mut out = [0u32; BLOCK];
+        store(&mut out, blend_v(over, load(s), load(d)));
+        out
+    }
+
+    /// [`blend`] on registers.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn blend_v(over: bool, sv: __m256i, dv: __m256i) -> __m256i {
+        if over {
             let z = _mm256_setzero_si256();
             let (c128, c255) = (_mm256_set1_epi16(128), _mm256_set1_epi16(255));
             let mul8 = |x: __m256i, y: __m256i| {
@@ -786,11 +1034,7 @@ mod avx2 {
             _mm256_packus_epi16(lo, hi)
         } else {
             _mm256_adds_epu8(sv, dv)
-        };
-        let mut out = [0u32; BLOCK];
-        // SAFETY: `out` is 8 u32s, written unaligned.
-        unsafe { _mm256_storeu_si256(out.as_mut_ptr() as *mut __m256i, o) };
-        out
+        }
     }
 }
 
@@ -841,12 +1085,11 @@ enum Blender {
 impl Blender {
     fn new(b: &Blend) -> Option<Self> {
         use BlendFactor::*;
-        let lb = LinearBlend::new(b)?;
         let same = |s, d| b.src_rgb == s && b.src_a == s && b.dst_rgb == d && b.dst_a == d;
         Some(match b.eq {
             BlendEq::Add if same(SrcAlpha, OneMinusSrcAlpha) => Blender::Over,
             BlendEq::Add if same(One, One) => Blender::Additive,
-            _ => Blender::Linear(lb),
+            _ => Blender::Linear(LinearBlend::new(b)?),
         })
     }
 
@@ -926,6 +1169,12 @@ struct LinearBlend {
 }
 
 impl LinearBlend {
+    /// Whether [`LinearBlend::new`] has a form for `b` (without building
+    /// it): GL_SRC_ALPHA_SATURATE is linear on alpha only.
+    fn exists(b: &Blend) -> bool {
+        b.src_rgb != BlendFactor::SrcAlphaSaturate && b.dst_rgb != BlendFactor::SrcAlphaSaturate
+    }
+
     fn new(b: &Blend) -> Option<Self> {
         let k = |f: BlendFactor, ch: usize| -> Option<[i32; 5]> {
             let c = b.color[ch] as i32;
@@ -998,6 +1247,100 @@ impl LinearBlend {
 mod tests {
     use super::*;
 
+    /// `Cover`'s block masks, with the edges divided by 256 and in 32-bit
+    /// lanes (when they fit) or 64-bit ones, and the span of a row it
+    /// limits the blocks to, against the set-up edge
+    /// functions themselves, over random triangles from a few pixels to
+    /// far past any window (subpixel coordinates up to ±2^30) and random
+    /// rectangles.
+    #[test]
+    #[allow(clippy::needless_range_loop)]
+    fn cover_is_the_edge_functions() {
+        let mut x = 0x9E37_79B9u32;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            x
+        };
+        let (mut narrow, mut only_wide, mut inside, mut skipped) = (0, 0, 0, 0);
+        for k in 0..3000 {
+            let span = 1i64 << (10 + k % 21);
+            let mut v = |far: bool| {
+                // The first vertex near the rectangles, so that long
+                // edges cross them too.
+                if far {
+                    (rnd() as i64 % span) - span / 2 + 16 * 256
+                } else {
+                    (rnd() % (128 * 256)) as i64
+                }
+            };
+            let (sx, sy) = ([v(false), v(true), v(true)], [v(false), v(true), v(true)]);
+            let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
+            let mut edges = super::super::setup::make_edges(&sx, &sy, area > 0);
+            if k % 7 == 0 {
+                // Not whole pixels: the undivided form.
+                edges[0].a += 1;
+            }
+            let (x0, y0) = ((rnd() % 64) as i32, (rnd() % 64) as i32);
+            let r = Rect {
+                x0,
+                y0,
+                x1: x0 + 1 + (rnd() % 64) as i32,
+                y1: y0 + 1 + (rnd() % 64) as i32,
+            };
+            let want = |x: i32, y: i32| edges.iter().all(|e| e.eval(x, y) >= 0);
+            let Some(c) = Cover::new(&edges, &r) else {
+                for y in r.y0..r.y1 {
+                    for x in r.x0..r.x1 {
+                        assert!(!want(x, y), "culled but ({x}, {y}) is inside");
+                    }
+                }
+                continue;
+            };
+            only_wide += !c.narrow as usize;
+            let forms = [c.narrow.then_some(true), Some(false)];
+            for narrow_form in forms.into_iter().flatten() {
+                let c = Cover {
+                    narrow: narrow_form,
+                    ..c
+                };
+                narrow += narrow_form as usize;
+                let o = c.offsets();
+                for y in r.y0..r.y1 {
+                    // The pixels outside `span` are not covered.
+                    let (kx, end) = c.span(c.row64(r.x0, y).map(|v| v as f64), r.x1 - r.x0);
+                    assert!(kx % BLOCK as i32 == 0 && kx >= 0 && end <= r.x1 - r.x0);
+                    skipped += (kx + (r.x1 - r.x0 - end)) as usize;
+                    for px in r.x0..r.x1 {
+                        if px < r.x0 + kx || px >= r.x0 + end {
+                            assert!(!want(px, y), "outside the span: ({px}, {y})");
+                        }
+                    }
+                    let mut v = c.vals(c.row64(r.x0, y));
+                    let mut x = r.x0;
+                    while x < r.x1 {
+                        let n = ((r.x1 - x) as usize).min(BLOCK);
+                        let m = c.block(&mut v, n, &o);
+                        for l in 0..BLOCK {
+                            let px = x + l as i32;
+                            let w = px < r.x1 && want(px, y);
+                            inside += w as usize;
+                            assert_eq!(m[l] != 0, w, "({px}, {y}) narrow {narrow_form}");
+                        }
+                        x += BLOCK as i32;
+                    }
+                }
+            }
+        }
+        // Both forms ran (the 64-bit one on every rectangle, and alone
+        // where the values do not fit 32 bits), on covered pixels.
+        assert!(
+            narrow > 300 && only_wide > 50 && inside > 100_000 && skipped > 1000,
+            "{narrow} {only_wide} {inside} {skipped}"
+        );
+    }
+
     /// Every factor pair and equation against `fragment::blend` on a
     /// spread of colours.
     #[test]
@@ -1045,6 +1388,7 @@ mod tests {
                         eq,
                         color: [10, 128, 250, 77],
                     };
+                    assert_eq!(LinearBlend::new(&b).is_some(), LinearBlend::exists(&b));
                     let Some(lb) = LinearBlend::new(&b) else {
                         assert!(sf == SrcAlphaSaturate || df == SrcAlphaSaturate);
                         continue;
