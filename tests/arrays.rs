@@ -555,6 +555,26 @@ fn reads_are_bounded_by_the_array_memory() {
         Err(Error::InvalidOperation)
     );
     assert_eq!(gl.draw_arrays(Primitive::Points, 0, 2), Ok(()));
+    // A large draw (drawn in chunks) whose last vertex is outside the
+    // memory: the error is the whole draw's, and nothing is drawn.
+    gl.bind_buffer(BufferTarget::Array, 0).unwrap();
+    let tris: Vec<f32> = (0..10_000)
+        .flat_map(|_| [1.0, 1.0, 15.0, 1.0, 8.0, 15.0])
+        .collect();
+    gl.vertex_pointer(2, ArrayType::Float, 0, ArrayPointer::floats(&tris))
+        .unwrap();
+    gl.color(1.0, 0.0, 0.0, 1.0);
+    assert_eq!(
+        gl.draw_arrays(Primitive::Triangles, 0, 30_001),
+        Err(Error::InvalidOperation)
+    );
+    assert_eq!(
+        px(&gl.read_image(), 8, 6),
+        [255, 255, 255, 255],
+        "nothing drawn"
+    );
+    gl.draw_arrays(Primitive::Triangles, 0, 30_000).unwrap();
+    assert_eq!(px(&gl.read_image(), 8, 6), [255, 0, 0, 255]);
 }
 
 #[test]

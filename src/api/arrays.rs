@@ -56,6 +56,10 @@ struct ElementValues {
     vertex: Option<[f32; 4]>,
 }
 
+/// Vertices of independent primitives drawn at a time by glDrawArrays
+/// (a multiple of 3 and 2, so chunks hold whole triangles and lines).
+const DRAW_CHUNK: usize = 3072;
+
 impl Context {
     /// glEnableClientState / glDisableClientState (the texture coordinate
     /// array of the client active unit). GL_INVALID_OPERATION between
@@ -368,6 +372,50 @@ impl Context {
 
     /// Gathers `idx` with the current state's mask and draws it.
     fn draw_indices(&mut self, mode: Primitive, idx: Indices) -> GlResult {
+        if let (
+            Primitive::Triangles | Primitive::Lines | Primitive::Points,
+            Indices::Range { first, count },
+        ) = (mode, &idx)
+        {
+            let (first, count) = (*first, *count);
+            if count > DRAW_CHUNK {
+                // Independent primitives, a chunk of whole ones at a time:
+                // gathered, lit and transformed vertices stay in the cache
+                // (1M triangles gathered at once were 130 MB, streamed
+                // through memory at every stage). The same primitives in
+                // the same order.
+                let end = first + count;
+                // An error is the whole draw's, before anything is drawn:
+                // a range fails only by its last element (`array::view`).
+                let mut probe = std::mem::take(&mut self.batch);
+                let last = Indices::Range {
+                    first: end - 1,
+                    count: 1,
+                };
+                let r = gather(
+                    &self.arrays,
+                    &self.st.current,
+                    last,
+                    self.gather_mask(),
+                    &mut probe,
+                );
+                self.batch = probe;
+                r?;
+                let mut start = first;
+                while start < end {
+                    let n = (end - start).min(DRAW_CHUNK);
+                    self.draw_indices(
+                        mode,
+                        Indices::Range {
+                            first: start,
+                            count: n,
+                        },
+                    )?;
+                    start += n;
+                }
+                return Ok(());
+            }
+        }
         let mut batch = std::mem::take(&mut self.batch);
         let mask = self.gather_mask();
         let r = gather(&self.arrays, &self.st.current, idx, mask, &mut batch)
