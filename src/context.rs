@@ -25,7 +25,8 @@ pub const MAX_SIZE: i32 = crate::state::MAX_VIEWPORT_DIM;
 /// transformed and assembled piecewise (a multiple of 2 and 3, so chunks
 /// hold whole points, lines and triangles): about 200 KB of transformed
 /// vertices, window positions and clip masks, which stay in the L2 cache.
-const CHUNK_VERTS: usize = 3072;
+/// glDrawArrays gathers such batches in chunks of this size too.
+pub(crate) const CHUNK_VERTS: usize = 3072;
 
 /// The objects several contexts can share (OSMesa's share list, GL 1.5
 /// §3.8.12, §5.4 and §2.9): texture objects, display lists and buffer
@@ -149,7 +150,6 @@ impl ContextBuilder {
             scene: Scene::new(&fb).with_prim_limit(self.scene_prims),
             fb: std::sync::Arc::new(fb),
             pool: raster::pool::Pool::new(threads),
-            threads,
             accum_bits: self.accum_bits,
             accum,
             begin: None,
@@ -220,7 +220,6 @@ pub struct Context {
     pub(crate) scene: Scene,
     /// The worker threads and the scene they rasterize.
     pub(crate) pool: raster::pool::Pool,
-    pub(crate) threads: usize,
     pub(crate) accum_bits: u32,
     /// The accumulation buffer (§4.2.4), empty without one.
     pub(crate) accum: crate::api::AccumBuffer,
@@ -309,7 +308,7 @@ impl Context {
 
     /// Rasterizer threads in use.
     pub fn threads(&self) -> usize {
-        self.threads
+        self.pool.threads()
     }
 
     /// Depth bits of the framebuffer (0 or 24).
@@ -393,9 +392,7 @@ impl Context {
     /// memory) or the workers are idle, and goes on binning into an empty
     /// one meanwhile.
     pub(crate) fn maybe_flush(&mut self) {
-        if self.scene.is_full() || self.pool.wants(&self.scene) {
-            self.pool.submit(&mut self.scene, &self.fb);
-        }
+        self.pool.submit_if_due(&mut self.scene, &self.fb);
     }
 
     /// The pixel rectangle drawing may touch: framebuffer ∩ scissor (raster

@@ -291,8 +291,7 @@ impl<'a> Assembler<'a> {
     #[inline]
     fn flush_if_full(&mut self) {
         if let Some((pool, fb)) = &mut self.flush {
-            if self.scene.is_full() || pool.wants(self.scene) {
-                pool.submit(self.scene, fb);
+            if pool.submit_if_due(self.scene, fb) {
                 self.state = self.scene.state_index(&self.ps.frag);
             }
         }

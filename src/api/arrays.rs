@@ -7,7 +7,7 @@ use crate::array::{
     gather, ArrayPointer, ArrayType, Batch, ClientArray, GatherMask, IndexType, Indices,
     InterleavedFormat,
 };
-use crate::context::Context;
+use crate::context::{Context, CHUNK_VERTS};
 use crate::dlist::{compile, Op};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
@@ -55,10 +55,6 @@ struct ElementValues {
     edge_flag: Option<bool>,
     vertex: Option<[f32; 4]>,
 }
-
-/// Vertices of independent primitives drawn at a time by glDrawArrays
-/// (a multiple of 3 and 2, so chunks hold whole triangles and lines).
-const DRAW_CHUNK: usize = 3072;
 
 impl Context {
     /// glEnableClientState / glDisableClientState (the texture coordinate
@@ -378,7 +374,7 @@ impl Context {
         ) = (mode, &idx)
         {
             let (first, count) = (*first, *count);
-            if count > DRAW_CHUNK {
+            if count > CHUNK_VERTS {
                 // Independent primitives, a chunk of whole ones at a time:
                 // gathered, lit and transformed vertices stay in the cache
                 // (1M triangles gathered at once were 130 MB, streamed
@@ -401,17 +397,15 @@ impl Context {
                 );
                 self.batch = probe;
                 r?;
-                let mut start = first;
-                while start < end {
-                    let n = (end - start).min(DRAW_CHUNK);
+                for start in (first..end).step_by(CHUNK_VERTS) {
+                    let count = CHUNK_VERTS.min(end - start);
                     self.draw_indices(
                         mode,
                         Indices::Range {
                             first: start,
-                            count: n,
+                            count,
                         },
                     )?;
-                    start += n;
                 }
                 return Ok(());
             }

@@ -248,10 +248,17 @@ impl Context {
         row_pixels: usize,
         y_up: bool,
     ) {
+        use crate::raster::copy_out::{pack_span, OutBuffer, OutLayout};
         let (w, h) = (self.fb.width, self.fb.height);
+        let layout = OutLayout {
+            fmt,
+            row_pixels,
+            y_up,
+            height: h,
+        };
         if row_pixels >= w as usize {
             // The usual case: the workers write each tile as it is done.
-            let out = crate::raster::copy_out::OutBuffer::new(dst, fmt, row_pixels, y_up, h);
+            let out = OutBuffer::new(dst, layout);
             self.pool.finish_into(&mut self.scene, &self.fb, out);
             return;
         }
@@ -259,17 +266,12 @@ impl Context {
         self.flush_scene();
         let bpp = fmt.bytes_per_pixel();
         self.fb.for_each_span(0, 0, w, h, |tile, row, sx, n, i| {
-            let brow = if y_up {
-                (h - 1 - row) as usize
-            } else {
-                row as usize
-            };
-            let o = (brow * row_pixels + sx as usize) * bpp;
+            let o = layout.offset(sx, row);
             if o + n as usize * bpp > dst.len() {
                 return;
             }
             let d = &mut dst[o..o + n as usize * bpp];
-            crate::raster::copy_out::pack_span(fmt, &tile.color[i..i + n as usize], d);
+            pack_span(fmt, &tile.color[i..i + n as usize], d);
         });
     }
 

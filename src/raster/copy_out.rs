@@ -7,16 +7,35 @@
 use crate::api::BufferFormat;
 use crate::framebuffer::{unpack_rgba, Tile};
 
-/// The caller's buffer: `len` bytes at `ptr`, rows of `row_pixels` pixels
-/// in `fmt`, the first row the bottom of the image when `y_up`.
+/// How a caller's buffer holds the image: rows of `row_pixels` pixels in
+/// `fmt`, the first row the bottom of the image when `y_up`.
+#[derive(Clone, Copy)]
+pub(crate) struct OutLayout {
+    pub fmt: BufferFormat,
+    pub row_pixels: usize,
+    pub y_up: bool,
+    /// The framebuffer's height (rows are flipped against it).
+    pub height: i32,
+}
+
+impl OutLayout {
+    /// The byte offset of raster pixel (`x`, `row`).
+    #[inline]
+    pub(crate) fn offset(&self, x: i32, row: i32) -> usize {
+        let brow = if self.y_up {
+            (self.height - 1 - row) as usize
+        } else {
+            row as usize
+        };
+        (brow * self.row_pixels + x as usize) * self.fmt.bytes_per_pixel()
+    }
+}
+
+/// The caller's buffer: `len` bytes at `ptr`, laid out as `layout`.
 pub(crate) struct OutBuffer {
     ptr: *mut u8,
     len: usize,
-    fmt: BufferFormat,
-    row_pixels: usize,
-    y_up: bool,
-    /// The framebuffer's height (rows are flipped against it).
-    height: i32,
+    layout: OutLayout,
 }
 
 // SAFETY: the buffer is only written through `write_tile`, one tile's
@@ -26,47 +45,35 @@ unsafe impl Send for OutBuffer {}
 unsafe impl Sync for OutBuffer {}
 
 impl OutBuffer {
-    /// The buffer `dst`, borrowed for `'a`; the caller (`Pool::finish_into`)
-    /// waits for every tile before the borrow ends.
-    pub(crate) fn new(
-        dst: &mut [u8],
-        fmt: BufferFormat,
-        row_pixels: usize,
-        y_up: bool,
-        height: i32,
-    ) -> Self {
+    /// The buffer `dst`, by address: the caller (`Pool::finish_into`)
+    /// waits for every tile before its borrow of `dst` ends.
+    pub(crate) fn new(dst: &mut [u8], layout: OutLayout) -> Self {
         OutBuffer {
             ptr: dst.as_mut_ptr(),
             len: dst.len(),
-            fmt,
-            row_pixels,
-            y_up,
-            height,
+            layout,
         }
     }
 
     /// Writes `tile`'s pixels (rows that do not fit in the buffer are left
     /// out, as OSMesa's smaller buffers would).
     pub(crate) fn write_tile(&self, tile: &Tile) {
-        let bpp = self.fmt.bytes_per_pixel();
+        let fmt = self.layout.fmt;
+        let bpp = fmt.bytes_per_pixel();
+        let n = tile.w as usize;
         for row in tile.y0..tile.y0 + tile.h {
-            let brow = if self.y_up {
-                (self.height - 1 - row) as usize
-            } else {
-                row as usize
-            };
-            let o = (brow * self.row_pixels + tile.x0 as usize) * bpp;
-            let n = tile.w as usize;
-            if o + n * bpp > self.len || tile.x0 as usize + n > self.row_pixels {
+            let o = self.layout.offset(tile.x0, row);
+            if o + n * bpp > self.len || tile.x0 as usize + n > self.layout.row_pixels {
                 continue;
             }
             let i = tile.index(tile.x0, row);
             // SAFETY: o + n·bpp ≤ len, so the bytes are inside the caller's
             // buffer, which outlives the job (`OutBuffer::new`); they are
-            // this tile's pixels of row `brow` (x0 + n ≤ row_pixels), which
-            // no other tile writes, and each tile is written by one thread.
+            // this tile's pixels of one buffer row (x0 + n ≤ row_pixels),
+            // which no other tile writes, and each tile is written by one
+            // thread.
             let d = unsafe { std::slice::from_raw_parts_mut(self.ptr.add(o), n * bpp) };
-            pack_span(self.fmt, &tile.color[i..i + n], d);
+            pack_span(fmt, &tile.color[i..i + n], d);
         }
     }
 }

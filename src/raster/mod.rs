@@ -315,39 +315,32 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
         return;
     }
     if r == tile_rect(tile) {
-        // The usual glClear: whole buffers, one fill each.
-        if let Some((v, m)) = c.color {
-            if m == !0 {
-                tile.color.fill(v);
-            } else {
-                tile.color.iter_mut().for_each(|p| *p = (v & m) | (*p & !m));
-            }
-        }
-        if let Some(z) = c.depth {
-            tile.depth.fill(z);
-        }
-        if let Some((s, m)) = c.stencil {
-            tile.stencil
-                .iter_mut()
-                .for_each(|p| *p = (s & m) | (*p & !m));
-        }
+        // The usual glClear: whole buffers, one span each.
+        clear_span(c, tile, 0..tile.color.len());
         return;
     }
     for y in r.y0..r.y1 {
         let i0 = tile.index(r.x0, y);
-        let i1 = i0 + (r.x1 - r.x0) as usize;
-        if let Some((v, m)) = c.color {
-            for p in &mut tile.color[i0..i1] {
-                *p = (v & m) | (*p & !m);
-            }
+        clear_span(c, tile, i0..i0 + (r.x1 - r.x0) as usize);
+    }
+}
+
+/// Clears the pixels `span` of the tile (index range) under `c`'s masks.
+fn clear_span(c: &Clear, tile: &mut Tile, span: std::ops::Range<usize>) {
+    if let Some((v, m)) = c.color {
+        let px = &mut tile.color[span.clone()];
+        if m == !0 {
+            px.fill(v);
+        } else {
+            px.iter_mut().for_each(|p| *p = (v & m) | (*p & !m));
         }
-        if let (Some(z), false) = (c.depth, tile.depth.is_empty()) {
-            tile.depth[i0..i1].fill(z);
-        }
-        if let (Some((s, m)), false) = (c.stencil, tile.stencil.is_empty()) {
-            for p in &mut tile.stencil[i0..i1] {
-                *p = (s & m) | (*p & !m);
-            }
+    }
+    if let (Some(z), false) = (c.depth, tile.depth.is_empty()) {
+        tile.depth[span.clone()].fill(z);
+    }
+    if let (Some((s, m)), false) = (c.stencil, tile.stencil.is_empty()) {
+        for p in &mut tile.stencil[span] {
+            *p = (s & m) | (*p & !m);
         }
     }
 }

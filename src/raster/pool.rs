@@ -73,10 +73,6 @@ impl Job {
 struct State {
     /// The scene in flight (None once its submitter has stopped waiting).
     job: Option<Arc<Job>>,
-    /// Bumped at each submit, so a worker takes each job once.
-    generation: u64,
-    /// Workers holding a job.
-    busy: usize,
     /// A worker's tile panicked (re-raised on the waiting thread).
     panicked: bool,
     shutdown: bool,
@@ -87,13 +83,17 @@ struct State {
 #[derive(Default)]
 struct Shared {
     state: Mutex<State>,
-    /// `State::generation` and `State::busy`, readable without the lock
-    /// for the short spins of [`spin_until`].
+    /// Bumped at each submit, so a worker takes each job once.
     posted: AtomicU64,
+    /// Workers holding a job.
+    ///
+    /// Both change only under the `state` lock (so the condvars miss no
+    /// change) and are atomics so that [`spin_until`] can read them
+    /// without it.
     active: AtomicUsize,
     /// Workers wait here for a job (or shutdown).
     wake: Condvar,
-    /// The waiting thread waits here for `busy == 0`.
+    /// The waiting thread waits here for `active == 0`.
     idle: Condvar,
 }
 
@@ -165,8 +165,8 @@ impl Pool {
         let sleepers = {
             let mut st = self.shared.state.lock();
             st.job = Some(job.clone());
-            st.generation += 1;
-            self.shared.posted.store(st.generation, Ordering::Release);
+            let posted = self.shared.posted.load(Ordering::Relaxed);
+            self.shared.posted.store(posted + 1, Ordering::Release);
             st.sleepers
         };
         // Workers still spinning from their last job see `posted`; only
@@ -177,6 +177,22 @@ impl Pool {
         self.in_flight = Some(job);
     }
 
+    /// Submits `scene` when it is full ([`Scene::is_full`]) or [`Self::wants`]
+    /// it; true if it did (`scene` is then a new, empty one).
+    #[inline]
+    pub fn submit_if_due(&mut self, scene: &mut Scene, fb: &Arc<Framebuffer>) -> bool {
+        let due = scene.is_full() || self.wants(scene);
+        if due {
+            self.submit(scene, fb);
+        }
+        due
+    }
+
+    /// Rasterizing threads, the caller's included.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
     /// Whether `scene` should be submitted before it is full: nothing is
     /// in flight (the first scene after a flush, say a frame's clear and
     /// first batch) and the scene holds enough to be worth a wake-up
@@ -184,7 +200,7 @@ impl Pool {
     /// still transforming and binning. Later scenes wait until full:
     /// smaller ones cost more wake-ups than they overlap.
     #[inline]
-    pub fn wants(&self, scene: &Scene) -> bool {
+    fn wants(&self, scene: &Scene) -> bool {
         self.threads > 1 && self.in_flight.is_none() && scene.cmd_count >= EARLY_CMDS
     }
 
@@ -201,7 +217,7 @@ impl Pool {
             let mut st = self.shared.state.lock();
             // Workers that wake from now on find nothing to do.
             st.job = None;
-            while st.busy > 0 {
+            while self.shared.active.load(Ordering::Acquire) > 0 {
                 self.shared.idle.wait(&mut st);
             }
             std::mem::take(&mut st.panicked)
@@ -212,7 +228,7 @@ impl Pool {
         if theirs {
             panic!("a rasterizer worker panicked");
         }
-        // Every worker has dropped its handle before leaving `busy`.
+        // Every worker has dropped its handle before leaving `active`.
         if let Ok(job) = Arc::try_unwrap(job) {
             self.recycle(job);
         }
@@ -267,10 +283,10 @@ fn worker(shared: &Shared) {
                 if st.shutdown {
                     return;
                 }
-                if st.generation != seen {
-                    seen = st.generation;
+                let posted = shared.posted.load(Ordering::Acquire);
+                if posted != seen {
+                    seen = posted;
                     if let Some(j) = st.job.clone() {
-                        st.busy += 1;
                         shared.active.fetch_add(1, Ordering::Release);
                         break j;
                     }
@@ -283,10 +299,8 @@ fn worker(shared: &Shared) {
         let ok = catch_unwind(AssertUnwindSafe(|| job.help())).is_ok();
         drop(job);
         let mut st = shared.state.lock();
-        st.busy -= 1;
-        shared.active.fetch_sub(1, Ordering::Release);
         st.panicked |= !ok;
-        if st.busy == 0 {
+        if shared.active.fetch_sub(1, Ordering::Release) == 1 {
             shared.idle.notify_all();
         }
     }

@@ -938,15 +938,24 @@ fn lerp_px(a: u32, b: u32, w: u32) -> u32 {
 mod tests {
     use super::*;
 
+    /// The next value of the tests' linear congruential generator.
+    fn lcg(r: &mut u32) -> u32 {
+        *r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+        *r
+    }
+
+    /// `n` texels of scattered bytes.
+    fn texels(n: u32) -> Vec<[u8; 4]> {
+        (0..n).map(|i| (i * 2_654_435_761).to_le_bytes()).collect()
+    }
+
     #[test]
     fn packed_lerp_is_lerp8_per_channel() {
         let lerp8 = |a: u32, b: u32, w: u32| (a * (256 - w) + b * w + 128) >> 8;
         let mut r = 12345u32;
         for _ in 0..20000 {
-            r = r.wrapping_mul(1664525).wrapping_add(1013904223);
-            let a = r;
-            r = r.wrapping_mul(1664525).wrapping_add(1013904223);
-            let b = r;
+            let a = lcg(&mut r);
+            let b = lcg(&mut r);
             let w = (r >> 7) % 257;
             let got = lerp_px(a, b, w);
             for k in 0..4 {
@@ -960,9 +969,7 @@ mod tests {
 
     #[test]
     fn texel_pair_is_two_texels() {
-        let t: Vec<[u8; 4]> = (0..64u32)
-            .map(|i| (i * 2_654_435_761).to_le_bytes())
-            .collect();
+        let t = texels(64);
         let idx: [i32; N] = [0, 5, 17, 62, 31, 1, 40, 8];
         let (a, b) = pairs(&t, &idx);
         for l in 0..N {
@@ -977,15 +984,11 @@ mod tests {
         if !has_avx2() {
             return;
         }
-        let t: Vec<[u8; 4]> = (0..1000u32)
-            .map(|i| (i * 2_654_435_761).to_le_bytes())
-            .collect();
+        let t = texels(1000);
         let mut r = 4321u32;
         for _ in 0..1000 {
-            let idx: [i32; N] = std::array::from_fn(|_| {
-                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
-                ((r >> 8) % (t.len() as u32 - 1)) as i32
-            });
+            let idx: [i32; N] =
+                std::array::from_fn(|_| ((lcg(&mut r) >> 8) % (t.len() as u32 - 1)) as i32);
             // SAFETY: the CPU has AVX2 (checked above); indices + 1 < t.len().
             let got = unsafe { pairs_avx2(&t, &idx) };
             assert_eq!(got, pairs(&t, &idx));
@@ -998,15 +1001,11 @@ mod tests {
         if !has_avx2() {
             return;
         }
-        let t: Vec<[u8; 4]> = (0..1000u32)
-            .map(|i| (i * 2_654_435_761).to_le_bytes())
-            .collect();
+        let t = texels(1000);
         let mut r = 777u32;
         for _ in 0..1000 {
-            let idx: [i32; N] = std::array::from_fn(|_| {
-                r = r.wrapping_mul(1664525).wrapping_add(1013904223);
-                ((r >> 8) % t.len() as u32) as i32
-            });
+            let idx: [i32; N] =
+                std::array::from_fn(|_| ((lcg(&mut r) >> 8) % t.len() as u32) as i32);
             // SAFETY: the CPU has AVX2 (checked above); indices < t.len().
             let got = unsafe { gather_avx2(&t, &idx) };
             let want: [u32; N] = std::array::from_fn(|l| texel(&t, idx[l] as usize));
