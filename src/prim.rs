@@ -59,6 +59,11 @@ const E0: u8 = 1;
 const E1: u8 = 2;
 const E2: u8 = 4;
 const E_ALL: u8 = 7;
+/// Restart the line stipple in LINE mode (Mesa's DRAW_PIPE_RESET_STIPPLE):
+/// set on every independent, strip and fan triangle, but only on the first
+/// triangle of a quad, of a quad-strip pair and of a polygon, so a quad's
+/// or polygon's outline is one stipple run.
+const RESET: u8 = 8;
 
 // Clip-mask bit k is plane k of Mesa's draw module, in the order its
 // clipper visits them: right, left, top, bottom, near, far.
@@ -204,6 +209,9 @@ pub struct Assembler<'a> {
     point_sizes: Option<&'a [f32]>,
     /// The line stipple counter (GL 1.5 §3.4.3).
     stipple_counter: f32,
+    /// Whether the triangle on its way to the unfilled stage restarts the
+    /// stipple (`RESET`); set before each triangle enters the pipeline.
+    stipple_reset: bool,
     /// Where a full scene is rasterized mid-batch (see `Scene::is_full`).
     flush: Option<(
         &'a mut crate::raster::pool::Pool,
@@ -239,6 +247,7 @@ impl<'a> Assembler<'a> {
             edge_flags: None,
             point_sizes: None,
             stipple_counter: 0.0,
+            stipple_reset: false,
             flush: None,
         }
     }
@@ -351,7 +360,7 @@ impl<'a> Assembler<'a> {
             }
             Primitive::Triangles => {
                 for i in (0..n / 3 * 3).step_by(3) {
-                    self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
+                    self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL | RESET);
                 }
             }
             Primitive::TriangleStrip => {
@@ -361,25 +370,25 @@ impl<'a> Assembler<'a> {
                     // triangles and quads only, but Mesa applies each
                     // vertex's flag here too (measured), and so do we.
                     if i & 1 == 1 {
-                        self.tri(v, [i + 1, i, i + 2], i + 2, E_ALL);
+                        self.tri(v, [i + 1, i, i + 2], i + 2, E_ALL | RESET);
                     } else {
-                        self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
+                        self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL | RESET);
                     }
                 }
             }
             Primitive::TriangleFan => {
                 for i in 0..n.saturating_sub(2) {
-                    self.tri(v, [0, i + 1, i + 2], i + 2, E_ALL);
+                    self.tri(v, [0, i + 1, i + 2], i + 2, E_ALL | RESET);
                 }
             }
             Primitive::Quads => {
                 for i in (0..n / 4 * 4).step_by(4) {
                     // The diagonal is not an edge of the quad.
                     if any_outside {
-                        self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E2);
+                        self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E2 | RESET);
                         self.tri(v, [i + 1, i + 2, i + 3], i + 3, E0 | E1);
                     } else {
-                        self.tri(v, [i, i + 1, i + 2], i + 3, E0 | E1);
+                        self.tri(v, [i, i + 1, i + 2], i + 3, E0 | E1 | RESET);
                         self.tri(v, [i, i + 2, i + 3], i + 3, E1 | E2);
                     }
                 }
@@ -387,7 +396,7 @@ impl<'a> Assembler<'a> {
             Primitive::QuadStrip => {
                 let mut i = 0;
                 while i + 3 < n {
-                    self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2);
+                    self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2 | RESET);
                     self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E1);
                     i += 2;
                 }
@@ -400,7 +409,7 @@ impl<'a> Assembler<'a> {
                 for i in 0..n.saturating_sub(2) {
                     let mut e = E0;
                     if i == 0 {
-                        e |= E2;
+                        e |= E2 | RESET;
                     }
                     if i + 3 == n {
                         e |= E1;
@@ -588,6 +597,7 @@ impl<'a> Assembler<'a> {
         let edges: [bool; 3] = std::array::from_fn(|k| {
             flags & (1 << k) != 0 && self.edge_flags.is_none_or(|f| f[idx[k]])
         });
+        self.stipple_reset = flags & RESET != 0;
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
                 // Re-run this triangle with the back colours in place.
@@ -713,6 +723,10 @@ impl<'a> Assembler<'a> {
         for i in 2..n {
             let a: [&[f32]; 3] = [&poly[i - 1].0.v, &poly[i].0.v, &poly[0].0.v];
             let e = [poly[i - 1].2, i == n - 1 && poly[i].2, i == 2 && poly[0].2];
+            // draw_pipe_clip's emit_poly restarts the stipple on the first
+            // triangle of every clipped polygon, whatever the original's
+            // flag, and never on the others.
+            self.stipple_reset = i == 2;
             self.post_clip_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]), e);
         }
     }

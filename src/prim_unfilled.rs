@@ -3,7 +3,8 @@
 //! in its order — after clipping: cull (from the float determinant of the
 //! window coordinates), polygon offset (per vertex, §3.5.5), then unfilled:
 //! FILL triangles go on to setup, LINE draws the triangle's boundary edges
-//! whose edge flag is set (from the third vertex round: 2→0, 0→1, 1→2),
+//! whose edge flag is set (from the third vertex round: 2→0, 0→1, 1→2;
+//! the stipple restarts where the decomposition says, see prim.rs `RESET`),
 //! POINT their first vertices (0, 1, 2). Lines and points are the ordinary
 //! line and point primitives of §3.4 and §3.3, with the polygon's colours
 //! (the provoking vertex's under flat shading).
@@ -64,8 +65,12 @@ impl Assembler<'_> {
         match mode {
             PolygonMode::Fill => self.emit_tri(&w, a, flat),
             PolygonMode::Line => {
-                // Mesa's stipple stage restarts the pattern per triangle.
-                self.stipple_counter = 0.0;
+                // Mesa's unfilled stage restarts the pattern only on a
+                // triangle flagged to (prim.rs `RESET`): a quad's or a
+                // polygon's outline is one run.
+                if std::mem::take(&mut self.stipple_reset) {
+                    self.stipple_counter = 0.0;
+                }
                 for (s, e) in [(2, 0), (0, 1), (1, 2)] {
                     if edges[s] {
                         self.emit_line(&w[s], &w[e], [a[s], a[e]], flat);

@@ -364,3 +364,70 @@ fn polygon_smooth_is_state_only() {
     assert_eq!(gl.get_booleans(GL_POLYGON_SMOOTH), Ok(vec![true]));
     assert_eq!(colour_quad(&mut gl), plain);
 }
+
+/// The line stipple runs on around a quad's or polygon's outline and
+/// restarts at each independent triangle, as Mesa's decomposition flags it
+/// (draw_decompose's DRAW_PIPE_RESET_STIPPLE): a LINE-mode primitive looks
+/// like the stippled line strip over its edges in the unfilled stage's
+/// order, with one stipple run per polygon.
+#[test]
+fn stippled_outlines_run_the_pattern_around_each_polygon() {
+    let mut gl = ctx(48, 48);
+    window_coords(&mut gl);
+    gl.line_stipple(1, 0x0F3F).unwrap();
+    gl.enable(Cap::LineStipple).unwrap();
+    let [a, b, c, d] = [(4.5, 5.5), (41.5, 4.5), (42.5, 40.5), (5.5, 41.5)];
+    type Strip = Vec<(f32, f32)>;
+    // (mode, its vertices, the strips its outline must equal)
+    let cases: [(Primitive, Strip, Vec<Strip>); 4] = [
+        // Quads split along 1–3: (0,1,3) draws 3→0, 0→1; (1,2,3) 1→2, 2→3.
+        (
+            Primitive::Quads,
+            vec![a, b, c, d],
+            vec![vec![d, a, b, c, d]],
+        ),
+        // A polygon's fan (i+1, i+2, 0): 0→1, 1→2, …, n−1→0.
+        (
+            Primitive::Polygon,
+            vec![a, b, c, d],
+            vec![vec![a, b, c, d, a]],
+        ),
+        // Two independent triangles: 2→0, 0→1, 1→2 each, each its own run.
+        (
+            Primitive::Triangles,
+            vec![a, b, c, a, c, d],
+            vec![vec![c, a, b, c], vec![d, a, c, d]],
+        ),
+        // Two quads in one batch: one run each.
+        (
+            Primitive::Quads,
+            vec![a, b, (23.5, 22.5), d, (24.5, 23.5), b, c, d],
+            vec![
+                vec![d, a, b, (23.5, 22.5), d],
+                vec![d, (24.5, 23.5), b, c, d],
+            ],
+        ),
+    ];
+    for (mode, verts, strips) in cases {
+        gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+            .unwrap();
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        quad(&mut gl, mode, &verts);
+        let outline = gl.read_image();
+        gl.polygon_mode(Face::FrontAndBack, PolygonMode::Fill)
+            .unwrap();
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        for s in &strips {
+            quad(&mut gl, Primitive::LineStrip, s);
+        }
+        let lines = gl.read_image();
+        assert!(
+            lines.pixels().any(|p| p.0 == WHITE),
+            "{mode:?}: the strips draw something"
+        );
+        assert!(
+            outline == lines,
+            "{mode:?}: the LINE-mode outline differs from its stippled edges as one strip per polygon"
+        );
+    }
+}
