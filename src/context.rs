@@ -174,6 +174,7 @@ impl ContextBuilder {
             tex_ns: share.textures,
             buf_ns: share.buffers,
             dl: ListState::new(share.lists),
+            drawing_elements: false,
             attrib: Default::default(),
             tex_defaults: TexTarget::ALL.map(|t| Arc::new(TexObject::new(t))),
             tex_proxies: TexTarget::ALL.map(TexObject::new),
@@ -259,6 +260,9 @@ pub struct Context {
     pub(crate) tex_ns: SharedNamespace,
     /// Display lists: the shared namespace and the list being built.
     pub(crate) dl: ListState,
+    /// A glDrawElements-family draw is under way (see
+    /// `PrimState::quads_as_triangles`).
+    pub(crate) drawing_elements: bool,
     /// glPushAttrib / glPushClientAttrib stacks.
     pub(crate) attrib: crate::api::attrib::AttribStacks,
     /// The default textures (name 0) of each target; never shared.
@@ -643,6 +647,7 @@ impl Context {
             depth_range: [v.near as f32, v.far as f32],
             fb_h: self.fb.height,
             clip: self.draw_rect(true),
+            point_line_clip: self.draw_rect(false),
             cull: if self.st.enables.cull_face {
                 Some(p.cull_face)
             } else {
@@ -653,6 +658,9 @@ impl Context {
             offset: (p.offset[0] && !pipeline).then_some((p.offset_factor, p.offset_units)),
             poly_mode,
             pipeline,
+            quads_as_triangles: p.shade_model == crate::enums::ShadeModel::Smooth
+                && !self.dl.replaying()
+                && !self.drawing_elements,
             pipe_offset: (p.offset_factor, p.offset_units, p.offset),
             user_clip: self
                 .st

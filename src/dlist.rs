@@ -174,6 +174,11 @@ pub(crate) struct ListState {
 }
 
 impl ListState {
+    /// Whether a display list is replaying now.
+    pub(crate) fn replaying(&self) -> bool {
+        self.depth > 0
+    }
+
     pub(crate) fn new(ns: SharedLists) -> Self {
         ListState {
             ns,

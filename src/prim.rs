@@ -24,8 +24,15 @@ pub struct PrimState {
     pub viewport: [f32; 4],
     pub depth_range: [f32; 2],
     pub fb_h: i32,
-    /// Pixels that may be written (framebuffer ∩ viewport ∩ scissor), raster coordinates.
+    /// Pixels a triangle may write (framebuffer ∩ viewport ∩ scissor),
+    /// raster coordinates: llvmpipe holds triangles to the viewport.
     pub clip: Rect,
+    /// Pixels a point or line may write (framebuffer ∩ scissor): once its
+    /// vertices pass the clip volume, a wide point or line is rasterized
+    /// whole, also past the viewport's edges (the viewport does not
+    /// scissor, GL 1.5 §2.11, §3.3, §3.4; measured on llvmpipe), and so are
+    /// the points and lines of POINT- and LINE-mode polygons.
+    pub point_line_clip: Rect,
     pub cull: Option<Face>,
     pub front_face: FrontFace,
     pub flat: bool,
@@ -44,6 +51,11 @@ pub struct PrimState {
     /// Triangles take the stages of Mesa's draw pipeline (unfilled polygons
     /// or the polygon stipple on: see `prim_unfilled.rs`).
     pub pipeline: bool,
+    /// Mesa's state tracker turns smooth-shaded GL_QUADS of glBegin/glEnd
+    /// and glDrawArrays into indexed triangles (0,1,2), (0,2,3); flat ones,
+    /// glDrawElements' and display lists' stay quads, which llvmpipe
+    /// splits (0,1,3), (1,2,3) (measured with a fogged non-planar quad).
+    pub quads_as_triangles: bool,
     /// In the pipeline: offset factor, units and the FILL/LINE/POINT enables.
     pub pipe_offset: (f32, f32, [bool; 3]),
     /// The enabled user clip planes in clip coordinates (§2.12).
@@ -382,9 +394,10 @@ impl<'a> Assembler<'a> {
                 }
             }
             Primitive::Quads => {
+                let split_13 = any_outside || !self.ps.quads_as_triangles;
                 for i in (0..n / 4 * 4).step_by(4) {
                     // The diagonal is not an edge of the quad.
-                    if any_outside {
+                    if split_13 {
                         self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E2 | RESET);
                         self.tri(v, [i + 1, i + 2, i + 3], i + 3, E0 | E1);
                     } else {
@@ -396,8 +409,16 @@ impl<'a> Assembler<'a> {
             Primitive::QuadStrip => {
                 let mut i = 0;
                 while i + 3 < n {
-                    self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2 | RESET);
-                    self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E1);
+                    // The same two triangles, in the draw pipeline's order
+                    // (draw_decompose) or in llvmpipe's own (lp_setup_vbuf):
+                    // it shows where they overlap, in a twisted quad.
+                    if any_outside {
+                        self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2 | RESET);
+                        self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E1);
+                    } else {
+                        self.tri(v, [i, i + 1, i + 3], i + 3, E0 | E1 | RESET);
+                        self.tri(v, [i + 2, i, i + 3], i + 3, E0 | E2);
+                    }
                     i += 2;
                 }
             }
@@ -454,12 +475,17 @@ impl<'a> Assembler<'a> {
                 size,
                 attenuated,
                 &self.ps.frag.varyings,
-                self.ps.clip,
+                self.ps.point_line_clip,
                 self.state,
             );
-        } else if let Some(p) =
-            setup::setup_point(w, attrs, size, self.ps.clip, self.ps.fb_h, self.state)
-        {
+        } else if let Some(p) = setup::setup_point(
+            w,
+            attrs,
+            size,
+            self.ps.point_line_clip,
+            self.ps.fb_h,
+            self.state,
+        ) {
             self.scene.add_point(p);
         }
     }
@@ -529,7 +555,7 @@ impl<'a> Assembler<'a> {
             style: &self.ps.line,
             var: &self.ps.frag.varyings,
             flat,
-            clip: self.ps.clip,
+            clip: self.ps.point_line_clip,
             state: self.state,
         };
         let (ea, eb) = (LineEnd::new(*wa, attrs[0]), LineEnd::new(*wb, attrs[1]));

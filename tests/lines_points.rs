@@ -294,3 +294,101 @@ fn attenuated_points_shrink_with_depth() {
     gl.end().unwrap();
     assert_eq!(lit(&mut gl).len(), 25);
 }
+
+/// Lit pixels of the last frame: (inside the viewport 16..48², outside it).
+fn lit_in_out(gl: &mut Context) -> (usize, usize) {
+    let img = gl.read_image();
+    let (mut inside, mut outside) = (0, 0);
+    for (x, y, p) in img.enumerate_pixels() {
+        if p.0 != [0, 0, 0, 0] {
+            if (16..48).contains(&x) && (16..48).contains(&y) {
+                inside += 1;
+            } else {
+                outside += 1;
+            }
+        }
+    }
+    (inside, outside)
+}
+
+/// The viewport does not scissor (GL 1.5 §2.11): a wide point or line whose
+/// vertices pass the clip volume is rasterized whole, past the viewport's
+/// edges, as llvmpipe does — also the points and lines of POINT- and
+/// LINE-mode polygons; the scissor still holds them, and a point whose
+/// centre is outside the clip volume is gone (§2.12). Filled triangles end
+/// at the clip volume.
+#[test]
+fn wide_points_and_lines_are_not_held_to_the_viewport() {
+    let mut gl = ctx(64, 64);
+    gl.viewport(16, 16, 32, 32).unwrap();
+    gl.point_size(8.0).unwrap();
+    gl.line_width(8.0).unwrap();
+    let draw = |gl: &mut Context, mode: Primitive, v: &[(f32, f32)]| {
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        gl.begin(mode).unwrap();
+        for &(x, y) in v {
+            gl.vertex(x, y, 0.0, 1.0);
+        }
+        gl.end().unwrap();
+        lit_in_out(gl)
+    };
+    // Centre at window x = 16 + 32·0.975 = 47.2: columns 43..=50, 3 outside.
+    assert_eq!(draw(&mut gl, Primitive::Points, &[(0.95, 0.0)]), (40, 24));
+    assert_eq!(
+        draw(&mut gl, Primitive::Lines, &[(0.95, -0.5), (0.95, 0.5)]),
+        (80, 48)
+    );
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Point)
+        .unwrap();
+    let tri = [(0.95, 0.0), (0.0, 0.9), (0.0, -0.9)];
+    assert_eq!(draw(&mut gl, Primitive::Triangles, &tri), (136, 56));
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    let (_, outside) = draw(&mut gl, Primitive::Triangles, &tri);
+    assert!(outside > 0, "LINE-mode edges reach past the viewport");
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Fill)
+        .unwrap();
+    let big = [(0.9, 0.0), (1.5, 0.9), (1.5, -0.9)];
+    assert_eq!(draw(&mut gl, Primitive::Triangles, &big).1, 0);
+    assert_eq!(draw(&mut gl, Primitive::Points, &[(1.05, 0.0)]), (0, 0));
+    gl.enable(Cap::ScissorTest).unwrap();
+    gl.scissor(16, 16, 32, 32).unwrap();
+    assert_eq!(draw(&mut gl, Primitive::Points, &[(0.95, 0.0)]), (40, 0));
+    gl.disable(Cap::ScissorTest).unwrap();
+    gl.enable(Cap::PointSmooth).unwrap();
+    let (_, outside) = draw(&mut gl, Primitive::Points, &[(0.95, 0.0)]);
+    assert!(outside > 0, "smooth points reach past the viewport");
+}
+
+/// llvmpipe snaps a point's centre to 1/256 px before it places the
+/// square: 10.9981 is in pixel 11, 10.998 in pixel 10; with an even side,
+/// 10.4985 counts as 10.5 (measured, also in y).
+#[test]
+fn point_centres_snap_to_a_256th_of_a_pixel() {
+    let mut gl = ctx(32, 32);
+    window_coords(&mut gl);
+    let lit_columns = |gl: &mut Context, size: f32, x: f32, y: f32| {
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        gl.point_size(size).unwrap();
+        gl.begin(Primitive::Points).unwrap();
+        gl.vertex(x, y, 0.0, 1.0);
+        gl.end().unwrap();
+        let img = gl.read_image();
+        let lit = |x: u32, y: u32| img.get_pixel(x, y).0 != [0, 0, 0, 0];
+        let cols: Vec<u32> = (0..32).filter(|&c| (0..32).any(|r| lit(c, r))).collect();
+        // Rows counted from the bottom, as GL does.
+        let rows: Vec<u32> = (0..32)
+            .filter(|&r| (0..32).any(|c| lit(c, 31 - r)))
+            .collect();
+        (cols, rows)
+    };
+    assert_eq!(lit_columns(&mut gl, 1.0, 10.998, 20.25).0, vec![10]);
+    assert_eq!(lit_columns(&mut gl, 1.0, 10.9981, 20.25).0, vec![11]);
+    assert_eq!(lit_columns(&mut gl, 1.0, 20.25, 10.9981).1, vec![11]);
+    assert_eq!(lit_columns(&mut gl, 2.0, 10.498, 20.25).0, vec![9, 10]);
+    assert_eq!(lit_columns(&mut gl, 2.0, 10.4985, 20.25).0, vec![10, 11]);
+    assert_eq!(
+        lit_columns(&mut gl, 3.0, 10.0, 10.0),
+        (vec![9, 10, 11], vec![9, 10, 11])
+    );
+}

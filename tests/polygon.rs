@@ -431,3 +431,127 @@ fn stippled_outlines_run_the_pattern_around_each_polygon() {
         );
     }
 }
+
+/// A fogged quad whose far corners are 1 and 3 shows its diagonal. Mesa's
+/// state tracker turns smooth GL_QUADS of glBegin/glEnd and glDrawArrays
+/// into triangles (0,1,2), (0,2,3); flat ones, glDrawElements' and display
+/// lists' reach llvmpipe as quads, split (0,1,3), (1,2,3) (measured).
+#[test]
+fn quads_split_along_the_diagonal_mesa_takes() {
+    let mut gl = ctx(64, 64);
+    gl.matrix_mode(MatrixMode::Projection).unwrap();
+    gl.ortho(-1.0, 1.0, -1.0, 1.0, 1.0, 5.0).unwrap();
+    gl.matrix_mode(MatrixMode::Modelview).unwrap();
+    gl.translate(0.0, 0.0, -2.5).unwrap();
+    gl.enable(Cap::Fog).unwrap();
+    gl.fog(GL_FOG_MODE, &[GL_LINEAR as f32]).unwrap();
+    gl.fog(GL_FOG_START, &[1.5]).unwrap();
+    gl.fog(GL_FOG_END, &[3.5]).unwrap();
+    gl.fog(GL_FOG_COLOR, &[0.0, 0.0, 1.0, 1.0]).unwrap();
+    let pos: [f32; 12] = [
+        -0.8, -0.8, 0.8, 0.8, -0.8, -0.8, 0.8, 0.8, 0.8, -0.8, 0.8, -0.8,
+    ];
+    let col: [f32; 12] = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.0];
+    let begin_end = |gl: &mut Context, mode: Primitive, idx: &[usize]| {
+        gl.begin(mode).unwrap();
+        for &i in idx {
+            gl.color(col[3 * i], col[3 * i + 1], col[3 * i + 2], 1.0);
+            gl.vertex(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1.0);
+        }
+        gl.end().unwrap();
+    };
+    let image = |gl: &mut Context, draw: &dyn Fn(&mut Context)| {
+        gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+        draw(gl);
+        gl.read_image()
+    };
+    let split_02 = |gl: &mut Context| begin_end(gl, Primitive::Triangles, &[0, 1, 2, 0, 2, 3]);
+    let split_13 = |gl: &mut Context| begin_end(gl, Primitive::Triangles, &[0, 1, 3, 1, 2, 3]);
+    let quad = |gl: &mut Context| begin_end(gl, Primitive::Quads, &[0, 1, 2, 3]);
+    gl.vertex_pointer(3, ArrayType::Float, 0, ArrayPointer::floats(&pos))
+        .unwrap();
+    gl.color_pointer(3, ArrayType::Float, 0, ArrayPointer::floats(&col))
+        .unwrap();
+    gl.enable_client_state(ClientArray::Vertex).unwrap();
+    gl.enable_client_state(ClientArray::Color).unwrap();
+    gl.new_list(1, ListMode::Compile).unwrap();
+    quad(&mut gl);
+    gl.end_list().unwrap();
+    for shade in [ShadeModel::Smooth, ShadeModel::Flat] {
+        gl.shade_model(shade).unwrap();
+        let (t02, t13) = (image(&mut gl, &split_02), image(&mut gl, &split_13));
+        assert!(t02 != t13, "{shade:?}: the diagonal must show");
+        let converted = if shade == ShadeModel::Smooth {
+            &t02
+        } else {
+            &t13
+        };
+        type Draw<'a> = &'a dyn Fn(&mut Context);
+        let cases: [(&str, Draw, &image::RgbaImage); 4] = [
+            ("glBegin/glEnd", &quad, converted),
+            (
+                "glDrawArrays",
+                &|gl: &mut Context| gl.draw_arrays(Primitive::Quads, 0, 4).unwrap(),
+                converted,
+            ),
+            (
+                "glDrawElements",
+                &|gl: &mut Context| {
+                    gl.draw_elements(Primitive::Quads, Elements::U8(&[0, 1, 2, 3]))
+                        .unwrap()
+                },
+                &t13,
+            ),
+            (
+                "glCallList",
+                &|gl: &mut Context| gl.call_list(1).unwrap(),
+                &t13,
+            ),
+        ];
+        for (what, draw, want) in cases {
+            assert!(
+                image(&mut gl, draw) == *want,
+                "{shade:?} {what}: the quad's diagonal differs from Mesa's"
+            );
+        }
+    }
+}
+
+/// A twisted quad-strip quad shows which of its two triangles is drawn
+/// last: llvmpipe draws (0,1,3) then (2,0,3); through the clipper Mesa's
+/// draw pipeline draws (2,0,3) first.
+#[test]
+fn quad_strip_triangles_come_in_mesa_order() {
+    let mut gl = ctx(64, 64);
+    let col: [[f32; 3]; 4] = [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 1.0],
+    ];
+    for (s, first, second) in [(0.8f32, [0, 1, 3], [2, 0, 3]), (1.2, [2, 0, 3], [0, 1, 3])] {
+        // The strip's quad (0, 1, 3, 2) runs twisted: 0 and 3 swap sides.
+        let pos: [[f32; 2]; 4] = [[-s, -s], [s, -s], [s, s], [-s, s]];
+        let draw = |gl: &mut Context, mode: Primitive, idx: &[usize]| {
+            gl.clear(GL_COLOR_BUFFER_BIT).unwrap();
+            gl.begin(mode).unwrap();
+            for &i in idx {
+                gl.color(col[i][0], col[i][1], col[i][2], 1.0);
+                gl.vertex(pos[i][0], pos[i][1], 0.0, 1.0);
+            }
+            gl.end().unwrap();
+            gl.read_image()
+        };
+        let strip = draw(&mut gl, Primitive::QuadStrip, &[0, 1, 2, 3]);
+        let mut tris = first.to_vec();
+        tris.extend_from_slice(&second);
+        let want = draw(&mut gl, Primitive::Triangles, &tris);
+        tris.rotate_left(3);
+        let other = draw(&mut gl, Primitive::Triangles, &tris);
+        assert!(want != other, "size {s}: the order must show");
+        assert!(
+            strip == want,
+            "size {s}: the strip's triangles in the wrong order"
+        );
+    }
+}

@@ -211,6 +211,12 @@ static void one_call(void)
     switch (pick(72)) {
     case 0: case 1: case 2: {
         GLenum m = CHOOSE(prims);
+        /* Mesa draws smooth GL_QUADS of glBegin/glEnd as triangles split
+         * 0-2 but replays a list's as quads split 1-3, and softgl does the
+         * same (tests/polygon.rs): the images differ along the diagonal
+         * by design. Flat quads are split 1-3 both ways. */
+        if (m == GL_QUADS)
+            glShadeModel(GL_FLAT);
         glBegin(m);
         if (m <= GL_POLYGON) /* a bad mode or a nested glBegin changes nothing */
             in_begin = 1;

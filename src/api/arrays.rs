@@ -412,8 +412,10 @@ impl Context {
         }
         let mut batch = std::mem::take(&mut self.batch);
         let mask = self.gather_mask();
+        self.drawing_elements = matches!(idx, Indices::List(_));
         let r = gather(&self.arrays, &self.st.current, idx, mask, &mut batch)
             .and_then(|_| self.draw_batch(mode, &batch));
+        self.drawing_elements = false;
         self.batch = batch;
         r
     }

@@ -582,11 +582,16 @@ pub struct Point {
 /// axis at GL coordinate `c` (FINDINGS §4.1): odd sides centre on the
 /// pixel containing the point, even ones on the nearest pixel corner.
 fn point_span(c: f32, s: i32) -> (i32, i32) {
+    // llvmpipe snaps the centre to 1/256 px first, as it does vertices
+    // (`snap`, relative to the centre of pixel 0): 10.9981 is in pixel 11
+    // (measured; 10.998 stays in pixel 10). With q = snap(c), c ≈ q/256 + ½:
+    // ⌊c⌋ = ⌊(q + 128)/256⌋ and ⌊c + ½⌋ = ⌊q/256⌋ + 1.
+    let q = snap(c);
     if s % 2 == 1 {
-        let p = c.floor() as i32;
+        let p = ((q + 128) >> 8) as i32;
         (p - (s - 1) / 2, p + (s - 1) / 2)
     } else {
-        let p = (c + 0.5).floor() as i32;
+        let p = ((q >> 8) + 1) as i32;
         (p - s / 2, p + s / 2 - 1)
     }
 }
