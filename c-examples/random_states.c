@@ -8,16 +8,14 @@
  * function and mask; the alpha test; a logic op; a colour mask; fog (all
  * three modes, a colour); the stencil test with random functions and
  * operations; polygon mode POINT or LINE; face culling; line width 1-4,
- * line stipple, point size 1-6, smooth points; and the primitive
+ * line stipple, point size 1-6, smooth points and lines (under perspective
+ * too); and the primitive
  * (all ten modes; quads and polygons are kept convex, whose decomposition
  * GL leaves to the implementation otherwise) of 12 random vertices with
  * random colours. Every cell first lays down a random background quad, so
  * blending and the depth test have something to work on. Wide points and
  * lines may reach past their cell: the viewport does not scissor (GL 1.5
  * §2.11).
- *
- * GL_LINE_SMOOTH is left out: where short, wide antialiased lines overlap,
- * softgl's coverage still differs from llvmpipe's (issue 7's notes).
  *
  * Written for the softgl project. */
 #include "common.h"
@@ -149,13 +147,16 @@ static void cell_state(void)
     }
     if (rnd() % 6 == 0)
         glEnable(GL_POINT_SMOOTH);
+    if (rnd() % 6 == 0)
+        glEnable(GL_LINE_SMOOTH);
 }
 
 static void reset_state(void)
 {
     static const GLenum caps[] = {GL_BLEND, GL_DEPTH_TEST, GL_ALPHA_TEST,
                                   GL_COLOR_LOGIC_OP, GL_FOG, GL_STENCIL_TEST,
-                                  GL_CULL_FACE, GL_LINE_STIPPLE, GL_POINT_SMOOTH};
+                                  GL_CULL_FACE, GL_LINE_STIPPLE, GL_POINT_SMOOTH,
+                                  GL_LINE_SMOOTH};
     for (int i = 0; i < N(caps); i++)
         glDisable(caps[i]);
     glDepthMask(GL_TRUE);

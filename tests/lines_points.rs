@@ -362,7 +362,7 @@ fn wide_points_and_lines_are_not_held_to_the_viewport() {
 
 /// llvmpipe snaps a point's centre to 1/256 px before it places the
 /// square: 10.9981 is in pixel 11, 10.998 in pixel 10; with an even side,
-/// 10.4985 counts as 10.5 (measured, also in y).
+/// 10.4985 counts as 10.5 (measured, also in y, and at exact ties).
 #[test]
 fn point_centres_snap_to_a_256th_of_a_pixel() {
     let mut gl = ctx(32, 32);
@@ -391,4 +391,9 @@ fn point_centres_snap_to_a_256th_of_a_pixel() {
         lit_columns(&mut gl, 3.0, 10.0, 10.0),
         (vec![9, 10, 11], vec![9, 10, 11])
     );
+    // Exact ties round half away from zero in raster space (y down): up
+    // in x, down in GL's y.
+    let tie = 10.0 + 511.0 / 512.0;
+    assert_eq!(lit_columns(&mut gl, 1.0, tie, 20.25).0, vec![11]);
+    assert_eq!(lit_columns(&mut gl, 1.0, 20.25, tie).1, vec![10]);
 }

@@ -377,7 +377,7 @@ pub fn setup_line(a: &LineEnd, b: &LineEnd, cx: &LineCtx, pool: &mut Vec<Plane>)
 
 /// A smooth line (GL 1.5 §3.4.2) as draw_pipe_aaline makes it: a
 /// rectangle half a pixel longer at each end and `hw` = max(1, w/2 + ½)
-/// wide on each side, as two triangles with a linear coverage attribute.
+/// wide on each side, as two triangles with a coverage attribute.
 fn smooth_line(scene: &mut Scene, cx: &LineCtx, a: &LineEnd, b: &LineEnd) {
     let w = cx.style.width;
     let hw = if w <= 1.0 { 1.0 } else { 0.5 * w + 0.5 };
@@ -407,9 +407,11 @@ fn smooth_line(scene: &mut Scene, cx: &LineCtx, a: &LineEnd, b: &LineEnd) {
     let attrs = [&a.a[..], &a.a[..], &b.a[..], &b.a[..]];
     for idx in [[2, 1, 0], [3, 1, 2]] {
         let tv = idx.map(|i| v[i]);
+        // Planes of u/w and l/w: the coverage attribute is interpolated
+        // perspective-correctly like any other (measured under glFrustum).
         let (Some(pu), Some(pl)) = (
-            super::setup::linear_plane(&tv, idx.map(|i| u[i])),
-            super::setup::linear_plane(&tv, idx.map(|i| l[i])),
+            super::setup::linear_plane(&tv, idx.map(|i| u[i] * v[i].oow)),
+            super::setup::linear_plane(&tv, idx.map(|i| l[i] * v[i].oow)),
         ) else {
             continue;
         };

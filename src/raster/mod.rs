@@ -477,7 +477,7 @@ fn raster_tri<const E: usize>(
             if let Some(aa) = aa {
                 for l in 0..n {
                     if mask & (1 << l) != 0 {
-                        match aa.coverage(fx[l], fy) {
+                        match aa.coverage(fx[l], fy, 1.0f32 / t.oow.eval(fx[l], fy)) {
                             Some(c) => cov[l] = c,
                             None => mask &= !(1 << l),
                         }

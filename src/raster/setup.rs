@@ -247,14 +247,17 @@ pub enum Aa {
 }
 
 impl Aa {
-    /// The alpha factor at integer raster (x, y), or None to discard.
+    /// The alpha factor at integer raster (x, y), or None to discard; `w`
+    /// is the fragment's w (the reciprocal of the interpolated 1/w).
     #[inline]
-    pub fn coverage(&self, x: f32, y: f32) -> Option<f32> {
+    pub fn coverage(&self, x: f32, y: f32, w: f32) -> Option<f32> {
         let sat = |v: f32| v.clamp(0.0, 1.0);
         match *self {
             Aa::Line { u, v, hw, hl } => {
-                let cu = sat(hw - u.eval(x, y).abs());
-                let cv = sat(hl - v.eval(x, y).abs());
+                // Perspective-correct, as llvmpipe interpolates the aaline
+                // stage's coverage attribute: the planes are of u/w, l/w.
+                let cu = sat(hw - (u.eval(x, y) * w).abs());
+                let cv = sat(hl - (v.eval(x, y) * w).abs());
                 Some(cu * (cv * ((hl * 2.0 - 1.0) / hl).min(1.0)))
             }
             Aa::Point { s, t, k } => {
@@ -578,15 +581,27 @@ pub struct Point {
     pub state: u32,
 }
 
+/// A point's centre in 1/256 px relative to the centre of pixel 0, as
+/// lp_setup_point's `subpixel_snap` makes it: `util_iround`, which on
+/// x86-64 rounds half away from zero (measured at exact ties: x.998046875
+/// snaps up in x; in y, raster space runs the other way and it does not),
+/// where triangle vertices round half to even (`snap`).
+#[inline]
+fn point_snap(v: f32) -> i64 {
+    let a = (v - 0.5) * 256.0;
+    if a >= 0.0 {
+        (a + 0.5) as i64
+    } else {
+        (a - 0.5) as i64
+    }
+}
+
 /// The pixel range a non-antialiased point of side `s` covers along one
-/// axis at GL coordinate `c` (FINDINGS §4.1): odd sides centre on the
+/// axis at the snapped GL coordinate `q` (FINDINGS §4.1): odd sides centre on the
 /// pixel containing the point, even ones on the nearest pixel corner.
-fn point_span(c: f32, s: i32) -> (i32, i32) {
-    // llvmpipe snaps the centre to 1/256 px first, as it does vertices
-    // (`snap`, relative to the centre of pixel 0): 10.9981 is in pixel 11
-    // (measured; 10.998 stays in pixel 10). With q = snap(c), c ≈ q/256 + ½:
-    // ⌊c⌋ = ⌊(q + 128)/256⌋ and ⌊c + ½⌋ = ⌊q/256⌋ + 1.
-    let q = snap(c);
+fn point_span(q: i64, s: i32) -> (i32, i32) {
+    // With c ≈ q/256 + ½ (q snapped by `snap`): ⌊c⌋ = ⌊(q + 128)/256⌋ and
+    // ⌊c + ½⌋ = ⌊q/256⌋ + 1.
     if s % 2 == 1 {
         let p = ((q + 128) >> 8) as i32;
         (p - (s - 1) / 2, p + (s - 1) / 2)
@@ -616,8 +631,13 @@ pub fn setup_point(
         return None;
     }
     let s = point_side(size);
-    let (gx0, gx1) = point_span(v.x, s);
-    let (gy0, gy1) = point_span(fb_h as f32 - v.y, s);
+    // llvmpipe snaps the centre to 1/256 px first, in raster space (y
+    // down): 10.9981 is in pixel 11, 10.998 in pixel 10 (measured). The GL
+    // row coordinate is then exact in the same units.
+    let qx = point_snap(v.x);
+    let qy = (fb_h as i64 - 1) * 256 - point_snap(v.y);
+    let (gx0, gx1) = point_span(qx, s);
+    let (gy0, gy1) = point_span(qy, s);
     // GL rows gy ↔ raster rows fb_h − 1 − gy.
     let rect = Rect {
         x0: gx0,
