@@ -10,7 +10,7 @@
 //! elsewhere `run_portable` matches the uniform state once per block.
 //! Both divide the edges by 256 (same signs, 32-bit lanes even for
 //! full-window triangles, `Cover`) and limit long rows to the span the
-//! edges allow (`Cover::span`). Textured triangles the 8-lane textured
+//! edges allow (`SpanBounds::span`). Textured triangles the 8-lane textured
 //! kernel handles (textured/fast.rs) run through the same loops with that
 //! kernel as their shading. The arithmetic is the generic path's
 //! (`raster_tri` in mod.rs), so images are bit-identical whichever runs
@@ -187,13 +187,13 @@ fn run_portable(
     let lanes: [f32; BLOCK] = std::array::from_fn(|l| l as f32);
     let simd = false;
     let o = cover.offsets();
-    let skips = Cover::skips(&r);
+    let bounds = Cover::skips(&r).then(|| cover.bounds());
     for y in r.y0..r.y1 {
         let mut v64 = cover.row64(r.x0, y);
         let (mut x, mut x_end) = (r.x0, r.x1);
-        if skips {
+        if let Some(b) = &bounds {
             // Only the blocks that may be covered.
-            let (kx, end) = cover.span(v64.map(|v| v as f64), r.x1 - r.x0);
+            let (kx, end) = b.span(v64.map(|v| v as f64), r.x1 - r.x0);
             for i in 0..3 {
                 v64[i] += cover.e[i].a * kx as i64;
             }
@@ -315,8 +315,14 @@ struct Cover {
     /// [`Cover::new`]); zero for dropped edges.
     e: [super::setup::Edge; 3],
     narrow: bool,
+}
+
+/// The factors [`SpanBounds::span`] limits a row's blocks by, made only
+/// for rectangles whose rows are worth it ([`Cover::skips`]): most small
+/// triangles never need their three divisions.
+struct SpanBounds {
     /// −1/a of the edges whose value grows along a row (a > 0), where a
-    /// row's covered run starts; 0 for the others. See [`Cover::span`].
+    /// row's covered run starts; 0 for the others.
     neg_inv_a: [f64; 3],
     /// 1/−a of the edges whose value falls along a row (a < 0), where the
     /// run ends, and 0 for the others, which add +∞ instead (`end_inf`).
@@ -369,48 +375,25 @@ impl Cover {
                 narrow = false;
             }
         }
-        let neg_inv_a = e.map(|e| if e.a > 0 { -1.0 / e.a as f64 } else { 0.0 });
-        let inv_neg_a = e.map(|e| if e.a < 0 { 1.0 / -e.a as f64 } else { 0.0 });
-        let end_inf = e.map(|e| if e.a < 0 { 0.0 } else { f64::INFINITY });
-        Some(Cover {
-            e,
-            narrow,
-            neg_inv_a,
-            inv_neg_a,
-            end_inf,
-        })
+        Some(Cover { e, narrow })
     }
 
-    /// Whether rows of `r` are worth [`Cover::span`]: wider than five
+    /// The factors of [`SpanBounds::span`] for these edges.
+    fn bounds(&self) -> SpanBounds {
+        let e = &self.e;
+        SpanBounds {
+            neg_inv_a: e.map(|e| if e.a > 0 { -1.0 / e.a as f64 } else { 0.0 }),
+            inv_neg_a: e.map(|e| if e.a < 0 { 1.0 / -e.a as f64 } else { 0.0 }),
+            end_inf: e.map(|e| if e.a < 0 { 0.0 } else { f64::INFINITY }),
+        }
+    }
+
+    /// Whether rows of `r` are worth [`SpanBounds::span`]: wider than five
     /// blocks (it costs about as much as four empty blocks, so on narrower
     /// rows, as most of glxgears' are, it costs more than it saves).
     #[inline(always)]
     fn skips(r: &Rect) -> bool {
         r.x1 - r.x0 > 5 * BLOCK as i32
-    }
-
-    /// The pixels of a row of `width` pixels (`v`: the edge values at its
-    /// first pixel) that may be covered: from 8k (whole blocks before it
-    /// hold none) to `end` (exclusive). An edge with a > 0 and v < 0 is
-    /// first inside at pixel s = ⌈−v/a⌉; t = `v·(−1/a)` in f64 is within
-    /// 2^-40 of −v/a while it is below `width` (at most 256), so
-    /// 8k ≤ t − 1 < s for k = ⌊(t − 1)/8⌋; and t ≥ `width` means
-    /// s ≥ `width` > 8k for k = ⌊(width − 1)/8⌋. Likewise an edge with
-    /// a < 0 is last inside at ⌊v/−a⌋ < ⌊t'⌋ + 2 for its t' = `v·(1/−a)`.
-    #[inline(always)]
-    fn span(&self, v: [f64; 3], width: i32) -> (i32, i32) {
-        // Plain compares: no value is NaN (v and the factors are finite).
-        let max = |a: f64, b: f64| if a > b { a } else { b };
-        let min = |a: f64, b: f64| if a < b { a } else { b };
-        let (n, r, inf) = (&self.neg_inv_a, &self.inv_neg_a, &self.end_inf);
-        let w = width as f64;
-        let t = max(max(v[0] * n[0], v[1] * n[1]), v[2] * n[2]);
-        // (× 1/8 is exact, and truncation floors the non-negative value.)
-        let k = (max(min(t, w) - 1.0, 0.0) * 0.125) as i32;
-        let e = |i: usize| v[i] * r[i] + inf[i];
-        let t = min(min(e(0), e(1)), e(2));
-        let end = max(min(t.floor() + 2.0, w), 0.0) as i32;
-        (k * BLOCK as i32, end)
     }
 
     /// Per-lane offsets a·l of each edge, for the 32-bit lanes.
@@ -471,6 +454,32 @@ impl Cover {
             }
         }
         m
+    }
+}
+
+impl SpanBounds {
+    /// The pixels of a row of `width` pixels (`v`: the edge values at its
+    /// first pixel) that may be covered: from 8k (whole blocks before it
+    /// hold none) to `end` (exclusive). An edge with a > 0 and v < 0 is
+    /// first inside at pixel s = ⌈−v/a⌉; t = `v·(−1/a)` in f64 is within
+    /// 2^-40 of −v/a while it is below `width` (at most 256), so
+    /// 8k ≤ t − 1 < s for k = ⌊(t − 1)/8⌋; and t ≥ `width` means
+    /// s ≥ `width` > 8k for k = ⌊(width − 1)/8⌋. Likewise an edge with
+    /// a < 0 is last inside at ⌊v/−a⌋ < ⌊t'⌋ + 2 for its t' = `v·(1/−a)`.
+    #[inline(always)]
+    fn span(&self, v: [f64; 3], width: i32) -> (i32, i32) {
+        // Plain compares: no value is NaN (v and the factors are finite).
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        let min = |a: f64, b: f64| if a < b { a } else { b };
+        let (n, r, inf) = (&self.neg_inv_a, &self.inv_neg_a, &self.end_inf);
+        let w = width as f64;
+        let t = max(max(v[0] * n[0], v[1] * n[1]), v[2] * n[2]);
+        // (× 1/8 is exact, and truncation floors the non-negative value.)
+        let k = (max(min(t, w) - 1.0, 0.0) * 0.125) as i32;
+        let e = |i: usize| v[i] * r[i] + inf[i];
+        let t = min(min(e(0), e(1)), e(2));
+        let end = max(min(t.floor() + 2.0, w), 0.0) as i32;
+        (k * BLOCK as i32, end)
     }
 }
 
@@ -743,16 +752,16 @@ mod avx2 {
         let mut v_row = cover.row32(r.x0, r.y0);
         let (ea, eb) = (cover.e.map(|e| e.a as i32), cover.e.map(|e| e.b as i32));
         let mut row = ((r.y0 - ty0) * tw - tx0) as isize;
-        let skips = Cover::skips(&r);
+        let bounds = Cover::skips(&r).then(|| cover.bounds());
         for y in r.y0..r.y1 {
             let mut v = v_row;
             for i in 0..3 {
                 v_row[i] = v_row[i].wrapping_add(eb[i]);
             }
             let (mut x, mut x_end) = (r.x0, r.x1);
-            if skips {
+            if let Some(b) = &bounds {
                 // Only the blocks that may be covered.
-                let (kx, end) = cover.span(v.map(|v| v as f64), r.x1 - r.x0);
+                let (kx, end) = b.span(v.map(|v| v as f64), r.x1 - r.x0);
                 for i in 0..3 {
                     v[i] = v[i].wrapping_add(ea[i].wrapping_mul(kx));
                 }
@@ -1307,9 +1316,10 @@ mod tests {
                 };
                 narrow += narrow_form as usize;
                 let o = c.offsets();
+                let b = c.bounds();
                 for y in r.y0..r.y1 {
                     // The pixels outside `span` are not covered.
-                    let (kx, end) = c.span(c.row64(r.x0, y).map(|v| v as f64), r.x1 - r.x0);
+                    let (kx, end) = b.span(c.row64(r.x0, y).map(|v| v as f64), r.x1 - r.x0);
                     assert!(kx % BLOCK as i32 == 0 && kx >= 0 && end <= r.x1 - r.x0);
                     skipped += (kx + (r.x1 - r.x0 - end)) as usize;
                     for px in r.x0..r.x1 {

@@ -309,6 +309,9 @@ fn tile_rect(tile: &Tile) -> Rect {
     }
 }
 
+// Inlined into `run_tile`, so that under `run_tile_fma` the fills are
+// compiled as AVX2 stores (twice the width of the baseline's).
+#[inline(always)]
 fn clear_tile(c: &Clear, tile: &mut Tile) {
     let r = c.rect.intersect(&tile_rect(tile));
     if r.is_empty() {
@@ -326,6 +329,7 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
 }
 
 /// Clears the pixels `span` of the tile (index range) under `c`'s masks.
+#[inline(always)]
 fn clear_span(c: &Clear, tile: &mut Tile, span: std::ops::Range<usize>) {
     if let Some((v, m)) = c.color {
         let px = &mut tile.color[span.clone()];
@@ -384,7 +388,6 @@ fn raster_tri<const E: usize>(
     if r.is_empty() {
         return;
     }
-    let tex = textured::TexShader::new(st, t.flat);
     // Flat colour planes are constants: convert once.
     let flat = t.flat.then(|| {
         let mut a = [0.0f32; setup::NV];
@@ -393,15 +396,17 @@ fn raster_tri<const E: usize>(
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    if aa.is_none() && fast::fits_ops(st) {
-        // Triangles only (lines keep the row cut below).
-        if let Some(t3) = (t as &dyn std::any::Any).downcast_ref::<setup::Tri>() {
-            match tex.as_ref().map(|sh| sh.fast()) {
-                None if fast::fits(st) => return fast::raster_tri(t3, p, st, tile, r, flat),
-                Some(Some(f)) => return fast::raster_tri_tex(t3, p, st, tile, r, f),
-                _ => {}
-            }
-        }
+    // Triangles only (lines keep the row cut below).
+    let fast_tri = (t as &dyn std::any::Any)
+        .downcast_ref::<setup::Tri>()
+        .filter(|_| aa.is_none() && fast::fits_ops(st));
+    // Untextured first: no texture shader to build (most small triangles).
+    if let (Some(t3), true) = (fast_tri, fast::fits(st)) {
+        return fast::raster_tri(t3, p, st, tile, r, flat);
+    }
+    let tex = textured::TexShader::new(st, t.flat);
+    if let (Some(t3), Some(Some(f))) = (fast_tri, tex.as_ref().map(|sh| sh.fast())) {
+        return fast::raster_tri_tex(t3, p, st, tile, r, f);
     }
     let edges = t.edges;
     let Tile {
