@@ -252,9 +252,51 @@ unsafe fn run_tile_fma(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
     run_tile(scene, tile, bin)
 }
 
+/// How many commands ahead [`run_tile`] prefetches a triangle, and (half
+/// as far) its planes.
+const PREFETCH: usize = 4;
+
+/// Prefetches the cache lines of `p`'s first `len` bytes (`len` at most
+/// 129, so that three lines cover them).
+#[inline(always)]
+fn prefetch<T>(p: &T, len: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        let p = p as *const T as *const i8;
+        // SAFETY: a prefetch is only a hint: it reads nothing
+        // architecturally and cannot fault.
+        unsafe {
+            _mm_prefetch::<_MM_HINT_T0>(p);
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(len / 2));
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(len - 1));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (p, len);
+}
+
 #[inline(always)]
 fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
-    for cmd in bin {
+    for (k, cmd) in bin.iter().enumerate() {
+        // A tile's triangles are scattered over the scene (each is binned
+        // where it lies): many small ones spend more time waiting for
+        // their set-up data than rasterizing. Ask for it a few commands
+        // ahead: the triangle, then (once it has arrived) its planes.
+        if let Some(&Cmd::Tri(j)) = bin.get(k + PREFETCH) {
+            if let Some(t) = scene.tris.get(j as usize) {
+                prefetch(t, std::mem::size_of::<Tri>());
+            }
+        }
+        if let Some(&Cmd::Tri(j)) = bin.get(k + PREFETCH / 2) {
+            if let Some(pl) = scene
+                .tris
+                .get(j as usize)
+                .and_then(|t| scene.planes.get(t.planes as usize))
+            {
+                prefetch(pl, 4 * std::mem::size_of::<Plane>());
+            }
+        }
         match *cmd {
             Cmd::Clear(i) => clear_tile(&scene.clears[i as usize], tile),
             Cmd::Tri(i) => {
