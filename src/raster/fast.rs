@@ -339,6 +339,7 @@ enum RowVals {
 
 impl Cover {
     /// None when the rectangle is wholly outside an edge.
+    #[inline(always)]
     fn new(edges: &[super::setup::Edge; 3], r: &Rect) -> Option<Self> {
         let mut narrow = true;
         let mut e = *edges;
