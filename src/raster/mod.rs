@@ -252,9 +252,51 @@ unsafe fn run_tile_fma(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
     run_tile(scene, tile, bin)
 }
 
+/// How many commands ahead [`run_tile`] prefetches a triangle, and (half
+/// as far) its planes.
+const PREFETCH: usize = 4;
+
+/// Prefetches the cache lines of `p`'s first `len` bytes (`len` at most
+/// 129, so that three lines cover them).
+#[inline(always)]
+fn prefetch<T>(p: &T, len: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        let p = p as *const T as *const i8;
+        // SAFETY: a prefetch is only a hint: it reads nothing
+        // architecturally and cannot fault.
+        unsafe {
+            _mm_prefetch::<_MM_HINT_T0>(p);
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(len / 2));
+            _mm_prefetch::<_MM_HINT_T0>(p.wrapping_add(len - 1));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (p, len);
+}
+
 #[inline(always)]
 fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
-    for cmd in bin {
+    for (k, cmd) in bin.iter().enumerate() {
+        // A tile's triangles are scattered over the scene (each is binned
+        // where it lies): many small ones spend more time waiting for
+        // their set-up data than rasterizing. Ask for it a few commands
+        // ahead: the triangle, then (once it has arrived) its planes.
+        if let Some(&Cmd::Tri(j)) = bin.get(k + PREFETCH) {
+            if let Some(t) = scene.tris.get(j as usize) {
+                prefetch(t, std::mem::size_of::<Tri>());
+            }
+        }
+        if let Some(&Cmd::Tri(j)) = bin.get(k + PREFETCH / 2) {
+            if let Some(pl) = scene
+                .tris
+                .get(j as usize)
+                .and_then(|t| scene.planes.get(t.planes as usize))
+            {
+                prefetch(pl, 4 * std::mem::size_of::<Plane>());
+            }
+        }
         match *cmd {
             Cmd::Clear(i) => clear_tile(&scene.clears[i as usize], tile),
             Cmd::Tri(i) => {
@@ -309,6 +351,9 @@ fn tile_rect(tile: &Tile) -> Rect {
     }
 }
 
+// Inlined into `run_tile`, so that under `run_tile_fma` the fills are
+// compiled as AVX2 stores (twice the width of the baseline's).
+#[inline(always)]
 fn clear_tile(c: &Clear, tile: &mut Tile) {
     let r = c.rect.intersect(&tile_rect(tile));
     if r.is_empty() {
@@ -326,6 +371,7 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
 }
 
 /// Clears the pixels `span` of the tile (index range) under `c`'s masks.
+#[inline(always)]
 fn clear_span(c: &Clear, tile: &mut Tile, span: std::ops::Range<usize>) {
     if let Some((v, m)) = c.color {
         let px = &mut tile.color[span.clone()];
@@ -384,7 +430,6 @@ fn raster_tri<const E: usize>(
     if r.is_empty() {
         return;
     }
-    let tex = textured::TexShader::new(st, t.flat);
     // Flat colour planes are constants: convert once.
     let flat = t.flat.then(|| {
         let mut a = [0.0f32; setup::NV];
@@ -393,15 +438,17 @@ fn raster_tri<const E: usize>(
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    if aa.is_none() && fast::fits_ops(st) {
-        // Triangles only (lines keep the row cut below).
-        if let Some(t3) = (t as &dyn std::any::Any).downcast_ref::<setup::Tri>() {
-            match tex.as_ref().map(|sh| sh.fast()) {
-                None if fast::fits(st) => return fast::raster_tri(t3, p, st, tile, r, flat),
-                Some(Some(f)) => return fast::raster_tri_tex(t3, p, st, tile, r, f),
-                _ => {}
-            }
-        }
+    // Triangles only (lines keep the row cut below).
+    let fast_tri = (t as &dyn std::any::Any)
+        .downcast_ref::<setup::Tri>()
+        .filter(|_| aa.is_none() && fast::fits_ops(st));
+    // Untextured first: no texture shader to build (most small triangles).
+    if let (Some(t3), true) = (fast_tri, fast::fits(st)) {
+        return fast::raster_tri(t3, p, st, tile, r, flat);
+    }
+    let tex = textured::TexShader::new(st, t.flat);
+    if let (Some(t3), Some(Some(f))) = (fast_tri, tex.as_ref().map(|sh| sh.fast())) {
+        return fast::raster_tri_tex(t3, p, st, tile, r, f);
     }
     let edges = t.edges;
     let Tile {
