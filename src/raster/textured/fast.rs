@@ -18,6 +18,7 @@ use crate::texture::format::BaseFormat;
 use crate::texture::object::{Filter, TexTarget, Texels, Wrap, MAX_LEVELS};
 use crate::texture::sample::MAX_LOD_BIAS;
 use crate::texture::Stage;
+use std::cell::Cell;
 
 /// Lanes of a block (the rasterizer's `BLOCK`).
 pub const N: usize = 8;
@@ -66,6 +67,50 @@ pub struct Fast<'a> {
     base_format: BaseFormat,
     /// The CPU has AVX2: texels are gathered 8 at a time.
     avx2: bool,
+    /// What blocks of even rows computed for the blocks below them.
+    below: [Cell<Below>; SLOTS],
+}
+
+/// Blocks remembered per row: one per block of a 64-pixel tile row
+/// (wider tiles share slots; a block whose slot another overwrote is
+/// computed afresh).
+const SLOTS: usize = 8;
+
+/// The coordinates and levels of the block below a block of an even row
+/// at an even x: the other row of the same 2×2 quads, so the same level
+/// of detail (`lod_even` evaluates it from both rows, at the same
+/// points), and its coordinates, which that row evaluated for the level
+/// of detail anyway (at the same x and y, so the same values).
+#[derive(Clone, Copy)]
+struct Below {
+    /// The block it is for: x, y and the planes' address.
+    x: i32,
+    y: i32,
+    planes: *const Plane,
+    s: F,
+    t: F,
+    w: F,
+    /// Per quad: `levels` of its λ.
+    d1: [i32; N / 2],
+    d2: [i32; N / 2],
+    wm: [u32; N / 2],
+    lin: [u32; N / 2],
+}
+
+impl Below {
+    /// A slot for no block (a remembered block's y is odd).
+    const NONE: Below = Below {
+        x: 0,
+        y: 0,
+        planes: std::ptr::null(),
+        s: [0.0; N],
+        t: [0.0; N],
+        w: [0.0; N],
+        d1: [0; N / 2],
+        d2: [0; N / 2],
+        wm: [0; N / 2],
+        lin: [0; N / 2],
+    };
 }
 
 impl<'a> Fast<'a> {
@@ -184,6 +229,7 @@ impl<'a> Fast<'a> {
             mode: s.env.mode,
             base_format: s.base,
             avx2: has_avx2(),
+            below: std::array::from_fn(|_| Cell::new(Below::NONE)),
         })
     }
 
@@ -224,20 +270,61 @@ impl<'a> Fast<'a> {
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
         let fy = y as f32;
         let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
-        // Each lane's coordinates, and 1/w for its colour.
-        let (s, t, pw) = self.coord(p, oow, &fx, fy);
-        // The levels, weights and filters: when x is even (the usual
-        // case) lane pairs share a quad, so the LOD and the level choice
-        // run once per quad (4 lanes; in 8 lanes LLVM computes the 4
-        // distinct values anyway, and shuffles them between the steps).
-        let (d1, d2, wm, lin, uniform) = if self.need_lod && x & 1 == 0 {
-            let lambda = self.lod_even(p, oow, y, &fx, &s, &t);
-            let (d1, d2, wm, lin) = self.levels(&lambda);
-            let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
-            let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+        let slot = &self.below[(x >> 3) as usize % SLOTS];
+        let quads = self.need_lod && x & 1 == 0;
+        // A block of an odd row whose upper neighbour was shaded takes its
+        // coordinates and levels from it.
+        let prev = slot.get();
+        let from_above = quads && y & 1 != 0 && (prev.x, prev.y, prev.planes) == (x, y, p.as_ptr());
+        // Each lane's coordinates (and 1/w for its colour), the levels,
+        // weights and filters: when x is even (the usual case) lane pairs
+        // share a quad, so the LOD and the level choice run once per quad
+        // (4 lanes; in 8 lanes LLVM computes the 4 distinct values anyway,
+        // and shuffles them between the steps).
+        let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
+        let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+        let (s, t, pw, d1, d2, wm, lin, uniform) = if from_above {
+            let b = prev;
+            let uniform = same(&b.d1, &b.lin);
+            let (d1, d2, wm, lin) = (widei(&b.d1), widei(&b.d2), wide(&b.wm), wide(&b.lin));
+            (b.s, b.t, b.w, d1, d2, wm, lin, uniform)
+        } else if quads {
+            let (s, t, pw) = self.coord(p, oow, &fx, fy);
+            let (d1, d2, wm, lin) = if y & 1 == 0 {
+                // The row below: all 8 lanes, for its own blocks.
+                let (ns, nt, nw) = self.coord(p, oow, &fx, fy + 1.0);
+                let lambda = self.lod_even(&s, &t, &ns, &nt);
+                let (d1, d2, wm, lin) = self.levels(&lambda);
+                slot.set(Below {
+                    x,
+                    y: y + 1,
+                    planes: p.as_ptr(),
+                    s: ns,
+                    t: nt,
+                    w: nw,
+                    d1,
+                    d2,
+                    wm,
+                    lin,
+                });
+                (d1, d2, wm, lin)
+            } else {
+                let (ps, pt, _) = self.coord(p, oow, &fx, fy - 1.0);
+                self.levels(&self.lod_even(&ps, &pt, &s, &t))
+            };
             let uniform = same(&d1, &lin);
-            (widei(&d1), widei(&d2), wide(&wm), wide(&lin), uniform)
+            (
+                s,
+                t,
+                pw,
+                widei(&d1),
+                widei(&d2),
+                wide(&wm),
+                wide(&lin),
+                uniform,
+            )
         } else {
+            let (s, t, pw) = self.coord(p, oow, &fx, fy);
             let lambda = if self.need_lod {
                 self.lod_odd(p, oow, x, y)
             } else {
@@ -245,7 +332,7 @@ impl<'a> Fast<'a> {
             };
             let (d1, d2, wm, lin) = self.levels(&lambda);
             let uniform = same(&d1, &lin);
-            (d1, d2, wm, lin, uniform)
+            (s, t, pw, d1, d2, wm, lin, uniform)
         };
         // Every lane's coordinates are of moderate size (not NaN) at the
         // largest level, so at every level (|s·w| grows with w). The bits
@@ -273,26 +360,21 @@ impl<'a> Fast<'a> {
 
     /// The level of detail of the 4 quads of a block at an even `x`
     /// (FINDINGS §6.3: from each quad's top-left pixel and that pixel's
-    /// right and lower neighbours); `s`, `t` are this row's coordinates
-    /// at `fx`. Both pixel rows of the quads are one row each (this one
-    /// and the other, whose left pixels are evaluated at the same (x, y)
-    /// as the general path's per-quad evaluation), so they are the same
-    /// values.
-    #[allow(clippy::too_many_arguments)]
+    /// right and lower neighbours), from the coordinates of the quads'
+    /// upper row (`s0`, `t0`) and lower row (`s1`, `t1`): the general
+    /// path's per-quad evaluation at the same (x, y), so the same values.
     #[inline(always)]
-    fn lod_even(&self, p: &[Plane], oow: &Plane, y: i32, fx: &F, s: &F, t: &F) -> Q {
+    fn lod_even(&self, s0: &F, t0: &F, s1: &F, t1: &F) -> Q {
         let even = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j]) };
         let odd = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j + 1]) };
-        let fy = y as f32;
-        let fxe = even(fx);
-        let (s00, t00, s10, t10, s01, t01) = if y & 1 == 0 {
-            let (ns, nt, _) = self.coord(p, oow, &fxe, fy + 1.0);
-            (even(s), even(t), odd(s), odd(t), ns, nt)
-        } else {
-            let (ps, pt, _) = self.coord(p, oow, fx, fy - 1.0);
-            (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
-        };
-        self.lambda(&s00, &t00, &s10, &t10, &s01, &t01)
+        self.lambda(
+            &even(s0),
+            &even(t0),
+            &odd(s0),
+            &odd(t0),
+            &even(s1),
+            &even(t1),
+        )
     }
 
     /// The level of detail of each lane's quad at an odd `x` (lane l's
