@@ -57,6 +57,8 @@ pub struct Fast<'a> {
     /// Per level: width, height (as integers and floats), texels.
     w: [i32; LEVELS],
     h: [i32; LEVELS],
+    /// log2 of the widths (exact where REPEAT along s: powers of two).
+    lw: [u32; LEVELS],
     wf: [f32; LEVELS],
     hf: [f32; LEVELS],
     /// The largest width and height of the levels (as floats).
@@ -221,6 +223,7 @@ impl<'a> Fast<'a> {
             repeat,
             w,
             h,
+            lw: w.map(|v| v.trailing_zeros()),
             wf: w.map(|v| v as f32),
             hf: h.map(|v| v as f32),
             wmax: w.iter().copied().max().unwrap_or(1) as f32,
@@ -576,11 +579,15 @@ impl<'a> Fast<'a> {
         let mut i10 = [0i32; N];
         let mut i01 = [0i32; N];
         let mut i11 = [0i32; N];
+        // Row starts: REPEAT along s admits only power-of-two widths, whose
+        // products are shifts.
+        let lw = self.lw[k];
+        let row = |j: i32| if RS { j << lw } else { j * w };
         for l in 0..N {
-            i00[l] = b0[l] * w + a0[l];
-            i10[l] = b0[l] * w + a1[l];
-            i01[l] = b1[l] * w + a0[l];
-            i11[l] = b1[l] * w + a1[l];
+            i00[l] = row(b0[l]) + a0[l];
+            i10[l] = row(b0[l]) + a1[l];
+            i01[l] = row(b1[l]) + a0[l];
+            i11[l] = row(b1[l]) + a1[l];
         }
         if !LIN {
             return self.gather(tx, &i00);
@@ -589,11 +596,18 @@ impl<'a> Fast<'a> {
         // first in memory (not at the right edge: there REPEAT wraps to 0
         // and CLAMP_TO_EDGE repeats the last): then each row's two texels
         // are one 8-byte load, half the loads of four gathers.
+        // And usually the second row is the one after the first (not at
+        // the bottom edge): then both rows' loads share one extraction of
+        // each lane's index.
         let mut apart = 0u32;
+        let mut below = 0u32;
         for l in 0..N {
             apart |= (a1[l] ^ a0[l].wrapping_add(1)) as u32;
+            below |= (b1[l] ^ b0[l].wrapping_add(1)) as u32;
         }
-        let (ta, tb, tc, te) = if apart == 0 {
+        let (ta, tb, tc, te) = if apart | below == 0 {
+            self.quads(tx, &i00, w as usize)
+        } else if apart == 0 {
             let (ta, tb) = self.pairs(tx, &i00);
             let (tc, te) = self.pairs(tx, &i01);
             (ta, tb, tc, te)
@@ -639,6 +653,20 @@ impl<'a> Fast<'a> {
             return unsafe { pairs_avx2(t, idx) };
         }
         pairs(t, idx)
+    }
+
+    /// [`pairs`] at `idx` and at `idx + w` (the next row), by vector loads
+    /// and shuffles when the CPU has AVX2.
+    #[inline(always)]
+    fn quads(&self, t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index, its
+            // successor and the two in the next row are in bounds of `t`
+            // (the caller's indices, as for `quads`).
+            return unsafe { quads_avx2(t, idx, w) };
+        }
+        quads(t, idx, w)
     }
 
     /// The texture environment (`TexEnv::apply` for one stage) and the
@@ -781,6 +809,20 @@ fn pairs(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
     )
 }
 
+/// The four texels of each lane's bilinear footprint: texels `idx[l]`,
+/// `idx[l] + 1` and the two below them, `w` further.
+type Quad = ([u32; N], [u32; N], [u32; N], [u32; N]);
+
+/// [`pairs`] at `idx` and `idx + w`, each index and the one below it with
+/// their successors in the same row (`filter_at` checked i1 = i0 + 1 and
+/// j1 = j0 + 1, so idx + w + 1 = j1·w + i1 is below w·h).
+#[inline(always)]
+fn quads(t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+    let (ta, tb) = pairs(t, idx);
+    let (tc, te) = pairs(&t[w.min(t.len())..], idx);
+    (ta, tb, tc, te)
+}
+
 /// Texels `i` and `i + 1` of a level as one little-endian u64 (texel `i`
 /// in the low half, as `texel` packs it).
 #[inline(always)]
@@ -859,6 +901,26 @@ unsafe fn pairs_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
             std::mem::transmute::<__m256i, [u32; N]>(a),
             std::mem::transmute::<__m256i, [u32; N]>(b),
         )
+    }
+}
+
+/// [`quads`] with AVX2: [`pairs_avx2`] from the row and from the row
+/// below, one index extraction per lane for both.
+///
+/// # Safety
+/// The CPU has AVX2 and every `idx[l] + w + 1` is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn quads_avx2(t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) + w + 1 < t.len()));
+    // SAFETY: the texels from t + w are the level's from row j + 1 on, to
+    // its end: every idx[l] + 1 is in bounds of them (the contract).
+    unsafe {
+        let below = std::slice::from_raw_parts(t.as_ptr().add(w), t.len() - w);
+        let (ta, tb) = pairs_avx2(t, idx);
+        let (tc, te) = pairs_avx2(below, idx);
+        (ta, tb, tc, te)
     }
 }
 
@@ -1074,6 +1136,28 @@ mod tests {
             // SAFETY: the CPU has AVX2 (checked above); indices + 1 < t.len().
             let got = unsafe { pairs_avx2(&t, &idx) };
             assert_eq!(got, pairs(&t, &idx));
+        }
+    }
+
+    #[test]
+    fn quads_are_two_rows_of_pairs() {
+        let t = texels(1000);
+        let mut r = 99u32;
+        for _ in 0..1000 {
+            let w = 1 + (lcg(&mut r) >> 8) as usize % 40;
+            let idx: [i32; N] =
+                std::array::from_fn(|_| ((lcg(&mut r) >> 8) % (t.len() - w - 1) as u32) as i32);
+            let (a, b, c, e) = quads(&t, &idx, w);
+            for l in 0..N {
+                let i = idx[l] as usize;
+                let want = [i, i + 1, i + w, i + w + 1].map(|i| texel(&t, i));
+                assert_eq!([a[l], b[l], c[l], e[l]], want);
+            }
+            #[cfg(target_arch = "x86_64")]
+            if has_avx2() {
+                // SAFETY: the CPU has AVX2; idx + w + 1 < t.len().
+                assert_eq!(unsafe { quads_avx2(&t, &idx, w) }, (a, b, c, e));
+            }
         }
     }
 
