@@ -92,11 +92,12 @@ struct Below {
     s: F,
     t: F,
     w: F,
-    /// Per quad: `levels` of its λ.
-    d1: [i32; N / 2],
-    d2: [i32; N / 2],
-    wm: [u32; N / 2],
-    lin: [u32; N / 2],
+    /// Per lane: `levels` of its quad's λ, and whether they are `same`.
+    d1: [i32; N],
+    d2: [i32; N],
+    wm: [u32; N],
+    lin: [u32; N],
+    uniform: bool,
 }
 
 impl Below {
@@ -108,10 +109,11 @@ impl Below {
         s: [0.0; N],
         t: [0.0; N],
         w: [0.0; N],
-        d1: [0; N / 2],
-        d2: [0; N / 2],
-        wm: [0; N / 2],
-        lin: [0; N / 2],
+        d1: [0; N],
+        d2: [0; N],
+        wm: [0; N],
+        lin: [0; N],
+        uniform: false,
     };
 }
 
@@ -288,16 +290,22 @@ impl<'a> Fast<'a> {
         let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
         let (s, t, pw, d1, d2, wm, lin, uniform) = if from_above {
             let b = prev;
-            let uniform = same(&b.d1, &b.lin);
-            let (d1, d2, wm, lin) = (widei(&b.d1), widei(&b.d2), wide(&b.wm), wide(&b.lin));
-            (b.s, b.t, b.w, d1, d2, wm, lin, uniform)
+            (b.s, b.t, b.w, b.d1, b.d2, b.wm, b.lin, b.uniform)
         } else if quads {
             let (s, t, pw) = self.coord(p, oow, &fx, fy);
+            let (ns, nt, nw);
             let (d1, d2, wm, lin) = if y & 1 == 0 {
                 // The row below: all 8 lanes, for its own blocks.
-                let (ns, nt, nw) = self.coord(p, oow, &fx, fy + 1.0);
-                let lambda = self.lod_even(&s, &t, &ns, &nt);
-                let (d1, d2, wm, lin) = self.levels(&lambda);
+                (ns, nt, nw) = self.coord(p, oow, &fx, fy + 1.0);
+                self.levels(&self.lod_even(&s, &t, &ns, &nt))
+            } else {
+                (ns, nt, nw) = ([0.0; N], [0.0; N], [0.0; N]);
+                let (ps, pt, _) = self.coord(p, oow, &fx, fy - 1.0);
+                self.levels(&self.lod_even(&ps, &pt, &s, &t))
+            };
+            let uniform = same(&d1, &lin);
+            let (d1, d2, wm, lin) = (widei(&d1), widei(&d2), wide(&wm), wide(&lin));
+            if y & 1 == 0 {
                 slot.set(Below {
                     x,
                     y: y + 1,
@@ -309,23 +317,10 @@ impl<'a> Fast<'a> {
                     d2,
                     wm,
                     lin,
+                    uniform,
                 });
-                (d1, d2, wm, lin)
-            } else {
-                let (ps, pt, _) = self.coord(p, oow, &fx, fy - 1.0);
-                self.levels(&self.lod_even(&ps, &pt, &s, &t))
-            };
-            let uniform = same(&d1, &lin);
-            (
-                s,
-                t,
-                pw,
-                widei(&d1),
-                widei(&d2),
-                wide(&wm),
-                wide(&lin),
-                uniform,
-            )
+            }
+            (s, t, pw, d1, d2, wm, lin, uniform)
         } else {
             let (s, t, pw) = self.coord(p, oow, &fx, fy);
             let lambda = if self.need_lod {
