@@ -69,8 +69,19 @@ pub struct Fast<'a> {
     base_format: BaseFormat,
     /// The CPU has AVX2: texels are gathered 8 at a time.
     avx2: bool,
-    /// What blocks of even rows computed for the blocks below them.
-    below: [Cell<Below>; SLOTS],
+    /// What blocks of even rows computed for the blocks below them: this
+    /// thread's [`BELOW`] (a kernel is built for every triangle and tile,
+    /// so it borrows the slots rather than carrying 2 KB of them), and
+    /// this kernel's tag in them.
+    below: *const [Cell<Below>; SLOTS],
+    generation: u64,
+}
+
+thread_local! {
+    /// The remembered blocks of the kernels of this thread.
+    static BELOW: [Cell<Below>; SLOTS] = const { [const { Cell::new(Below::NONE) }; SLOTS] };
+    /// The tag of the last kernel built on this thread.
+    static GENERATION: Cell<u64> = const { Cell::new(0) };
 }
 
 /// Blocks remembered per row: one per block of a 64-pixel tile row
@@ -85,10 +96,10 @@ const SLOTS: usize = 8;
 /// of detail anyway (at the same x and y, so the same values).
 #[derive(Clone, Copy)]
 struct Below {
-    /// The block it is for: x, y and the planes' address.
+    /// The block it is for: x, y and its kernel's generation (from 1).
     x: i32,
     y: i32,
-    planes: *const Plane,
+    generation: u64,
     s: F,
     t: F,
     w: F,
@@ -105,7 +116,7 @@ impl Below {
     const NONE: Below = Below {
         x: 0,
         y: 0,
-        planes: std::ptr::null(),
+        generation: 0,
         s: [0.0; N],
         t: [0.0; N],
         w: [0.0; N],
@@ -234,7 +245,11 @@ impl<'a> Fast<'a> {
             mode: s.env.mode,
             base_format: s.base,
             avx2: has_avx2(),
-            below: std::array::from_fn(|_| Cell::new(Below::NONE)),
+            below: BELOW.with(|b| b as *const _),
+            generation: GENERATION.with(|g| {
+                g.set(g.get() + 1);
+                g.get()
+            }),
         })
     }
 
@@ -275,12 +290,18 @@ impl<'a> Fast<'a> {
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
         let fy = y as f32;
         let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
-        let slot = &self.below[(x >> 3) as usize % SLOTS];
+        // SAFETY: `below` is this thread's `BELOW`, which lives as long as
+        // the thread; the raw pointer keeps the kernel on it (neither Send
+        // nor Sync), and the kernel, a value of one rasterizer call, ends
+        // before the thread does.
+        let slots = unsafe { &*self.below };
+        let slot = &slots[(x >> 3) as usize % SLOTS];
         let quads = self.need_lod && x & 1 == 0;
         // A block of an odd row whose upper neighbour was shaded takes its
         // coordinates and levels from it.
         let prev = slot.get();
-        let from_above = quads && y & 1 != 0 && (prev.x, prev.y, prev.planes) == (x, y, p.as_ptr());
+        let from_above =
+            quads && y & 1 != 0 && (prev.x, prev.y, prev.generation) == (x, y, self.generation);
         // Each lane's coordinates (and 1/w for its colour), the levels,
         // weights and filters: when x is even (the usual case) lane pairs
         // share a quad, so the LOD and the level choice run once per quad
@@ -309,7 +330,7 @@ impl<'a> Fast<'a> {
                 slot.set(Below {
                     x,
                     y: y + 1,
-                    planes: p.as_ptr(),
+                    generation: self.generation,
                     s: ns,
                     t: nt,
                     w: nw,
