@@ -18,6 +18,7 @@ use crate::texture::format::BaseFormat;
 use crate::texture::object::{Filter, TexTarget, Texels, Wrap, MAX_LEVELS};
 use crate::texture::sample::MAX_LOD_BIAS;
 use crate::texture::Stage;
+use std::cell::Cell;
 
 /// Lanes of a block (the rasterizer's `BLOCK`).
 pub const N: usize = 8;
@@ -56,6 +57,8 @@ pub struct Fast<'a> {
     /// Per level: width, height (as integers and floats), texels.
     w: [i32; LEVELS],
     h: [i32; LEVELS],
+    /// log2 of the widths (exact where REPEAT along s: powers of two).
+    lw: [u32; LEVELS],
     wf: [f32; LEVELS],
     hf: [f32; LEVELS],
     /// The largest width and height of the levels (as floats).
@@ -66,6 +69,63 @@ pub struct Fast<'a> {
     base_format: BaseFormat,
     /// The CPU has AVX2: texels are gathered 8 at a time.
     avx2: bool,
+    /// What blocks of even rows computed for the blocks below them: this
+    /// thread's [`BELOW`] (a kernel is built for every triangle and tile,
+    /// so it borrows the slots rather than carrying 2 KB of them), and
+    /// this kernel's tag in them.
+    below: *const [Cell<Below>; SLOTS],
+    generation: u64,
+}
+
+thread_local! {
+    /// The remembered blocks of the kernels of this thread.
+    static BELOW: [Cell<Below>; SLOTS] = const { [const { Cell::new(Below::NONE) }; SLOTS] };
+    /// The tag of the last kernel built on this thread.
+    static GENERATION: Cell<u64> = const { Cell::new(0) };
+}
+
+/// Blocks remembered per row: one per block of a 64-pixel tile row
+/// (wider tiles share slots; a block whose slot another overwrote is
+/// computed afresh).
+const SLOTS: usize = 8;
+
+/// The coordinates and levels of the block below a block of an even row
+/// at an even x: the other row of the same 2×2 quads, so the same level
+/// of detail (`lod_even` evaluates it from both rows, at the same
+/// points), and its coordinates, which that row evaluated for the level
+/// of detail anyway (at the same x and y, so the same values).
+#[derive(Clone, Copy)]
+struct Below {
+    /// The block it is for: x, y and its kernel's generation (from 1).
+    x: i32,
+    y: i32,
+    generation: u64,
+    s: F,
+    t: F,
+    w: F,
+    /// Per lane: `levels` of its quad's λ, and whether they are `same`.
+    d1: [i32; N],
+    d2: [i32; N],
+    wm: [u32; N],
+    lin: [u32; N],
+    uniform: bool,
+}
+
+impl Below {
+    /// A slot for no block (a remembered block's y is odd).
+    const NONE: Below = Below {
+        x: 0,
+        y: 0,
+        generation: 0,
+        s: [0.0; N],
+        t: [0.0; N],
+        w: [0.0; N],
+        d1: [0; N],
+        d2: [0; N],
+        wm: [0; N],
+        lin: [0; N],
+        uniform: false,
+    };
 }
 
 impl<'a> Fast<'a> {
@@ -176,6 +236,7 @@ impl<'a> Fast<'a> {
             repeat,
             w,
             h,
+            lw: w.map(|v| v.trailing_zeros()),
             wf: w.map(|v| v as f32),
             hf: h.map(|v| v as f32),
             wmax: w.iter().copied().max().unwrap_or(1) as f32,
@@ -184,6 +245,11 @@ impl<'a> Fast<'a> {
             mode: s.env.mode,
             base_format: s.base,
             avx2: has_avx2(),
+            below: BELOW.with(|b| b as *const _),
+            generation: GENERATION.with(|g| {
+                g.set(g.get() + 1);
+                g.get()
+            }),
         })
     }
 
@@ -224,20 +290,60 @@ impl<'a> Fast<'a> {
     pub fn shade(&self, p: &[Plane], oow: &Plane, x: i32, y: i32, out: &mut [[u8; 4]; N]) {
         let fy = y as f32;
         let fx: F = std::array::from_fn(|l| (x + l as i32) as f32);
-        // Each lane's coordinates, and 1/w for its colour.
-        let (s, t, pw) = self.coord(p, oow, &fx, fy);
-        // The levels, weights and filters: when x is even (the usual
-        // case) lane pairs share a quad, so the LOD and the level choice
-        // run once per quad (4 lanes; in 8 lanes LLVM computes the 4
-        // distinct values anyway, and shuffles them between the steps).
-        let (d1, d2, wm, lin, uniform) = if self.need_lod && x & 1 == 0 {
-            let lambda = self.lod_even(p, oow, y, &fx, &s, &t);
-            let (d1, d2, wm, lin) = self.levels(&lambda);
-            let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
-            let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+        // SAFETY: `below` is this thread's `BELOW`, which lives as long as
+        // the thread; the raw pointer keeps the kernel on it (neither Send
+        // nor Sync), and the kernel, a value of one rasterizer call, ends
+        // before the thread does.
+        let slots = unsafe { &*self.below };
+        let slot = &slots[(x >> 3) as usize % SLOTS];
+        let quads = self.need_lod && x & 1 == 0;
+        // A block of an odd row whose upper neighbour was shaded takes its
+        // coordinates and levels from it.
+        let prev = slot.get();
+        let from_above =
+            quads && y & 1 != 0 && (prev.x, prev.y, prev.generation) == (x, y, self.generation);
+        // Each lane's coordinates (and 1/w for its colour), the levels,
+        // weights and filters: when x is even (the usual case) lane pairs
+        // share a quad, so the LOD and the level choice run once per quad
+        // (4 lanes; in 8 lanes LLVM computes the 4 distinct values anyway,
+        // and shuffles them between the steps).
+        let wide = |v: &[u32; N / 2]| -> [u32; N] { std::array::from_fn(|l| v[l / 2]) };
+        let widei = |v: &[i32; N / 2]| -> [i32; N] { std::array::from_fn(|l| v[l / 2]) };
+        let (s, t, pw, d1, d2, wm, lin, uniform) = if from_above {
+            let b = prev;
+            (b.s, b.t, b.w, b.d1, b.d2, b.wm, b.lin, b.uniform)
+        } else if quads {
+            let (s, t, pw) = self.coord(p, oow, &fx, fy);
+            let (ns, nt, nw);
+            let (d1, d2, wm, lin) = if y & 1 == 0 {
+                // The row below: all 8 lanes, for its own blocks.
+                (ns, nt, nw) = self.coord(p, oow, &fx, fy + 1.0);
+                self.levels(&self.lod_even(&s, &t, &ns, &nt))
+            } else {
+                (ns, nt, nw) = ([0.0; N], [0.0; N], [0.0; N]);
+                let (ps, pt, _) = self.coord(p, oow, &fx, fy - 1.0);
+                self.levels(&self.lod_even(&ps, &pt, &s, &t))
+            };
             let uniform = same(&d1, &lin);
-            (widei(&d1), widei(&d2), wide(&wm), wide(&lin), uniform)
+            let (d1, d2, wm, lin) = (widei(&d1), widei(&d2), wide(&wm), wide(&lin));
+            if y & 1 == 0 {
+                slot.set(Below {
+                    x,
+                    y: y + 1,
+                    generation: self.generation,
+                    s: ns,
+                    t: nt,
+                    w: nw,
+                    d1,
+                    d2,
+                    wm,
+                    lin,
+                    uniform,
+                });
+            }
+            (s, t, pw, d1, d2, wm, lin, uniform)
         } else {
+            let (s, t, pw) = self.coord(p, oow, &fx, fy);
             let lambda = if self.need_lod {
                 self.lod_odd(p, oow, x, y)
             } else {
@@ -245,7 +351,7 @@ impl<'a> Fast<'a> {
             };
             let (d1, d2, wm, lin) = self.levels(&lambda);
             let uniform = same(&d1, &lin);
-            (d1, d2, wm, lin, uniform)
+            (s, t, pw, d1, d2, wm, lin, uniform)
         };
         // Every lane's coordinates are of moderate size (not NaN) at the
         // largest level, so at every level (|s·w| grows with w). The bits
@@ -273,26 +379,21 @@ impl<'a> Fast<'a> {
 
     /// The level of detail of the 4 quads of a block at an even `x`
     /// (FINDINGS §6.3: from each quad's top-left pixel and that pixel's
-    /// right and lower neighbours); `s`, `t` are this row's coordinates
-    /// at `fx`. Both pixel rows of the quads are one row each (this one
-    /// and the other, whose left pixels are evaluated at the same (x, y)
-    /// as the general path's per-quad evaluation), so they are the same
-    /// values.
-    #[allow(clippy::too_many_arguments)]
+    /// right and lower neighbours), from the coordinates of the quads'
+    /// upper row (`s0`, `t0`) and lower row (`s1`, `t1`): the general
+    /// path's per-quad evaluation at the same (x, y), so the same values.
     #[inline(always)]
-    fn lod_even(&self, p: &[Plane], oow: &Plane, y: i32, fx: &F, s: &F, t: &F) -> Q {
+    fn lod_even(&self, s0: &F, t0: &F, s1: &F, t1: &F) -> Q {
         let even = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j]) };
         let odd = |v: &F| -> Q { std::array::from_fn(|j| v[2 * j + 1]) };
-        let fy = y as f32;
-        let fxe = even(fx);
-        let (s00, t00, s10, t10, s01, t01) = if y & 1 == 0 {
-            let (ns, nt, _) = self.coord(p, oow, &fxe, fy + 1.0);
-            (even(s), even(t), odd(s), odd(t), ns, nt)
-        } else {
-            let (ps, pt, _) = self.coord(p, oow, fx, fy - 1.0);
-            (even(&ps), even(&pt), odd(&ps), odd(&pt), even(s), even(t))
-        };
-        self.lambda(&s00, &t00, &s10, &t10, &s01, &t01)
+        self.lambda(
+            &even(s0),
+            &even(t0),
+            &odd(s0),
+            &odd(t0),
+            &even(s1),
+            &even(t1),
+        )
     }
 
     /// The level of detail of each lane's quad at an odd `x` (lane l's
@@ -494,11 +595,15 @@ impl<'a> Fast<'a> {
         let mut i10 = [0i32; N];
         let mut i01 = [0i32; N];
         let mut i11 = [0i32; N];
+        // Row starts: REPEAT along s admits only power-of-two widths, whose
+        // products are shifts.
+        let lw = self.lw[k];
+        let row = |j: i32| if RS { j << lw } else { j * w };
         for l in 0..N {
-            i00[l] = b0[l] * w + a0[l];
-            i10[l] = b0[l] * w + a1[l];
-            i01[l] = b1[l] * w + a0[l];
-            i11[l] = b1[l] * w + a1[l];
+            i00[l] = row(b0[l]) + a0[l];
+            i10[l] = row(b0[l]) + a1[l];
+            i01[l] = row(b1[l]) + a0[l];
+            i11[l] = row(b1[l]) + a1[l];
         }
         if !LIN {
             return self.gather(tx, &i00);
@@ -507,11 +612,18 @@ impl<'a> Fast<'a> {
         // first in memory (not at the right edge: there REPEAT wraps to 0
         // and CLAMP_TO_EDGE repeats the last): then each row's two texels
         // are one 8-byte load, half the loads of four gathers.
+        // And usually the second row is the one after the first (not at
+        // the bottom edge): then both rows' loads share one extraction of
+        // each lane's index.
         let mut apart = 0u32;
+        let mut below = 0u32;
         for l in 0..N {
             apart |= (a1[l] ^ a0[l].wrapping_add(1)) as u32;
+            below |= (b1[l] ^ b0[l].wrapping_add(1)) as u32;
         }
-        let (ta, tb, tc, te) = if apart == 0 {
+        let (ta, tb, tc, te) = if apart | below == 0 {
+            self.quads(tx, &i00, w as usize)
+        } else if apart == 0 {
             let (ta, tb) = self.pairs(tx, &i00);
             let (tc, te) = self.pairs(tx, &i01);
             (ta, tb, tc, te)
@@ -557,6 +669,20 @@ impl<'a> Fast<'a> {
             return unsafe { pairs_avx2(t, idx) };
         }
         pairs(t, idx)
+    }
+
+    /// [`pairs`] at `idx` and at `idx + w` (the next row), by vector loads
+    /// and shuffles when the CPU has AVX2.
+    #[inline(always)]
+    fn quads(&self, t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the CPU has AVX2 (`has_avx2`), and every index, its
+            // successor and the two in the next row are in bounds of `t`
+            // (the caller's indices, as for `quads`).
+            return unsafe { quads_avx2(t, idx, w) };
+        }
+        quads(t, idx, w)
     }
 
     /// The texture environment (`TexEnv::apply` for one stage) and the
@@ -699,6 +825,20 @@ fn pairs(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
     )
 }
 
+/// The four texels of each lane's bilinear footprint: texels `idx[l]`,
+/// `idx[l] + 1` and the two below them, `w` further.
+type Quad = ([u32; N], [u32; N], [u32; N], [u32; N]);
+
+/// [`pairs`] at `idx` and `idx + w`, each index and the one below it with
+/// their successors in the same row (`filter_at` checked i1 = i0 + 1 and
+/// j1 = j0 + 1, so idx + w + 1 = j1·w + i1 is below w·h).
+#[inline(always)]
+fn quads(t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+    let (ta, tb) = pairs(t, idx);
+    let (tc, te) = pairs(&t[w.min(t.len())..], idx);
+    (ta, tb, tc, te)
+}
+
 /// Texels `i` and `i + 1` of a level as one little-endian u64 (texel `i`
 /// in the low half, as `texel` packs it).
 #[inline(always)]
@@ -777,6 +917,26 @@ unsafe fn pairs_avx2(t: &[[u8; 4]], idx: &[i32; N]) -> ([u32; N], [u32; N]) {
             std::mem::transmute::<__m256i, [u32; N]>(a),
             std::mem::transmute::<__m256i, [u32; N]>(b),
         )
+    }
+}
+
+/// [`quads`] with AVX2: [`pairs_avx2`] from the row and from the row
+/// below, one index extraction per lane for both.
+///
+/// # Safety
+/// The CPU has AVX2 and every `idx[l] + w + 1` is in `0..t.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn quads_avx2(t: &[[u8; 4]], idx: &[i32; N], w: usize) -> Quad {
+    debug_assert!(idx.iter().all(|&i| (i as u32 as usize) + w + 1 < t.len()));
+    // SAFETY: the texels from t + w are the level's from row j + 1 on, to
+    // its end: every idx[l] + 1 is in bounds of them (the contract).
+    unsafe {
+        let below = std::slice::from_raw_parts(t.as_ptr().add(w), t.len() - w);
+        let (ta, tb) = pairs_avx2(t, idx);
+        let (tc, te) = pairs_avx2(below, idx);
+        (ta, tb, tc, te)
     }
 }
 
@@ -992,6 +1152,28 @@ mod tests {
             // SAFETY: the CPU has AVX2 (checked above); indices + 1 < t.len().
             let got = unsafe { pairs_avx2(&t, &idx) };
             assert_eq!(got, pairs(&t, &idx));
+        }
+    }
+
+    #[test]
+    fn quads_are_two_rows_of_pairs() {
+        let t = texels(1000);
+        let mut r = 99u32;
+        for _ in 0..1000 {
+            let w = 1 + (lcg(&mut r) >> 8) as usize % 40;
+            let idx: [i32; N] =
+                std::array::from_fn(|_| ((lcg(&mut r) >> 8) % (t.len() - w - 1) as u32) as i32);
+            let (a, b, c, e) = quads(&t, &idx, w);
+            for l in 0..N {
+                let i = idx[l] as usize;
+                let want = [i, i + 1, i + w, i + w + 1].map(|i| texel(&t, i));
+                assert_eq!([a[l], b[l], c[l], e[l]], want);
+            }
+            #[cfg(target_arch = "x86_64")]
+            if has_avx2() {
+                // SAFETY: the CPU has AVX2; idx + w + 1 < t.len().
+                assert_eq!(unsafe { quads_avx2(&t, &idx, w) }, (a, b, c, e));
+            }
         }
     }
 
