@@ -611,14 +611,8 @@ impl Context {
         self.edge_flag_verts = saved;
     }
 
-    /// Assembles, clips, sets up and bins transformed vertices.
-    fn assemble<const N: usize>(
-        &mut self,
-        mode: Primitive,
-        cv: &[ClipVert<N>],
-        back: Option<&[LitColor]>,
-        sizes: Option<&[f32]>,
-    ) {
+    /// What primitive processing needs of the current GL state.
+    pub(crate) fn prim_state(&self) -> PrimState {
         let v = &self.st.viewport;
         let p = &self.st.polygon;
         // Mesa's state tracker gives a culled face the other face's mode,
@@ -638,7 +632,7 @@ impl Context {
         // pipeline, which then also applies the polygon offset.
         let pipeline = unfilled || p.stipple.enabled;
         let r = &self.st.raster;
-        let ps = PrimState {
+        PrimState {
             viewport: [v.x as f32, v.y as f32, v.w as f32, v.h as f32],
             depth_range: [v.near as f32, v.far as f32],
             fb_h: self.fb.height,
@@ -675,7 +669,19 @@ impl Context {
                 }),
             },
             frag: self.frag_state(),
-        };
+        }
+    }
+
+    /// Assembles, clips, sets up and bins transformed vertices.
+    fn assemble<const N: usize>(
+        &mut self,
+        mode: Primitive,
+        cv: &[ClipVert<N>],
+        back: Option<&[LitColor]>,
+        sizes: Option<&[f32]>,
+    ) {
+        let ps = self.prim_state();
+        let unfilled = ps.poly_mode != [crate::enums::PolygonMode::Fill; 2];
         if self.modes.mode != crate::enums::RenderMode::Render {
             // Selection and feedback: nothing is rasterized (§5.2, §5.3),
             // and the scissor rectangle does not matter.

@@ -14,7 +14,8 @@ use crate::enums::{Face, FrontFace, PolygonMode, Primitive};
 use crate::light::LitColor;
 use crate::math::Mat4;
 use crate::raster::fragment::FragState;
-use crate::raster::setup::{self, Rect, WinVert};
+use crate::raster::setup::soa::{TriLanes, LANES};
+use crate::raster::setup::{self, slot, Plane, Rect, Varyings, WinVert};
 use crate::raster::Scene;
 use crate::tnl::ClipVert;
 
@@ -144,29 +145,6 @@ fn window_pass<const N: usize>(
             *w = to_window(ps, c);
         }
     }
-}
-
-/// [`window_pass`] with hardware FMA: `to_window`'s `mul_add`s are fused
-/// either way (a libm call without the feature), so the results are the same.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma,sse4.1,avx2")]
-unsafe fn window_pass_fma<const N: usize>(
-    ps: &PrimState,
-    v: &[ClipVert<N>],
-    codes: &mut Vec<u16>,
-    win: &mut Vec<WinVert>,
-) {
-    window_pass(ps, v, codes, win)
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-unsafe fn window_pass_fma<const N: usize>(
-    ps: &PrimState,
-    v: &[ClipVert<N>],
-    codes: &mut Vec<u16>,
-    win: &mut Vec<WinVert>,
-) {
-    window_pass(ps, v, codes, win)
 }
 
 /// Where primitives that survive clipping and culling go instead of setup
@@ -312,10 +290,38 @@ impl<'a> Assembler<'a> {
     pub fn run<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
         if crate::cpu::has_fma() {
             // SAFETY: the CPU has FMA, SSE4.1 and AVX2 (checked at run time).
-            unsafe { window_pass_fma(self.ps, v, &mut self.codes, &mut self.win) }
+            unsafe { self.run_fma(mode, v) }
         } else {
-            window_pass(self.ps, v, &mut self.codes, &mut self.win)
+            self.run_modes::<N, false>(mode, v)
         }
+    }
+
+    /// [`Self::run`] with hardware FMA, SSE4.1 and AVX2: the window pass,
+    /// assembly and the common case of triangle setup are inlined here, so
+    /// `to_window`'s `mul_add`s are single instructions (fused either way)
+    /// and the snap's round-to-nearest-even is SSE4.1's `roundss` — the
+    /// same results in fewer instructions.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma,sse4.1,avx2")]
+    unsafe fn run_fma<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
+        self.run_modes::<N, true>(mode, v)
+    }
+
+    #[cfg(not(target_arch = "x86_64"))]
+    unsafe fn run_fma<const N: usize>(&mut self, mode: Primitive, v: &[ClipVert<N>]) {
+        self.run_modes::<N, true>(mode, v)
+    }
+
+    /// `LANEWISE`: independent triangles take the lane-wise setup
+    /// ([`Self::triangles_lanewise`]) where they can — only when compiled
+    /// for AVX2, where it is faster; the results are the same.
+    #[inline(always)]
+    fn run_modes<const N: usize, const LANEWISE: bool>(
+        &mut self,
+        mode: Primitive,
+        v: &[ClipVert<N>],
+    ) {
+        window_pass(self.ps, v, &mut self.codes, &mut self.win);
         let n = v.len();
         // Mesa's draw module sends a batch with any vertex outside the view
         // volume through its clipping pipeline, which splits quads along
@@ -350,8 +356,16 @@ impl<'a> Assembler<'a> {
                 }
             }
             Primitive::Triangles => {
-                for i in (0..n / 3 * 3).step_by(3) {
+                let mut i = 0;
+                if LANEWISE && self.lanewise_ok() {
+                    while i + 3 * LANES <= n {
+                        self.eight_tris(v, i);
+                        i += 3 * LANES;
+                    }
+                }
+                while i + 3 <= n {
                     self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
+                    i += 3;
                 }
             }
             Primitive::TriangleStrip => {
@@ -408,6 +422,123 @@ impl<'a> Assembler<'a> {
                     self.tri(v, [i + 1, i + 2, 0], 0, e);
                 }
             }
+        }
+    }
+
+    /// Whether triangles that need no clipping go straight to setup with
+    /// plain RGBA planes and no polygon offset: what
+    /// [`Self::eight_tris`] implements.
+    #[inline(always)]
+    fn lanewise_ok(&self) -> bool {
+        self.sink.is_none()
+            && self.back.is_none()
+            && !self.ps.pipeline
+            && self.ps.offset.is_none()
+            && self.ps.frag.varyings == Varyings::default()
+    }
+
+    /// Whether a triangle of snapped `area` is culled (GL 1.5 §3.5.1).
+    #[inline(always)]
+    fn culled(&self, area: i64) -> bool {
+        let Some(cull) = self.ps.cull else {
+            return false;
+        };
+        // area > 0 ⇔ counter-clockwise in GL window coordinates.
+        let front = (area > 0) == (self.ps.front_face == FrontFace::Ccw);
+        match cull {
+            Face::Front => front,
+            Face::Back => !front,
+            Face::FrontAndBack => true,
+        }
+    }
+
+    /// The eight GL_TRIANGLES triangles from vertex `base` on, each as
+    /// [`Self::tri`] does it: those wholly inside with in-range coordinates
+    /// are culled and set up lane-wise ([`setup::soa`]: the snap and the
+    /// planes of all eight at once, the integer part per triangle), the
+    /// others by `tri`. They are binned in order, each after its own
+    /// `flush_if_full` as in `tri`.
+    #[inline(always)]
+    fn eight_tris<const N: usize>(&mut self, v: &[ClipVert<N>], base: usize) {
+        let codes = &self.codes[base..base + 3 * LANES];
+        let win = &self.win[base..base + 3 * LANES];
+        let verts = &v[base..base + 3 * LANES];
+        let mut inside = [false; LANES];
+        let mut t = TriLanes::default();
+        for l in 0..LANES {
+            inside[l] = codes[3 * l] | codes[3 * l + 1] | codes[3 * l + 2] == 0;
+            for k in 0..3 {
+                let w = &win[3 * l + k];
+                t.x[k][l] = w.x;
+                t.y[k][l] = w.y;
+                t.z[k][l] = w.z;
+                t.oow[k][l] = w.oow;
+                let a = &verts[3 * l + k].v;
+                for c in 0..4 {
+                    t.rgba[k][c][l] = a[slot::COLOR + c];
+                }
+            }
+        }
+        let snapped = setup::soa::snap_lanes(&t);
+        // Per lane: None to leave to `tri`, else its edges and bounding
+        // box when it is neither culled nor empty.
+        let mut geo: [Option<Option<([setup::Edge; 3], Rect)>>; LANES] = [None; LANES];
+        let mut swap = [false; LANES];
+        for l in 0..LANES {
+            if !(inside[l] && snapped.ok[l]) {
+                continue;
+            }
+            let (sx, sy) = (&snapped.sx, &snapped.sy);
+            let s = setup::Snapped::from_fixed(
+                [sx[0][l] as i64, sx[1][l] as i64, sx[2][l] as i64],
+                [sy[0][l] as i64, sy[1][l] as i64, sy[2][l] as i64],
+            );
+            swap[l] = s.area < 0;
+            geo[l] = Some(if self.culled(s.area) {
+                None
+            } else {
+                setup::edges_bbox(&s, self.ps.clip)
+            });
+        }
+        let planes = setup::soa::setup_lanes(&t, &swap);
+        for (l, g) in geo.iter().enumerate() {
+            let i = base + 3 * l;
+            let Some(g) = g else {
+                self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
+                continue;
+            };
+            self.flush_if_full();
+            let Some((edges, bbox)) = g else {
+                continue;
+            };
+            if !planes.ok[l] {
+                continue;
+            }
+            let pool = &mut self.scene.planes;
+            let start = pool.len() as u32;
+            if self.ps.flat {
+                // Constant colour planes: the provoking (last) vertex's.
+                let c = &v[i + 2].v;
+                let k = |a0: f32| Plane {
+                    a0,
+                    dadx: 0.0,
+                    dady: 0.0,
+                };
+                pool.extend_from_slice(&[k(c[0]), k(c[1]), k(c[2]), k(c[3])]);
+            } else {
+                let p = &planes.rgba;
+                pool.extend_from_slice(&[p[0].get(l), p[1].get(l), p[2].get(l), p[3].get(l)]);
+            }
+            self.scene.add_tri(setup::Tri {
+                edges: *edges,
+                bbox: *bbox,
+                z: planes.z.get(l),
+                oow: planes.oow.get(l),
+                planes: start,
+                flat: self.ps.flat,
+                state: self.state,
+                aa: setup::NO_AA,
+            });
         }
     }
 
@@ -564,6 +695,7 @@ impl<'a> Assembler<'a> {
         ccw != (self.ps.front_face == FrontFace::Ccw)
     }
 
+    #[inline(always)]
     fn tri<const N: usize>(&mut self, v: &[ClipVert<N>], idx: [usize; 3], pv: usize, flags: u8) {
         self.flush_if_full();
         let c = idx.map(|i| self.codes[i]);
@@ -583,6 +715,20 @@ impl<'a> Assembler<'a> {
             }
             return;
         }
+        self.tri_general(v, idx, pv, flags, mask)
+    }
+
+    /// [`Self::tri`] of a triangle to clip, light two-sided or send
+    /// through the pipeline stages (kept out of line: it is rare).
+    #[inline(never)]
+    fn tri_general<const N: usize>(
+        &mut self,
+        v: &[ClipVert<N>],
+        idx: [usize; 3],
+        pv: usize,
+        flags: u8,
+        mask: u16,
+    ) {
         // Edge k is drawn in LINE/POINT mode when it is a boundary edge and
         // its first vertex's edge flag is set (Mesa's unfilled stage).
         let edges: [bool; 3] = std::array::from_fn(|k| {
@@ -733,7 +879,7 @@ impl<'a> Assembler<'a> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn emit_tri(&mut self, w: &[WinVert; 3], a: [&[f32]; 3], flat: Option<&[f32]>) {
         // Snapped once for culling and setup both.
         let snapped = setup::Snapped::new(w);
@@ -786,3 +932,7 @@ fn interp<const N: usize>(t: f32, out: &ClipVert<N>, inn: &ClipVert<N>) -> ClipV
 pub fn mvp(projection: &Mat4, modelview: &Mat4) -> Mat4 {
     projection.mul(modelview)
 }
+
+#[cfg(test)]
+#[path = "prim_tests.rs"]
+mod tests;

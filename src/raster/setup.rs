@@ -5,6 +5,9 @@
 
 use crate::math::rne;
 
+#[path = "setup_soa.rs"]
+pub mod soa;
+
 /// Texture units whose coordinates the rasterizer interpolates.
 pub const TEX_UNITS: usize = 4;
 
@@ -390,9 +393,41 @@ impl Snapped {
     pub fn new(v: &[WinVert; 3]) -> Self {
         let sx = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
         let sy = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+        Self::from_fixed(sx, sy)
+    }
+
+    /// The triangle of vertices already snapped (`sx`, `sy`).
+    #[inline(always)]
+    pub fn from_fixed(sx: [i64; 3], sy: [i64; 3]) -> Self {
         let area = (sx[0] - sx[1]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[0] - sy[1]);
         Snapped { sx, sy, area }
     }
+}
+
+/// The integer part of triangle setup: the edge functions and the pixel
+/// bounding box within `clip`, or None for a triangle too large for fixed
+/// point, of zero area or covering no pixel of `clip`.
+#[inline(always)]
+pub fn edges_bbox(s: &Snapped, clip: Rect) -> Option<([Edge; 3], Rect)> {
+    let Snapped { sx, sy, area } = *s;
+    let big = |c: i64| c.abs() > MAX_FIXED;
+    if big(sx[0]) | big(sx[1]) | big(sx[2]) | big(sy[0]) | big(sy[1]) | big(sy[2]) {
+        return None;
+    }
+    if area == 0 {
+        return None;
+    }
+    let bb = bbox3(&sx, &sy).intersect(&clip);
+    if bb.is_empty() {
+        return None;
+    }
+    let sign = if area > 0 { -1 } else { 1 };
+    let edges = [
+        edge(sx[0], sy[0], sx[1], sy[1], sign),
+        edge(sx[1], sy[1], sx[2], sy[2], sign),
+        edge(sx[2], sy[2], sx[0], sy[0], sign),
+    ];
+    Some((edges, bb))
 }
 
 /// Sets up a triangle, appending its attribute planes to `pool`. `flat`
@@ -429,24 +464,8 @@ pub fn setup_snapped(
     state: u32,
     pool: &mut Vec<Plane>,
 ) -> Option<Tri> {
-    let Snapped { sx, sy, area } = *s;
-    let big = |c: i64| c.abs() > MAX_FIXED;
-    if big(sx[0]) | big(sx[1]) | big(sx[2]) | big(sy[0]) | big(sy[1]) | big(sy[2]) {
-        return None;
-    }
-    if area == 0 {
-        return None;
-    }
-    let bb = bbox3(&sx, &sy).intersect(&clip);
-    if bb.is_empty() {
-        return None;
-    }
-    let sign = if area > 0 { -1 } else { 1 };
-    let edges = [
-        edge(sx[0], sy[0], sx[1], sy[1], sign),
-        edge(sx[1], sy[1], sx[2], sy[2], sign),
-        edge(sx[2], sy[2], sx[0], sy[0], sign),
-    ];
+    let (edges, bb) = edges_bbox(s, clip)?;
+    let area = s.area;
 
     // Attribute planes in setup order (v1, v0, v2 when the area is negative).
     let (i0, i1) = if area > 0 { (0, 1) } else { (1, 0) };
