@@ -147,6 +147,11 @@ fn window_pass<const N: usize>(
     }
 }
 
+/// What [`Assembler::eight_tris`] makes of a lane: None to leave to
+/// `Assembler::tri`, else the triangle's edges and bounding box when it is
+/// neither culled nor empty.
+type LaneGeo = Option<Option<([setup::Edge; 3], Rect)>>;
+
 /// Where primitives that survive clipping and culling go instead of setup
 /// and binning in GL_SELECT and GL_FEEDBACK mode (GL 1.5 §5.2, §5.3):
 /// window coordinates (y down, as setup takes them) and attribute slots.
@@ -482,7 +487,7 @@ impl<'a> Assembler<'a> {
         let snapped = setup::soa::snap_lanes(&t);
         // Per lane: None to leave to `tri`, else its edges and bounding
         // box when it is neither culled nor empty.
-        let mut geo: [Option<Option<([setup::Edge; 3], Rect)>>; LANES] = [None; LANES];
+        let mut geo: [LaneGeo; LANES] = [None; LANES];
         let mut swap = [false; LANES];
         for l in 0..LANES {
             if !(inside[l] && snapped.ok[l]) {

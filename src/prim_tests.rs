@@ -4,6 +4,8 @@
 //! degenerate, culled, clipped, off-screen, NaN and out of fixed-point
 //! range — under every culling, winding and shading setting.
 
+#![allow(clippy::needless_range_loop)]
+
 use super::*;
 use crate::context::Context;
 use crate::enums::{Cap, ShadeModel};

@@ -8,6 +8,10 @@
 //! [`super::PlaneSetup`] and `rgba_plane`. The integer part (area, bounding
 //! box, edge functions) stays scalar, per lane: it needs 64-bit products.
 
+// Lane loops index several arrays by the lane: written as index loops so
+// that each reads as the scalar code it mirrors.
+#![allow(clippy::needless_range_loop)]
+
 use super::{Plane, MAX_FIXED};
 use crate::math::rne;
 
