@@ -148,18 +148,8 @@ impl<'a> Sampler<'a> {
         } else {
             (0, c)
         };
-        // §3.8.9: the switch-over point c.
-        let c_switch = if p.mag_filter == Filter::Linear
-            && matches!(
-                p.min_filter,
-                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
-            ) {
-            0.5
-        } else {
-            0.0
-        };
         let base = p.base_level as usize;
-        if lambda <= c_switch {
+        if lambda <= MAG_SWITCH {
             return self.filter_level(face, base, st, p.mag_filter == Filter::Linear);
         }
         let q = self.q;
@@ -240,6 +230,15 @@ fn face_coords(f: usize, c: Coord) -> [f32; 2] {
 fn weight8(f: f32) -> u32 {
     rne(f * 256.0).clamp(0.0, 256.0) as u32
 }
+
+/// The switch-over point c between magnification (λ ≤ c) and
+/// minification. GL 1.5 §3.8.9 makes c 0.5 for a LINEAR magnification
+/// filter with a NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR
+/// minification filter; gallium has no c and llvmpipe switches at λ = 0
+/// for every pair (measured: NEAREST_MIPMAP_LINEAR at λ = 0.25 blends the
+/// first two levels, NEAREST_MIPMAP_NEAREST samples level 0 by NEAREST),
+/// and its pixels are the reference.
+pub const MAG_SWITCH: f32 = 0.0;
 
 /// `(a·(256 − w) + b·w + 128) >> 8` (FINDINGS §6.2).
 #[inline(always)]
@@ -560,9 +559,10 @@ mod tests {
         assert_eq!(s.sample(c, 9.0)[0], 180);
         o.params.min_filter = Filter::NearestMipmapLinear;
         let s = sampler(&o);
-        // With a LINEAR magnification filter c = 0.5 (§3.8.9): λ = 0.5
-        // still magnifies.
-        assert_eq!(s.sample(c, 0.5)[0], 0);
+        // With a LINEAR magnification filter §3.8.9's c would be 0.5 and
+        // λ = 0.5 would still magnify (0); llvmpipe minifies past λ = 0
+        // (`MAG_SWITCH`): w = 128 → (60·128 + 128) >> 8 = 30.
+        assert_eq!(s.sample(c, 0.5)[0], 30);
         // λ = 0.75 between levels 0 and 1: w = 192 → (60·192 + 128) >> 8 = 45.
         assert_eq!(s.sample(c, 0.75)[0], 45);
         // λ from a quad minifying by 2: ρ = 2 → λ = 1.

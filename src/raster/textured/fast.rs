@@ -209,15 +209,6 @@ impl<'a> Fast<'a> {
                 0
             }
         };
-        let c_switch = if p.mag_filter == Filter::Linear
-            && matches!(
-                p.min_filter,
-                Filter::NearestMipmapNearest | Filter::NearestMipmapLinear
-            ) {
-            0.5
-        } else {
-            0.0
-        };
         let img = obj.image(0, base)?;
         Some(Fast {
             first,
@@ -227,7 +218,7 @@ impl<'a> Fast<'a> {
             bias: (p.lod_bias + s.env.lod_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
             min_lod: p.min_lod,
             max_lod: p.max_lod,
-            c_switch,
+            c_switch: crate::texture::sample::MAG_SWITCH,
             mag_lin: lin(p.mag_filter),
             min_lin: lin(p.min_filter),
             mip,
