@@ -155,19 +155,6 @@ fn fracf(f: f32) -> f32 {
     f - f.floor()
 }
 
-/// Snaps a line corner to 1/256 px relative to pixel 0's centre as
-/// lp_setup_line does: `(v − ½)·256` rounded half away from zero, the way
-/// `util_iround` does it in C (`(int)(f ± 0.5f)`); triangles round to even.
-#[inline]
-fn line_snap(v: f32) -> i64 {
-    let f = (v - 0.5) * 256.0;
-    if f >= 0.0 {
-        (f + 0.5) as i64
-    } else {
-        (f - 0.5) as i64
-    }
-}
-
 /// `x >= 0` (lp_setup_line's `sign`).
 #[inline]
 fn sign(x: f32) -> bool {
@@ -193,7 +180,7 @@ fn corners(p: [f32; 2], q: [f32; 2], width: f32) -> Option<([i64; 4], [i64; 4])>
     // Width rounded half up to an integer (measured: 1.5 → 2, 2.5 → 3).
     let fw = ((width.max(1.0) + 0.5).floor() as i64) * 256;
     let (mut xo, mut yo, mut xoe, mut yoe) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
-    let s = line_snap;
+    let s = super::setup::snap_iround;
     if dx.abs() >= dy.abs() {
         let dydx = dy / dx;
         if y2diff == -0.5 && dy < 0.0 {

@@ -600,13 +600,14 @@ pub struct Point {
     pub state: u32,
 }
 
-/// A point's centre in 1/256 px relative to the centre of pixel 0, as
-/// lp_setup_point's `subpixel_snap` makes it: `util_iround`, which on
-/// x86-64 rounds half away from zero (measured at exact ties: x.998046875
-/// snaps up in x; in y, raster space runs the other way and it does not),
-/// where triangle vertices round half to even (`snap`).
+/// A coordinate in 1/256 px relative to the centre of pixel 0 as
+/// lp_setup_point and lp_setup_line snap point centres and line corners:
+/// `(v − ½)·256` by `util_iround`, which on x86-64 is C's `(int)(f ± 0.5f)`,
+/// rounding half away from zero (measured at exact ties: x.998046875 snaps
+/// up in x; in y, raster space runs the other way and it does not), where
+/// triangle vertices round half to even (`snap`).
 #[inline]
-fn point_snap(v: f32) -> i64 {
+pub(crate) fn snap_iround(v: f32) -> i64 {
     let a = (v - 0.5) * 256.0;
     if a >= 0.0 {
         (a + 0.5) as i64
@@ -653,8 +654,8 @@ pub fn setup_point(
     // llvmpipe snaps the centre to 1/256 px first, in raster space (y
     // down): 10.9981 is in pixel 11, 10.998 in pixel 10 (measured). The GL
     // row coordinate is then exact in the same units.
-    let qx = point_snap(v.x);
-    let qy = (fb_h as i64 - 1) * 256 - point_snap(v.y);
+    let qx = snap_iround(v.x);
+    let qy = (fb_h as i64 - 1) * 256 - snap_iround(v.y);
     let (gx0, gx1) = point_span(qx, s);
     let (gy0, gy1) = point_span(qy, s);
     // GL rows gy ↔ raster rows fb_h − 1 − gy.
