@@ -97,18 +97,56 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
     sign * c[axis] + c[3]
 }
 
-/// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
-/// plane (Mesa's clip-mask layout).
+/// Bits 0–5 of [`outcode`]: the view volume planes.
 // `!(d >= 0.0)` is meant: it is true for NaN.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
-fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
+fn view_code(c: &[f32; 4]) -> u16 {
     let mut o = 0;
     for k in 0..6 {
         // Outside when d < 0 or d is NaN, i.e. when not d ≥ 0 (one compare).
         let d = plane_dist(k, c);
         o |= (!(d >= 0.0) as u16) << k;
     }
+    o
+}
+
+/// [`view_code`] with SSE (baseline on x86_64), six planes in two vector
+/// compares instead of six scalar ones: lane k computes plane k's
+/// `sign * c[axis] + c[3]` exactly as [`plane_dist`] does (a multiply,
+/// then an add: no contraction), and `cmpnge` is `!(d >= 0.0)`, true for
+/// NaN — the same bits.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn view_code(c: &[f32; 4]) -> u16 {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE is part of the x86_64 baseline: every x86_64 CPU has
+    // these instructions, and they only read and write registers.
+    unsafe {
+        // Lanes x, y, z, w (`_mm_set_ps` takes them highest first).
+        let v = _mm_set_ps(c[3], c[2], c[1], c[0]);
+        let w = _mm_shuffle_ps::<0xFF>(v, v);
+        // Planes 0–3: axes x x y y, signs − + − + (PLANES).
+        let xxyy = _mm_shuffle_ps::<0b01_01_00_00>(v, v);
+        let d03 = _mm_add_ps(_mm_mul_ps(_mm_set_ps(1.0, -1.0, 1.0, -1.0), xxyy), w);
+        // Planes 4–5: axis z, signs + − (lanes 2 and 3 are ignored).
+        let zz = _mm_shuffle_ps::<0b10_10_10_10>(v, v);
+        let d45 = _mm_add_ps(_mm_mul_ps(_mm_set_ps(1.0, 1.0, -1.0, 1.0), zz), w);
+        let zero = _mm_setzero_ps();
+        let m03 = _mm_movemask_ps(_mm_cmpnge_ps(d03, zero));
+        let m45 = _mm_movemask_ps(_mm_cmpnge_ps(d45, zero)) & 3;
+        (m03 | m45 << 4) as u16
+    }
+}
+
+/// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
+/// plane (Mesa's clip-mask layout).
+// `!(d >= 0.0)` is meant: it is true for NaN.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[inline(always)]
+fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
+    let mut o = view_code(c);
     for (i, p) in user.planes[..user.count].iter().enumerate() {
         let d = dot4(p, c);
         o |= (!(d >= 0.0) as u16) << (6 + i);
