@@ -100,9 +100,9 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
 /// Bits 0–5 of [`outcode`]: the view volume planes.
 // `!(d >= 0.0)` is meant: it is true for NaN.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-#[cfg(not(target_arch = "x86_64"))]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 #[inline(always)]
-fn view_code(c: &[f32; 4]) -> u16 {
+fn view_code_scalar(c: &[f32; 4]) -> u16 {
     let mut o = 0;
     for k in 0..6 {
         // Outside when d < 0 or d is NaN, i.e. when not d ≥ 0 (one compare).
@@ -112,7 +112,13 @@ fn view_code(c: &[f32; 4]) -> u16 {
     o
 }
 
-/// [`view_code`] with SSE (baseline on x86_64), six planes in two vector
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn view_code(c: &[f32; 4]) -> u16 {
+    view_code_scalar(c)
+}
+
+/// [`view_code_scalar`] with SSE (baseline on x86_64), six planes in two vector
 /// compares instead of six scalar ones: lane k computes plane k's
 /// `sign * c[axis] + c[3]` exactly as [`plane_dist`] does (a multiply,
 /// then an add: no contraction), and `cmpnge` is `!(d >= 0.0)`, true for
@@ -537,20 +543,35 @@ impl<'a> Assembler<'a> {
         let win = &self.win[base..base + 3 * LANES];
         let verts = &v[base..base + 3 * LANES];
         let mut inside = [false; LANES];
-        let mut t = TriLanes::default();
         for l in 0..LANES {
             inside[l] = codes[3 * l] | codes[3 * l + 1] | codes[3 * l + 2] == 0;
-            for k in 0..3 {
+        }
+        let mut t = TriLanes::default();
+        for k in 0..3 {
+            let pos: [[f32; 4]; LANES] = std::array::from_fn(|l| {
                 let w = &win[3 * l + k];
-                t.x[k][l] = w.x;
-                t.y[k][l] = w.y;
-                t.z[k][l] = w.z;
-                t.oow[k][l] = w.oow;
+                [w.x, w.y, w.z, w.oow]
+            });
+            let rgba: [[f32; 4]; LANES] = std::array::from_fn(|l| {
                 let a = &verts[3 * l + k].v;
-                for c in 0..4 {
-                    t.rgba[k][c][l] = a[slot::COLOR + c];
-                }
-            }
+                std::array::from_fn(|c| a[slot::COLOR + c])
+            });
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `eight_tris` runs only with `LANEWISE`, i.e. inside
+            // `run_fma`, whose CPU has AVX2 (checked at run time).
+            let (pos, rgba) = unsafe {
+                (
+                    setup::soa::transpose_lanes(pos),
+                    setup::soa::transpose_lanes(rgba),
+                )
+            };
+            #[cfg(not(target_arch = "x86_64"))]
+            let (pos, rgba) = (
+                setup::soa::transpose_lanes_scalar(pos),
+                setup::soa::transpose_lanes_scalar(rgba),
+            );
+            [t.x[k], t.y[k], t.z[k], t.oow[k]] = pos;
+            t.rgba[k] = rgba;
         }
         let snapped = setup::soa::snap_lanes(&t);
         // Per lane: None to leave to `tri`, else its edges and bounding

@@ -256,3 +256,54 @@ fn lane_snap_and_planes_match_scalar() {
         }
     }
 }
+
+#[test]
+fn view_code_matches_scalar() {
+    let mut rng = Rng(5);
+    let special = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+    ];
+    for round in 0..20000 {
+        let mut c: [f32; 4] = std::array::from_fn(|_| rng.f(-2.0, 2.0));
+        if round % 2 == 0 {
+            // Special values and coordinates on the planes (d = ±0).
+            let i = (rng.next() % 4) as usize;
+            c[i] = special[(rng.next() % special.len() as u32) as usize];
+            let j = (rng.next() % 3) as usize;
+            if rng.next() % 2 == 0 {
+                c[j] = if rng.next() % 2 == 0 { c[3] } else { -c[3] };
+            }
+        }
+        assert_eq!(super::view_code(&c), super::view_code_scalar(&c), "{c:?}");
+    }
+}
+
+#[test]
+fn transpose_lanes_matches_scalar() {
+    let mut rng = Rng(9);
+    for _ in 0..100 {
+        let recs: [[f32; 4]; soa::LANES] =
+            std::array::from_fn(|_| std::array::from_fn(|_| rng.f(-10.0, 10.0)));
+        let want = soa::transpose_lanes_scalar(recs);
+        for (j, col) in want.iter().enumerate() {
+            for (l, v) in col.iter().enumerate() {
+                assert_eq!(v.to_bits(), recs[l][j].to_bits());
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX (checked just above).
+            let got = unsafe { soa::transpose_lanes(recs) };
+            assert_eq!(
+                got.map(|c| c.map(f32::to_bits)),
+                want.map(|c| c.map(f32::to_bits))
+            );
+        }
+    }
+}

@@ -32,6 +32,54 @@ pub struct TriLanes {
     pub rgba: [[Lanes; 4]; 3],
 }
 
+/// Four-float records of eight lanes as four lane arrays: `out[j][l] =
+/// recs[l][j]`. With AVX, eight 128-bit loads and a 4×4 transpose in each
+/// half of four 256-bit registers, instead of 32 scalar stores that the
+/// lane-wise setup then reads back as vectors (stalling on the store
+/// forwarding). Only moves values: the results are the scalar gather's.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+pub fn transpose_lanes(recs: [[f32; 4]; LANES]) -> [Lanes; 4] {
+    use std::arch::x86_64::*;
+    let ld = |a: [f32; 4]| _mm_set_ps(a[3], a[2], a[1], a[0]);
+    // Register j holds record j in its low half and record j + 4 in its high.
+    let r0 = _mm256_set_m128(ld(recs[4]), ld(recs[0]));
+    let r1 = _mm256_set_m128(ld(recs[5]), ld(recs[1]));
+    let r2 = _mm256_set_m128(ld(recs[6]), ld(recs[2]));
+    let r3 = _mm256_set_m128(ld(recs[7]), ld(recs[3]));
+    // Per half: a0 a1 b0 b1, c0 c1 d0 d1 (records 0, 1), likewise 2, 3.
+    let t0 = _mm256_unpacklo_ps(r0, r1);
+    let t1 = _mm256_unpackhi_ps(r0, r1);
+    let t2 = _mm256_unpacklo_ps(r2, r3);
+    let t3 = _mm256_unpackhi_ps(r2, r3);
+    let cols = [
+        _mm256_shuffle_ps::<0x44>(t0, t2),
+        _mm256_shuffle_ps::<0xEE>(t0, t2),
+        _mm256_shuffle_ps::<0x44>(t1, t3),
+        _mm256_shuffle_ps::<0xEE>(t1, t3),
+    ];
+    let mut out = [[0.0f32; LANES]; 4];
+    for (o, c) in out.iter_mut().zip(cols) {
+        // SAFETY: `o` is eight writable f32s; the store is unaligned.
+        unsafe { _mm256_storeu_ps(o.as_mut_ptr(), c) };
+    }
+    out
+}
+
+/// The portable [`transpose_lanes`].
+#[cfg(any(test, not(target_arch = "x86_64")))]
+#[inline(always)]
+pub fn transpose_lanes_scalar(recs: [[f32; 4]; LANES]) -> [Lanes; 4] {
+    let mut out = [[0.0f32; LANES]; 4];
+    for (l, r) in recs.iter().enumerate() {
+        for j in 0..4 {
+            out[j][l] = r[j];
+        }
+    }
+    out
+}
+
 /// Each lane's vertices snapped as [`super::snap`] snaps them: `sx[k][l]`,
 /// `sy[k][l]`, exact where `ok[l]` — all six values of lane `l` are numbers
 /// within ±[`MAX_FIXED`], the only ones lane-wise setup takes (the scalar
