@@ -276,8 +276,12 @@ fn view_code_matches_scalar() {
             let i = (rng.next() % 4) as usize;
             c[i] = special[(rng.next() % special.len() as u32) as usize];
             let j = (rng.next() % 3) as usize;
-            if rng.next() % 2 == 0 {
-                c[j] = if rng.next() % 2 == 0 { c[3] } else { -c[3] };
+            if rng.next().is_multiple_of(2) {
+                c[j] = if rng.next().is_multiple_of(2) {
+                    c[3]
+                } else {
+                    -c[3]
+                };
             }
         }
         assert_eq!(super::view_code(&c), super::view_code_scalar(&c), "{c:?}");
