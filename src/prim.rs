@@ -97,18 +97,62 @@ fn plane_dist(k: usize, c: &[f32; 4]) -> f32 {
     sign * c[axis] + c[3]
 }
 
-/// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
-/// plane (Mesa's clip-mask layout).
+/// Bits 0–5 of [`outcode`]: the view volume planes.
 // `!(d >= 0.0)` is meant: it is true for NaN.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[cfg(any(test, not(target_arch = "x86_64")))]
 #[inline(always)]
-fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
+fn view_code_scalar(c: &[f32; 4]) -> u16 {
     let mut o = 0;
     for k in 0..6 {
         // Outside when d < 0 or d is NaN, i.e. when not d ≥ 0 (one compare).
         let d = plane_dist(k, c);
         o |= (!(d >= 0.0) as u16) << k;
     }
+    o
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn view_code(c: &[f32; 4]) -> u16 {
+    view_code_scalar(c)
+}
+
+/// [`view_code_scalar`] with SSE (baseline on x86_64), six planes in two vector
+/// compares instead of six scalar ones: lane k computes plane k's
+/// `sign * c[axis] + c[3]` exactly as [`plane_dist`] does (a multiply,
+/// then an add: no contraction), and `cmpnge` is `!(d >= 0.0)`, true for
+/// NaN — the same bits.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn view_code(c: &[f32; 4]) -> u16 {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE is part of the x86_64 baseline: every x86_64 CPU has
+    // these instructions, and they only read and write registers.
+    unsafe {
+        // Lanes x, y, z, w (`_mm_set_ps` takes them highest first).
+        let v = _mm_set_ps(c[3], c[2], c[1], c[0]);
+        let w = _mm_shuffle_ps::<0xFF>(v, v);
+        // Planes 0–3: axes x x y y, signs − + − + (PLANES).
+        let xxyy = _mm_shuffle_ps::<0b01_01_00_00>(v, v);
+        let d03 = _mm_add_ps(_mm_mul_ps(_mm_set_ps(1.0, -1.0, 1.0, -1.0), xxyy), w);
+        // Planes 4–5: axis z, signs + − (lanes 2 and 3 are ignored).
+        let zz = _mm_shuffle_ps::<0b10_10_10_10>(v, v);
+        let d45 = _mm_add_ps(_mm_mul_ps(_mm_set_ps(1.0, 1.0, -1.0, 1.0), zz), w);
+        let zero = _mm_setzero_ps();
+        let m03 = _mm_movemask_ps(_mm_cmpnge_ps(d03, zero));
+        let m45 = _mm_movemask_ps(_mm_cmpnge_ps(d45, zero)) & 3;
+        (m03 | m45 << 4) as u16
+    }
+}
+
+/// Bits 0–5: the view volume planes; bit 6 + i: the i-th enabled user
+/// plane (Mesa's clip-mask layout).
+// `!(d >= 0.0)` is meant: it is true for NaN.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[inline(always)]
+fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
+    let mut o = view_code(c);
     for (i, p) in user.planes[..user.count].iter().enumerate() {
         let d = dot4(p, c);
         o |= (!(d >= 0.0) as u16) << (6 + i);
@@ -499,20 +543,35 @@ impl<'a> Assembler<'a> {
         let win = &self.win[base..base + 3 * LANES];
         let verts = &v[base..base + 3 * LANES];
         let mut inside = [false; LANES];
-        let mut t = TriLanes::default();
         for l in 0..LANES {
             inside[l] = codes[3 * l] | codes[3 * l + 1] | codes[3 * l + 2] == 0;
-            for k in 0..3 {
+        }
+        let mut t = TriLanes::default();
+        for k in 0..3 {
+            let pos: [[f32; 4]; LANES] = std::array::from_fn(|l| {
                 let w = &win[3 * l + k];
-                t.x[k][l] = w.x;
-                t.y[k][l] = w.y;
-                t.z[k][l] = w.z;
-                t.oow[k][l] = w.oow;
+                [w.x, w.y, w.z, w.oow]
+            });
+            let rgba: [[f32; 4]; LANES] = std::array::from_fn(|l| {
                 let a = &verts[3 * l + k].v;
-                for c in 0..4 {
-                    t.rgba[k][c][l] = a[slot::COLOR + c];
-                }
-            }
+                std::array::from_fn(|c| a[slot::COLOR + c])
+            });
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `eight_tris` runs only with `LANEWISE`, i.e. inside
+            // `run_fma`, whose CPU has AVX2 (checked at run time).
+            let (pos, rgba) = unsafe {
+                (
+                    setup::soa::transpose_lanes(pos),
+                    setup::soa::transpose_lanes(rgba),
+                )
+            };
+            #[cfg(not(target_arch = "x86_64"))]
+            let (pos, rgba) = (
+                setup::soa::transpose_lanes_scalar(pos),
+                setup::soa::transpose_lanes_scalar(rgba),
+            );
+            [t.x[k], t.y[k], t.z[k], t.oow[k]] = pos;
+            t.rgba[k] = rgba;
         }
         let snapped = setup::soa::snap_lanes(&t);
         // Per lane: None to leave to `tri`, else its edges and bounding
