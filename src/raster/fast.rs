@@ -750,32 +750,50 @@ mod avx2 {
         // The edge values at the first pixel of a row, stepped by b from
         // row to row, and to the first block by a (32-bit wrapping
         // arithmetic gives the exact values, which fit).
-        let mut v_row = cover.row32(r.x0, r.y0);
-        let (ea, eb) = (cover.e.map(|e| e.a as i32), cover.e.map(|e| e.b as i32));
+        // The rows' lane values are kept as vectors and stepped by
+        // vector adds (wrapping adds commute, so they are the values
+        // `v + a·k + a·l` exactly): no per-row broadcasts of scalars.
+        let v0 = cover.row32(r.x0, r.y0);
+        let ea = cover.e.map(|e| e.a as i32);
+        let eb: [__m256i; 3] = std::array::from_fn(|i| _mm256_set1_epi32(cover.e[i].b as i32));
+        let mut e_row: [__m256i; 3] =
+            std::array::from_fn(|i| _mm256_add_epi32(_mm256_set1_epi32(v0[i]), o[i]));
+        let xv0 = _mm256_add_epi32(_mm256_set1_epi32(r.x0), lanes);
+        // The row's y as floats, stepped by 1.0: the same exact integers
+        // as `y as f32` (below 2^24).
+        let mut vy = _mm256_set1_ps(r.y0 as f32);
+        let one = _mm256_set1_ps(1.0);
         let mut row = ((r.y0 - ty0) * tw - tx0) as isize;
         let bounds = Cover::skips(&r).then(|| cover.bounds());
-        for y in r.y0..r.y1 {
-            let mut v = v_row;
+        for _ in r.y0..r.y1 {
+            let mut e = e_row;
             for i in 0..3 {
-                v_row[i] = v_row[i].wrapping_add(eb[i]);
+                e_row[i] = _mm256_add_epi32(e_row[i], eb[i]);
             }
             let (mut x, mut x_end) = (r.x0, r.x1);
+            let mut xv = xv0;
             if let Some(b) = &bounds {
-                // Only the blocks that may be covered.
+                // Only the blocks that may be covered (lane 0 holds the
+                // row's first edge values: a·0 = 0).
+                let v = [
+                    _mm256_cvtsi256_si32(e[0]),
+                    _mm256_cvtsi256_si32(e[1]),
+                    _mm256_cvtsi256_si32(e[2]),
+                ];
                 let (kx, end) = b.span(v.map(|v| v as f64), r.x1 - r.x0);
                 for i in 0..3 {
-                    v[i] = v[i].wrapping_add(ea[i].wrapping_mul(kx));
+                    e[i] = _mm256_add_epi32(e[i], _mm256_set1_epi32(ea[i].wrapping_mul(kx)));
                 }
                 x += kx;
                 x_end = r.x0 + end;
+                xv = _mm256_add_epi32(xv, _mm256_set1_epi32(kx));
             }
-            let mut e: [__m256i; 3] =
-                std::array::from_fn(|i| _mm256_add_epi32(_mm256_set1_epi32(v[i]), o[i]));
             let this_row = row;
             row += tw as isize;
-            let fy = y as f32;
-            let vy = _mm256_set1_ps(fy);
-            let mut xv = _mm256_add_epi32(_mm256_set1_epi32(x), lanes);
+            let fy = _mm256_cvtss_f32(vy);
+            let vy_row = vy;
+            vy = _mm256_add_ps(vy, one);
+            let vy = vy_row;
             while x < x_end {
                 // Inside iff no edge value is negative, and in the rectangle.
                 let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
@@ -831,7 +849,7 @@ mod avx2 {
                     m = _mm256_and_si256(m, pass);
                     if D != OTHER || write_z {
                         // SAFETY: as the load.
-                        unsafe { _mm256_storeu_si256(dp, select(m, zv, dv)) };
+                        unsafe { _mm256_storeu_si256(dp, select_lanes(m, zv, dv)) };
                     }
                 }
                 // No colour to write (a stencil or depth-only pass): no
@@ -860,7 +878,7 @@ mod avx2 {
                 };
                 let w = _mm256_and_si256(m, cm);
                 // SAFETY: as the load.
-                unsafe { _mm256_storeu_si256(cp, select(w, c, dc)) };
+                unsafe { _mm256_storeu_si256(cp, select_lanes(w, c, dc)) };
             }
         }
     }
@@ -901,6 +919,15 @@ mod avx2 {
             CompareFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(b, a), ones),
             CompareFunc::Always => ones,
         }
+    }
+
+    /// `select(m, x, y)` for masks whose bytes are each all ones or all
+    /// zeros (lane masks, and those ANDed with the colour mask, whose
+    /// bytes are 0 or 0xFF): one byte blend by the bytes' top bits.
+    #[inline(always)]
+    fn select_lanes(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
+        // SAFETY: only called from functions compiled with AVX2.
+        unsafe { _mm256_blendv_epi8(y, x, m) }
     }
 
     /// `(x & m) | (y & !m)`.
