@@ -248,9 +248,6 @@ pub struct Assembler<'a> {
     point_sizes: Option<&'a [f32]>,
     /// The line stipple counter (GL 1.5 §3.4.3).
     stipple_counter: f32,
-    /// Whether the triangle on its way to the unfilled stage restarts the
-    /// stipple (`RESET`); set before each triangle enters the pipeline.
-    stipple_reset: bool,
     /// Where a full scene is rasterized mid-batch (see `Scene::is_full`).
     flush: Option<(
         &'a mut crate::raster::pool::Pool,
@@ -286,7 +283,6 @@ impl<'a> Assembler<'a> {
             edge_flags: None,
             point_sizes: None,
             stipple_counter: 0.0,
-            stipple_reset: false,
             flush: None,
         }
     }
@@ -833,7 +829,7 @@ impl<'a> Assembler<'a> {
         let edges: [bool; 3] = std::array::from_fn(|k| {
             flags & (1 << k) != 0 && self.edge_flags.is_none_or(|f| f[idx[k]])
         });
-        self.stipple_reset = flags & RESET != 0;
+        let reset = flags & RESET != 0;
         if let Some(back) = self.back {
             if self.back_facing(v, idx, mask == 0) {
                 // Re-run this triangle with the back colours in place.
@@ -858,6 +854,7 @@ impl<'a> Assembler<'a> {
                         [&bv[0].v, &bv[1].v, &bv[2].v],
                         flat.as_ref().map(|f| &f[..]),
                         edges,
+                        reset,
                     );
                 } else {
                     self.clip_tri(&bv, &win, mask, flat.as_ref(), edges);
@@ -873,6 +870,7 @@ impl<'a> Assembler<'a> {
                 idx.map(|i| &v[i].v[..]),
                 flat.as_ref().map(|f| &f[..]),
                 edges,
+                reset,
             );
             return;
         }
@@ -962,22 +960,24 @@ impl<'a> Assembler<'a> {
             // draw_pipe_clip's emit_poly restarts the stipple on the first
             // triangle of every clipped polygon, whatever the original's
             // flag, and never on the others.
-            self.stipple_reset = i == 2;
-            self.post_clip_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]), e);
+            let reset = i == 2;
+            self.post_clip_tri(&[w[i - 1], w[i], w[0]], a, flat.map(|f| &f[..]), e, reset);
         }
     }
 
     /// A triangle past clipping: through the pipeline stages when they are
-    /// on, else straight to setup.
+    /// on, else straight to setup. `reset`: it restarts the line stipple
+    /// in LINE mode (`RESET`).
     fn post_clip_tri(
         &mut self,
         w: &[WinVert; 3],
         a: [&[f32]; 3],
         flat: Option<&[f32]>,
         edges: [bool; 3],
+        reset: bool,
     ) {
         if self.ps.pipeline {
-            self.pipeline_tri(w, a, flat, edges);
+            self.pipeline_tri(w, a, flat, edges, reset);
         } else {
             self.emit_tri(w, a, flat);
         }

@@ -19,13 +19,15 @@ use crate::enums::{Face, FrontFace};
 use crate::raster::setup::{slot, NV};
 
 impl Assembler<'_> {
-    /// One post-clip triangle through cull, offset and unfilled.
+    /// One post-clip triangle through cull, offset and unfilled; `reset`
+    /// restarts the line stipple of a LINE-mode outline.
     pub(super) fn pipeline_tri(
         &mut self,
         w: &[WinVert; 3],
         a: [&[f32]; 3],
         flat: Option<&[f32]>,
         edges: [bool; 3],
+        reset: bool,
     ) {
         // draw_pipe_cull: det < 0 ⇔ counter-clockwise in GL window
         // coordinates (raster y runs down); a zero-area triangle counts as
@@ -68,7 +70,7 @@ impl Assembler<'_> {
                 // Mesa's unfilled stage restarts the pattern only on a
                 // triangle flagged to (prim.rs `RESET`): a quad's or a
                 // polygon's outline is one run.
-                if std::mem::take(&mut self.stipple_reset) {
+                if reset {
                     self.stipple_counter = 0.0;
                 }
                 for (s, e) in [(2, 0), (0, 1), (1, 2)] {
