@@ -16,7 +16,7 @@ use super::super::unorm8_v;
 use crate::texture::env::EnvMode;
 use crate::texture::format::BaseFormat;
 use crate::texture::object::{Filter, TexTarget, Texels, Wrap, MAX_LEVELS};
-use crate::texture::sample::MAX_LOD_BIAS;
+use crate::texture::sample::{MAG_SWITCH, MAX_LOD_BIAS};
 use crate::texture::Stage;
 use std::cell::Cell;
 
@@ -47,7 +47,6 @@ pub struct Fast<'a> {
     bias: f32,
     min_lod: f32,
     max_lod: f32,
-    c_switch: f32,
     mag_lin: u32,
     min_lin: u32,
     mip: Mip,
@@ -218,7 +217,6 @@ impl<'a> Fast<'a> {
             bias: (p.lod_bias + s.env.lod_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
             min_lod: p.min_lod,
             max_lod: p.max_lod,
-            c_switch: crate::texture::sample::MAG_SWITCH,
             mag_lin: lin(p.mag_filter),
             min_lin: lin(p.min_filter),
             mip,
@@ -453,7 +451,7 @@ impl<'a> Fast<'a> {
         let mut b = [0.0f32; M];
         let mut w = [0u32; M];
         let (base, q) = (self.base, self.q);
-        let (cs, mag_lin, min_lin) = (self.c_switch, self.mag_lin, self.min_lin);
+        let (cs, mag_lin, min_lin) = (MAG_SWITCH, self.mag_lin, self.min_lin);
         match self.mip {
             Mip::None => {
                 a = [base; M];
