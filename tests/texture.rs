@@ -311,3 +311,61 @@ fn alpha_test_compares_at_8_bits_like_llvmpipe() {
     gl.alpha_func(CompareFunc::Less, 7.0).unwrap();
     assert_eq!(gl.get_floats(GL_ALPHA_TEST_REF).unwrap(), vec![1.0]);
 }
+
+/// The sized formats below 8 bits per component keep llvmpipe's resolution
+/// (GL 1.5 §3.8.1 lets the GL choose; llvmpipe stores B4G4R4A4, B5G5R5A1,
+/// R3G3B2, L4A4): the texels read back quantized, and the size queries say
+/// so. Values measured on llvmpipe with every 8-bit input.
+#[test]
+fn reduced_internal_formats_store_their_resolution() {
+    let mut gl = ctx(8, 8);
+    gl.pixel_store(GL_UNPACK_ALIGNMENT, 1.0).unwrap();
+    let level = |gl: &Context, pname| {
+        gl.get_tex_level_parameter(ImageTarget::Tex(TexTarget::T2D, 0), 0, pname)
+            .unwrap()
+            .1[0] as i32
+    };
+    let texel = [9u8, 21, 43, 128];
+    let cases: [(u32, [u8; 4], [i32; 4]); 6] = [
+        (GL_RGBA4, [17, 17, 51, 136], [4, 4, 4, 4]),
+        (GL_RGB5_A1, [8, 24, 41, 255], [5, 5, 5, 1]),
+        (GL_R3_G3_B2, [0, 36, 85, 255], [3, 3, 2, 0]),
+        (GL_RGB5, [8, 24, 41, 255], [5, 5, 5, 0]),
+        (GL_RGB10_A2, [9, 21, 43, 170], [8, 8, 8, 2]),
+        (GL_RGBA8, texel, [8, 8, 8, 8]),
+    ];
+    for (internal, want, bits) in cases {
+        upload(
+            &mut gl,
+            internal,
+            1,
+            1,
+            PixelFormat::Rgba,
+            PixelType::UnsignedByte,
+            &texel,
+        );
+        assert_eq!(read_back(&mut gl, 1), want, "format {internal:#x}");
+        let got = [
+            GL_TEXTURE_RED_SIZE,
+            GL_TEXTURE_GREEN_SIZE,
+            GL_TEXTURE_BLUE_SIZE,
+            GL_TEXTURE_ALPHA_SIZE,
+        ]
+        .map(|p| level(&gl, p));
+        assert_eq!(got, bits, "format {internal:#x}");
+    }
+    // Luminance and alpha at 4 bits each (glGetTexImage returns L as R,
+    // with G and B 0: §6.1.4, table 6.1).
+    upload(
+        &mut gl,
+        GL_LUMINANCE4_ALPHA4,
+        1,
+        1,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        &texel,
+    );
+    assert_eq!(read_back(&mut gl, 1), vec![17, 0, 0, 136]);
+    assert_eq!(level(&gl, GL_TEXTURE_LUMINANCE_SIZE), 4);
+    assert_eq!(level(&gl, GL_TEXTURE_ALPHA_SIZE), 4);
+}

@@ -13,7 +13,7 @@ use crate::enums::{PixelFormat, PixelType};
 use crate::error::{Error, GlResult};
 use crate::gl::*;
 use crate::pixel::{layout, pack, unpack, ClientImage};
-use crate::texture::format::{base_of, BaseFormat};
+use crate::texture::format::{storage_of, BaseFormat, Storage};
 use crate::texture::object::{
     check_level, TexImage, TexObject, TexTarget, Texels, MAX_LEVELS, MAX_SIZE, MAX_SIZE_3D,
 };
@@ -126,11 +126,6 @@ fn client_image(p: &PixelData, size: [i32; 3], dims: usize) -> ClientImage {
     }
 }
 
-/// RGBA8 groups converted to the base format's texel layout.
-fn to_base(base: BaseFormat, c: [u8; 4]) -> [u8; 4] {
-    base.texel_of(c, 0, 255)
-}
-
 /// Allocates `n` elements, GL_OUT_OF_MEMORY when impossible.
 fn alloc<T: Clone>(n: usize, v: T) -> GlResult<Vec<T>> {
     let mut out = Vec::new();
@@ -142,14 +137,14 @@ fn alloc<T: Clone>(n: usize, v: T) -> GlResult<Vec<T>> {
 impl Context {
     fn unpack_texels(
         &self,
-        base: BaseFormat,
+        storage: Storage,
         p: &PixelData,
         size: [i32; 3],
         dims: usize,
     ) -> GlResult<Texels> {
         let n = size.iter().map(|&s| s.max(0) as usize).product::<usize>();
         let img = client_image(p, size, dims);
-        Ok(match (base, p.data) {
+        Ok(match (storage.base, p.data) {
             (BaseFormat::Depth, None) => Texels::Depth(alloc(n, 0.0)?),
             (BaseFormat::Depth, Some(src)) => {
                 let mut v = Vec::new();
@@ -158,7 +153,7 @@ impl Context {
                 let tr = &self.st.transfer;
                 Texels::Depth(v.into_iter().map(|z| tr.depth(z).clamp(0.0, 1.0)).collect())
             }
-            (_, None) => Texels::Rgba8(alloc(n, to_base(base, [0, 0, 0, 255]))?),
+            (_, None) => Texels::Rgba8(alloc(n, storage.store([0, 0, 0, 255]))?),
             (_, Some(src)) if !self.st.transfer.color_identity() => {
                 // Pixel transfer (§3.6.5) on the float groups, then clamp
                 // and convert (§3.6.4 "Final Conversion").
@@ -168,7 +163,7 @@ impl Context {
                 let tr = &self.st.transfer;
                 Texels::Rgba8(
                     f.into_iter()
-                        .map(|c| to_base(base, tr.color(c).map(crate::math::unorm8)))
+                        .map(|c| storage.store(tr.color(c).map(crate::math::unorm8)))
                         .collect(),
                 )
             }
@@ -177,7 +172,7 @@ impl Context {
                 v.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
                 unpack::unpack_rgba8(&self.st.unpack, &img, src, &mut v)?;
                 for t in &mut v {
-                    *t = to_base(base, *t);
+                    *t = storage.store(*t);
                 }
                 Texels::Rgba8(v)
             }
@@ -238,7 +233,8 @@ impl Context {
         self.outside_begin_end()?;
         let t = target.target();
         let level = check_level(level)?;
-        let base = base_of(internal_format)?;
+        let storage = storage_of(internal_format)?;
+        let base = storage.base;
         check_format(p.format, p.ty)?;
         let dims = t.dims();
         let size = [
@@ -264,7 +260,7 @@ impl Context {
         }
         check_size(t, size, border)?;
         check_depth(base, p.format, t)?;
-        let texels = self.unpack_texels(base, p, size, dims)?;
+        let texels = self.unpack_texels(storage, p, size, dims)?;
         let img = TexImage {
             size,
             border,
@@ -348,7 +344,7 @@ impl Context {
         if size.iter().take(dims).any(|&s| s == 0) {
             return Ok(());
         }
-        let texels = self.unpack_texels(img.base, p, size, dims)?;
+        let texels = self.unpack_texels(img.storage(), p, size, dims)?;
         self.store_region(target, level, offset, size, &texels)
     }
 
@@ -464,14 +460,15 @@ impl Context {
         }
         let t = target.target();
         let level = check_level(level)?;
-        let base = base_of(internal_format)?;
+        let storage = storage_of(internal_format)?;
+        let base = storage.base;
         let dims = t.dims();
         let size = [w, if dims > 1 { h } else { 1 }, 1];
         check_size(t, size, border)?;
         if base == BaseFormat::Depth && self.fb.depth_bits == 0 {
             return Err(Error::InvalidOperation);
         }
-        let texels = self.read_texels(x, y, size[0], size[1], base)?;
+        let texels = self.read_texels(x, y, size[0], size[1], storage)?;
         let img = TexImage {
             size,
             border,
@@ -526,11 +523,11 @@ impl Context {
         if dims == 3 && (offset[2] < -b || offset[2] >= img.size[2] - b) {
             return Err(Error::InvalidValue);
         }
-        let base = img.base;
+        let storage = img.storage();
         if w == 0 || h == 0 {
             return Ok(());
         }
-        let src = self.read_texels(x, y, w, h, base)?;
+        let src = self.read_texels(x, y, w, h, storage)?;
         self.store_region(target, level, offset, size, &src)
     }
 
@@ -637,7 +634,7 @@ impl Context {
             if i.size[0] == 0 {
                 [0; 7]
             } else {
-                i.base.sizes()
+                i.storage().sizes()
             }
         });
         Ok(match pname {
@@ -694,13 +691,13 @@ impl Context {
         y: i32,
         w: i32,
         h: i32,
-        base: BaseFormat,
+        storage: Storage,
     ) -> GlResult<Texels> {
-        let mut t = self.read_rect(x, y, w, h, base == BaseFormat::Depth)?;
+        let mut t = self.read_rect(x, y, w, h, storage.base == BaseFormat::Depth)?;
         self.transfer_texels(&mut t);
         if let Texels::Rgba8(v) = &mut t {
             for c in v.iter_mut() {
-                *c = to_base(base, *c);
+                *c = storage.store(*c);
             }
         }
         Ok(t)
@@ -758,6 +755,7 @@ fn generate_mipmaps(o: &mut TexObject, face: usize) {
         return;
     };
     let mut prev = (*b).clone();
+    let storage = prev.storage();
     // Borders are not used in sampling; the derived levels have the same
     // border width with the border texels copied from the inner edge.
     let mut level = base;
@@ -826,11 +824,13 @@ fn generate_mipmaps(o: &mut TexObject, face: usize) {
                                 let r1 = avg2(s[at(&prev, i0, j1, k)], s[at(&prev, i1, j1, k)]);
                                 avg2(r0, r1)
                             };
-                            d[dst] = if dims > 2 {
+                            // Each level is stored at the image's resolution
+                            // (llvmpipe renders it into a texture of that format).
+                            d[dst] = storage.store(if dims > 2 {
                                 avg2(slice(k0), slice(k1))
                             } else {
                                 slice(k0)
-                            };
+                            });
                         }
                         (Texels::Depth(s), Texels::Depth(d)) => {
                             let v = [

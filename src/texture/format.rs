@@ -111,6 +111,84 @@ pub fn base_of(internal: i32) -> GlResult<BaseFormat> {
     })
 }
 
+/// How an internal format's texels are stored: its base format and the
+/// bits kept of each of R, G, B, A (8: the whole byte). llvmpipe stores
+/// the sized formats below 8 bits per component in formats of that
+/// resolution (B4G4R4A4, B5G5R5A1, R3G3B2, L4A4, B10G10R10A2's 2-bit
+/// alpha), so their texels sample, filter and read back quantized; softgl
+/// keeps the 8-bit expansion of the quantized value, which is what its
+/// 8-bit sampler reads from those formats (measured: every 8-bit input,
+/// each such format, bit-identical). Every other format stores 8 bits
+/// (llvmpipe's 10- and 16-bit formats keep more; softgl does not).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Storage {
+    pub base: BaseFormat,
+    bits: [u8; 4],
+}
+
+/// The storage of an `internalformat` argument ([`base_of`]'s errors).
+pub fn storage_of(internal: i32) -> GlResult<Storage> {
+    let base = base_of(internal)?;
+    let bits = match internal as u32 {
+        GL_RGB5_A1 => [5, 5, 5, 1],
+        GL_RGBA4 | GL_RGBA2 => [4; 4],
+        GL_R3_G3_B2 => [3, 3, 2, 8],
+        GL_RGB4 => [4, 4, 4, 8],
+        GL_RGB5 => [5, 5, 5, 8],
+        GL_RGB10_A2 => [8, 8, 8, 2],
+        GL_LUMINANCE4_ALPHA4 => [4, 8, 8, 4],
+        _ => [8; 4],
+    };
+    Ok(Storage { base, bits })
+}
+
+impl Storage {
+    /// 8 bits of every component of `base`.
+    pub fn full(base: BaseFormat) -> Storage {
+        Storage { base, bits: [8; 4] }
+    }
+
+    /// The texel stored for an RGBA8 group: each component quantized to
+    /// its bits, then the base format's layout ([`BaseFormat::texel_of`]).
+    #[inline]
+    pub fn store(self, c: [u8; 4]) -> [u8; 4] {
+        let q = [0, 1, 2, 3].map(|k| requantize(c[k], self.bits[k]));
+        self.base.texel_of(q, 0, 255)
+    }
+
+    /// Bits of R, G, B, A, L, I, depth stored (GL_TEXTURE_*_SIZE): L and
+    /// I are kept in the red component.
+    pub fn sizes(self) -> [u32; 7] {
+        let mut s = self.base.sizes();
+        for (k, b) in [0, 1, 2, 3, 0, 0].into_iter().enumerate() {
+            if s[k] != 0 {
+                s[k] = u32::from(self.bits[b]);
+            }
+        }
+        s
+    }
+}
+
+/// `v` (of 255) to the nearest of `bits` bits, as llvmpipe packs an n-bit
+/// unorm component (the rounding never meets a tie: 255 and 2^n − 1 are
+/// odd), and back to 8 bits by replicating the bits, as its sampler
+/// unpacks them (5 bits: 3 → 24, where the nearest would be 25).
+#[inline]
+fn requantize(v: u8, bits: u8) -> u8 {
+    if bits >= 8 {
+        return v;
+    }
+    let m = (1u32 << bits) - 1;
+    let q = (2 * u32::from(v) * m + 255) / 510;
+    let mut out = 0;
+    let mut shift = 8 - i32::from(bits);
+    while shift > -i32::from(bits) {
+        out |= if shift >= 0 { q << shift } else { q >> -shift };
+        shift -= i32::from(bits);
+    }
+    out as u8
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -125,6 +203,44 @@ mod tests {
         assert_eq!(base_of(5), Err(Error::InvalidValue));
         assert_eq!(base_of(GL_BGRA as i32), Err(Error::InvalidValue));
         assert_eq!(base_of(GL_COLOR_INDEX as i32), Err(Error::InvalidValue));
+    }
+
+    #[test]
+    fn reduced_formats_quantize_as_llvmpipe() {
+        // Thresholds measured on llvmpipe (GL_RGBA/GL_UNSIGNED_BYTE input
+        // 0..255, sampled NEAREST): 4 bits 0..8 → 0, 9..25 → 17; 5 bits
+        // 0..4 → 0, 5..12 → 8, 21 → 24, 29 → 33; 3 bits 18 → 0, 19 → 36, 55 → 73;
+        // 2 bits 42 → 0, 43 → 85, 128 → 170; 1 bit 127 → 0, 128 → 255.
+        let q = |v, b| requantize(v, b);
+        assert_eq!([q(8, 4), q(9, 4), q(25, 4), q(26, 4)], [0, 17, 17, 34]);
+        assert_eq!(
+            [q(4, 5), q(5, 5), q(12, 5), q(13, 5), q(21, 5), q(29, 5)],
+            [0, 8, 8, 16, 24, 33]
+        );
+        assert_eq!([q(18, 3), q(19, 3), q(55, 3), q(237, 3)], [0, 36, 73, 255]);
+        assert_eq!(
+            [q(42, 2), q(43, 2), q(128, 2), q(213, 2)],
+            [0, 85, 170, 255]
+        );
+        assert_eq!([q(127, 1), q(128, 1)], [0, 255]);
+        assert!((0..=255).all(|v| q(v, 8) == v));
+        let s = storage_of(GL_RGB5_A1 as i32).unwrap();
+        assert_eq!(s.store([9, 5, 4, 128]), [8, 8, 0, 255]);
+        assert_eq!(s.sizes(), [5, 5, 5, 1, 0, 0, 0]);
+        let la = storage_of(GL_LUMINANCE4_ALPHA4 as i32).unwrap();
+        assert_eq!(la.store([9, 200, 0, 8]), [17, 17, 17, 0]);
+        assert_eq!(la.sizes(), [0, 0, 0, 4, 4, 0, 0]);
+        let rgb = storage_of(GL_R3_G3_B2 as i32).unwrap();
+        assert_eq!(rgb.store([19, 55, 43, 0]), [36, 73, 85, 255]);
+        assert_eq!(rgb.sizes(), [3, 3, 2, 0, 0, 0, 0]);
+        assert_eq!(
+            storage_of(GL_RGBA8 as i32).unwrap().store([1, 2, 3, 4]),
+            [1, 2, 3, 4]
+        );
+        assert_eq!(
+            storage_of(GL_ALPHA4 as i32).unwrap().sizes(),
+            [0, 0, 0, 8, 0, 0, 0]
+        );
     }
 
     #[test]

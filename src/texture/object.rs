@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use super::format::BaseFormat;
+use super::format::{storage_of, BaseFormat, Storage};
 use crate::enums::CompareFunc;
 use crate::error::{Error, GlResult};
 use crate::gl::*;
@@ -206,6 +206,12 @@ pub struct TexImage {
 }
 
 impl TexImage {
+    /// How the image's components are stored (its internal format's
+    /// resolutions, [`storage_of`]).
+    pub fn storage(&self) -> Storage {
+        storage_of(self.internal_format).unwrap_or(Storage::full(self.base))
+    }
+
     /// Size without the border in dimension `d` (`dims` = image dimensions).
     pub fn inner(&self, d: usize, dims: usize) -> i32 {
         if d < dims {
