@@ -774,3 +774,32 @@ fn pop_attrib_restores_every_grouped_entry() {
         grouped - unchanged.len()
     );
 }
+
+/// GL 1.5 §2.7: glTexCoord sets unit 0's coordinates, and a get of
+/// GL_CURRENT_TEXTURE_COORDS returns the set of the active texture unit
+/// (as Mesa does).
+#[test]
+fn current_texture_coords_are_the_active_units() {
+    let mut gl = ctx();
+    gl.tex_coord(1.0, 2.0, 3.0, 4.0);
+    gl.multi_tex_coord(GL_TEXTURE1, 5.0, 6.0, 7.0, 8.0).unwrap();
+    assert_eq!(
+        gl.get_floats(GL_CURRENT_TEXTURE_COORDS).unwrap(),
+        [1.0, 2.0, 3.0, 4.0]
+    );
+    gl.active_texture(GL_TEXTURE1).unwrap();
+    assert_eq!(
+        gl.get_floats(GL_CURRENT_TEXTURE_COORDS).unwrap(),
+        [5.0, 6.0, 7.0, 8.0]
+    );
+    gl.tex_coord(0.5, 0.5, 0.0, 1.0);
+    assert_eq!(
+        gl.get_floats(GL_CURRENT_TEXTURE_COORDS).unwrap(),
+        [5.0, 6.0, 7.0, 8.0]
+    );
+    gl.active_texture(GL_TEXTURE2).unwrap();
+    assert_eq!(
+        gl.get_floats(GL_CURRENT_TEXTURE_COORDS).unwrap(),
+        [0.0, 0.0, 0.0, 1.0]
+    );
+}

@@ -113,7 +113,7 @@ impl Context {
                 Normalized,
                 st.current.normal.iter().map(|&x| x as f64).collect(),
             ),
-            GL_CURRENT_TEXTURE_COORDS => (Float, f4(st.current.texcoord[0])),
+            GL_CURRENT_TEXTURE_COORDS => (Float, f4(st.current.texcoord[st.texture.active])),
             GL_CURRENT_INDEX => (Float, vec![st.current.index as f64]),
             GL_EDGE_FLAG => (Bool, vec![b(st.current.edge_flag)]),
             GL_MATRIX_MODE => (Enum, vec![e(t.mode.gl())]),
