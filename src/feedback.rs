@@ -147,10 +147,17 @@ impl PrimSink for ModeSink<'_> {
         self.vertex(w, a);
     }
 
-    /// Lines are always GL_LINE_TOKEN: §5.3 returns GL_LINE_RESET_TOKEN
-    /// "only when the line stipple is reset", and Mesa 22.3 never does.
-    fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2]) {
-        self.token(GL_LINE_TOKEN);
+    /// §5.3: GL_LINE_RESET_TOKEN "only when the line stipple is reset".
+    /// Mesa 22.3 reports it for the first edge of each LINE-mode outline
+    /// that restarts the stipple (per triangle; once per quad, quad-strip
+    /// pair and polygon; whether or not stippling is enabled), never for
+    /// line primitives.
+    fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2], reset: bool) {
+        self.token(if reset {
+            GL_LINE_RESET_TOKEN
+        } else {
+            GL_LINE_TOKEN
+        });
         self.vertex(w[0], a[0]);
         self.vertex(w[1], a[1]);
     }

@@ -218,7 +218,8 @@ type LaneGeo = Option<Option<([setup::Edge; 3], Rect)>>;
 /// window coordinates (y down, as setup takes them) and attribute slots.
 pub trait PrimSink {
     fn point(&mut self, w: &WinVert, a: &[f32]);
-    fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2]);
+    /// `reset`: the line stipple restarts with this line (GL_LINE_RESET_TOKEN).
+    fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2], reset: bool);
     fn triangle(&mut self, w: [&WinVert; 3], a: [&[f32]; 3]);
 }
 
@@ -731,14 +732,24 @@ impl<'a> Assembler<'a> {
             };
             (ea, eb)
         };
-        self.emit_line(&wa, &wb, [&pa, &pb], flat.as_ref().map(|f| &f[..]));
+        self.emit_line(&wa, &wb, [&pa, &pb], flat.as_ref().map(|f| &f[..]), false);
     }
 
     /// Draws a line between window-space vertices (wide, stippled, smooth
-    /// as the line state says), or hands it to the selection/feedback sink.
-    fn emit_line(&mut self, wa: &WinVert, wb: &WinVert, attrs: [&[f32]; 2], flat: Option<&[f32]>) {
+    /// as the line state says), or hands it to the selection/feedback sink
+    /// (`reset`: the first outline edge of a triangle flagged to restart
+    /// the stipple, which feedback reports; line primitives pass false, as
+    /// Mesa never reports a reset for them).
+    fn emit_line(
+        &mut self,
+        wa: &WinVert,
+        wb: &WinVert,
+        attrs: [&[f32]; 2],
+        flat: Option<&[f32]>,
+        reset: bool,
+    ) {
         if let Some(s) = self.sink.as_deref_mut() {
-            s.line([wa, wb], attrs);
+            s.line([wa, wb], attrs, reset);
             return;
         }
         use crate::raster::lines::{draw_line, LineCtx, LineEnd};

@@ -73,9 +73,13 @@ impl Assembler<'_> {
                 if reset {
                     self.stipple_counter = 0.0;
                 }
+                // Feedback reports the restart on the first edge drawn
+                // (draw_pipe_feedback keeps the flag until a line passes).
+                let mut first = reset;
                 for (s, e) in [(2, 0), (0, 1), (1, 2)] {
                     if edges[s] {
-                        self.emit_line(&w[s], &w[e], [a[s], a[e]], flat);
+                        self.emit_line(&w[s], &w[e], [a[s], a[e]], flat, first);
+                        first = false;
                     }
                 }
             }

@@ -494,3 +494,43 @@ fn raster_position_commands_in_selection_and_feedback() {
         [1, 2791728639, 2791728639, 7, 1, 1073741824, 1073741824, 9]
     );
 }
+
+/// GL 1.5 §5.3: GL_LINE_RESET_TOKEN marks a line where the stipple
+/// restarts. A LINE-mode outline restarts it as llvmpipe does (per
+/// triangle, but once per quad and polygon), and Mesa 22.3 reports that
+/// on the first edge of each restart, stippling enabled or not; line
+/// primitives always give GL_LINE_TOKEN.
+#[test]
+fn outline_edges_report_the_stipple_restart() {
+    let tokens = |prim: Primitive, n: usize, outline: bool| -> Vec<u32> {
+        let mut gl = common::ctx(64, 48);
+        gl.feedback_buffer(1000, FeedbackType::D2, 1).unwrap();
+        gl.render_mode(RenderMode::Feedback).unwrap();
+        if outline {
+            gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+                .unwrap();
+        }
+        let v = [
+            [0.0, 0.0],
+            [0.5, 0.0],
+            [0.0, 0.5],
+            [0.5, 0.5],
+            [0.2, 0.9],
+            [0.9, 0.2],
+        ];
+        gl.begin(prim).unwrap();
+        for p in v.iter().take(n) {
+            gl.vertex(p[0], p[1], 0.0, 1.0);
+        }
+        gl.end().unwrap();
+        let (_, vals) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+        // Each line record: token, two 2D vertices.
+        vals.chunks(5).map(|c| c[0] as u32).collect()
+    };
+    let (l, r) = (GL_LINE_TOKEN, GL_LINE_RESET_TOKEN);
+    assert_eq!(tokens(Primitive::Triangles, 6, true), [r, l, l, r, l, l]);
+    assert_eq!(tokens(Primitive::Quads, 4, true), [r, l, l, l]);
+    assert_eq!(tokens(Primitive::Polygon, 6, true), [r, l, l, l, l, l]);
+    assert_eq!(tokens(Primitive::LineStrip, 4, false), [l, l, l]);
+    assert_eq!(tokens(Primitive::Lines, 4, false), [l, l]);
+}
