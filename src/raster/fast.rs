@@ -44,8 +44,8 @@ pub(super) fn fits_ops(st: &FragState) -> bool {
         && st.samples.is_none()
 }
 
-/// Rasterizes `t` within `r` (already clipped to the tile). `flat` is the
-/// converted colour of a flat-shaded triangle.
+/// Rasterizes `t` within `r` (already clipped to the tile); `flat`: it is
+/// flat-shaded.
 #[inline(always)]
 pub(super) fn raster_tri(
     t: &Tri,
@@ -53,11 +53,23 @@ pub(super) fn raster_tri(
     st: &FragState,
     tile: &mut Tile,
     r: Rect,
-    flat: Option<[u8; 4]>,
+    flat: bool,
 ) {
     match flat {
-        Some(c) => run(t, st, tile, r, Flat(u32::from_le_bytes(c))),
-        None => {
+        // The colour planes of a flat triangle are its constant colour
+        // (no colour sum here: `fits`): `setup::flat_rgba`'s `unorm8` on
+        // each, as `unorm8_v` (the same results) in four lanes.
+        true => {
+            let c: [u32; 4] = std::array::from_fn(|k| unorm8_v(p[k].a0));
+            run(
+                t,
+                st,
+                tile,
+                r,
+                Flat(c[0] | c[1] << 8 | c[2] << 16 | c[3] << 24),
+            )
+        }
+        false => {
             let w = (t.oow.dadx == 0.0 && t.oow.dady == 0.0).then(|| 1.0f32 / t.oow.a0);
             // The four colour planes as an array: no bounds checks per block.
             let p: &[Plane; 4] = p[..4].try_into().unwrap();
@@ -690,11 +702,22 @@ mod avx2 {
         sten: Option<&StencilBlock>,
     ) {
         let args = (t, st, tile, r, shade, cover, blend, sten);
-        match (st.depth_test.then_some(st.depth_func), st.depth_write) {
-            (None, _) => run_depth::<S, NO_DEPTH>(args),
-            (Some(CompareFunc::Less), true) => run_depth::<S, LESS_WRITE>(args),
-            (Some(CompareFunc::Lequal), true) => run_depth::<S, LEQUAL_WRITE>(args),
-            (Some(_), _) => run_depth::<S, OTHER>(args),
+        // Plain: nothing between the depth test and the write of every
+        // channel (no stencil, no blend, the whole colour mask), so the
+        // block needs no per-block checks of them (`run_depth`'s `P`).
+        let plain = sten.is_none() && blend.is_none() && st.color_mask == !0;
+        match (
+            st.depth_test.then_some(st.depth_func),
+            st.depth_write,
+            plain,
+        ) {
+            (None, _, true) => run_depth::<S, NO_DEPTH, true>(args),
+            (None, _, false) => run_depth::<S, NO_DEPTH, false>(args),
+            (Some(CompareFunc::Less), true, true) => run_depth::<S, LESS_WRITE, true>(args),
+            (Some(CompareFunc::Less), true, false) => run_depth::<S, LESS_WRITE, false>(args),
+            (Some(CompareFunc::Lequal), true, true) => run_depth::<S, LEQUAL_WRITE, true>(args),
+            (Some(CompareFunc::Lequal), true, false) => run_depth::<S, LEQUAL_WRITE, false>(args),
+            (Some(_), _, _) => run_depth::<S, OTHER, false>(args),
         }
     }
 
@@ -716,9 +739,11 @@ mod avx2 {
         Option<&'a StencilBlock>,
     );
 
-    /// [`run`] with the depth test `D`.
+    /// [`run`] with the depth test `D`; `P`: plain (see [`run`]; never
+    /// with `OTHER`), where a block's lanes are tested as one sign bit per
+    /// lane (see the block loop).
     #[target_feature(enable = "avx2,fma")]
-    fn run_depth<S: Shade, const D: u8>(
+    fn run_depth<S: Shade, const D: u8, const P: bool>(
         (t, st, tile, r, shade, cover, blend, sten): RunArgs<'_, '_, S>,
     ) {
         let (tx0, ty0, tw) = (tile.x0, tile.y0, tile.w);
@@ -736,6 +761,9 @@ mod avx2 {
         let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
         let eight = _mm256_set1_epi32(BLOCK as i32);
         let x1 = _mm256_set1_epi32(r.x1);
+        let x1f = _mm256_set1_ps(r.x1 as f32);
+        let eight_f = _mm256_set1_ps(BLOCK as f32);
+        let one_i = _mm256_set1_epi32(1);
         // Narrow: a·l and a·8 fit 32 bits; the step past the rectangle's
         // last block may wrap, and that value is never used.
         let a: [__m256i; 3] = std::array::from_fn(|i| _mm256_set1_epi32(cover.e[i].a as i32));
@@ -765,122 +793,218 @@ mod avx2 {
         let one = _mm256_set1_ps(1.0);
         let mut row = ((r.y0 - ty0) * tw - tx0) as isize;
         let bounds = Cover::skips(&r).then(|| cover.bounds());
-        for _ in r.y0..r.y1 {
-            let mut e = e_row;
-            for i in 0..3 {
-                e_row[i] = _mm256_add_epi32(e_row[i], eb[i]);
-            }
-            let (mut x, mut x_end) = (r.x0, r.x1);
-            let mut xv = xv0;
-            if let Some(b) = &bounds {
-                // Only the blocks that may be covered (lane 0 holds the
-                // row's first edge values: a·0 = 0).
-                let v = [
-                    _mm256_cvtsi256_si32(e[0]),
-                    _mm256_cvtsi256_si32(e[1]),
-                    _mm256_cvtsi256_si32(e[2]),
-                ];
-                let (kx, end) = b.span(v.map(|v| v as f64), r.x1 - r.x0);
-                for i in 0..3 {
-                    e[i] = _mm256_add_epi32(e[i], _mm256_set1_epi32(ea[i].wrapping_mul(kx)));
-                }
-                x += kx;
-                x_end = r.x0 + end;
-                xv = _mm256_add_epi32(xv, _mm256_set1_epi32(kx));
-            }
-            let this_row = row;
-            row += tw as isize;
-            let fy = _mm256_cvtss_f32(vy);
-            let vy_row = vy;
-            vy = _mm256_add_ps(vy, one);
-            let vy = vy_row;
-            while x < x_end {
-                // Inside iff no edge value is negative, and in the rectangle.
-                let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
-                let mut m =
-                    _mm256_andnot_si256(_mm256_srai_epi32::<31>(s), _mm256_cmpgt_epi32(x1, xv));
-                let (bx, bxv) = (x, xv);
-                x += BLOCK as i32;
-                xv = _mm256_add_epi32(xv, eight);
-                for i in 0..3 {
-                    e[i] = _mm256_add_epi32(e[i], step[i]);
-                }
-                if none(m) {
-                    continue;
-                }
-                let i0 = (this_row + bx as isize) as usize;
-                if i0 + BLOCK > len {
-                    let mut ma = [0u32; BLOCK];
-                    store(&mut ma, m);
-                    let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
-                    super::tail(t, st, bufs, i0, bx, fy, &ma, shade, blend, true);
-                    continue;
-                }
-                // The pixels' x: `bx as f32 + l` in the portable loop, the
-                // same exact integers (coordinates are below
-                // context::MAX_SIZE = 16384 < 2^24).
-                let fxv = _mm256_cvtepi32_ps(bxv);
-                let zv = if D == NO_DEPTH {
-                    _mm256_setzero_si256()
-                } else {
-                    zvals(zdx, za0, zdy, fxv, vy)
-                };
-                if let Some(sb) = sten {
-                    // The stencil test and its operations with the depth
-                    // result (§4.1.5–4.1.6).
-                    let sbuf: &mut [u8; BLOCK] = (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
-                    let d = ztest.map(|_| {
-                        <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap()
-                    });
-                    m = stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, zv, m);
-                } else if D != NO_DEPTH {
-                    // SAFETY: i0 + 8 <= len, the depth buffer's length
-                    // (checked by the caller with the depth test on).
-                    let dp = unsafe { depth.as_mut_ptr().add(i0) } as *mut __m256i;
-                    // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
-                    let dv = unsafe { _mm256_loadu_si256(dp) };
-                    let pass = match D {
-                        LESS_WRITE => _mm256_cmpgt_epi32(dv, zv),
-                        LEQUAL_WRITE => {
-                            _mm256_xor_si256(_mm256_cmpgt_epi32(zv, dv), _mm256_set1_epi32(-1))
+        // The rows whose blocks all lie in the buffers (the blocks of a row
+        // end by r.x0 + 8·⌈(r.x1 − r.x0)/8⌉, spans or not): every row but
+        // those at the end of the tile's buffers, whose last block needs
+        // `tail`. These run the plain loop (with `P`), which makes no call,
+        // so LLVM keeps its vectors in registers; the others run the
+        // general loop.
+        let reach =
+            r.x0 as isize + ((r.x1 - r.x0) as usize).div_ceil(BLOCK) as isize * BLOCK as isize;
+        let m = len as isize - reach + tx0 as isize;
+        let y_plain = if P && m >= 0 && tw > 0 {
+            (ty0 as isize + m / tw as isize + 1).clamp(r.y0 as isize, r.y1 as isize) as i32
+        } else {
+            r.y0
+        };
+        // The row loop, with the plain block loop or the general one.
+        macro_rules! rows {
+            ($plain:literal, $ys:expr) => {
+                // The buffers' pointers in locals: LLVM would reload them
+                // from `tile` after each store through them.
+                #[allow(unused_variables)]
+                let (cbase, dbase) = (color.as_mut_ptr(), depth.as_mut_ptr());
+                for _ in $ys {
+                    let mut e = e_row;
+                    for i in 0..3 {
+                        e_row[i] = _mm256_add_epi32(e_row[i], eb[i]);
+                    }
+                    let (mut x, mut x_end) = (r.x0, r.x1);
+                    let mut xv = xv0;
+                    if let Some(b) = &bounds {
+                        // Only the blocks that may be covered (lane 0 holds the
+                        // row's first edge values: a·0 = 0).
+                        let v = [
+                            _mm256_cvtsi256_si32(e[0]),
+                            _mm256_cvtsi256_si32(e[1]),
+                            _mm256_cvtsi256_si32(e[2]),
+                        ];
+                        let (kx, end) = b.span(v.map(|v| v as f64), r.x1 - r.x0);
+                        for i in 0..3 {
+                            e[i] =
+                                _mm256_add_epi32(e[i], _mm256_set1_epi32(ea[i].wrapping_mul(kx)));
                         }
-                        _ => compare(st.depth_func, zv, dv),
-                    };
-                    m = _mm256_and_si256(m, pass);
-                    if D != OTHER || write_z {
+                        x += kx;
+                        x_end = r.x0 + end;
+                        xv = _mm256_add_epi32(xv, _mm256_set1_epi32(kx));
+                    }
+                    let this_row = row;
+                    row += tw as isize;
+                    let fy = _mm256_cvtss_f32(vy);
+                    let vy_row = vy;
+                    vy = _mm256_add_ps(vy, one);
+                    let vy = vy_row;
+                    // The pixels' x as floats (`bx as f32 + l` in the portable
+                    // loop: the same exact integers, coordinates being below
+                    // context::MAX_SIZE = 16384 < 2^24), stepped by 8.0.
+                    let mut fxv = _mm256_cvtepi32_ps(xv);
+                    while $plain && x < x_end {
+                        // One sign bit per lane, set where it passes: inside every
+                        // edge (s ≥ 0), left of r.x1 (x − x1 < 0, exact in
+                        // floats) and (below) through the depth test.
+                        let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+                        let (bx, bfx) = (x, fxv);
+                        x += BLOCK as i32;
+                        fxv = _mm256_add_ps(fxv, eight_f);
+                        for i in 0..3 {
+                            e[i] = _mm256_add_epi32(e[i], step[i]);
+                        }
+                        // All lanes outside an edge (the rectangle's right edge
+                        // waits for the covered blocks).
+                        if _mm256_testc_si256(s, _mm256_set1_epi32(i32::MIN)) != 0 {
+                            continue;
+                        }
+                        // (In the float domain: one `vandnps`.)
+                        let cq = _mm256_castps_si256(_mm256_andnot_ps(
+                            _mm256_castsi256_ps(s),
+                            _mm256_sub_ps(bfx, x1f),
+                        ));
+                        // In the buffers: i0 + 8 <= len (`y_plain`).
+                        let i0 = (this_row + bx as isize) as usize;
+                        let q = if D == NO_DEPTH {
+                            cq
+                        } else {
+                            let zv = zvals(zdx, za0, zdy, bfx, vy);
+                            // SAFETY: i0 + 8 <= len (`y_plain`), the depth buffer's
+                            // length (checked by the caller with the depth test on).
+                            let dp = unsafe { dbase.add(i0) } as *mut __m256i;
+                            // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
+                            let dv = unsafe { _mm256_loadu_si256(dp) };
+                            // z < d ⟺ z − d < 0 and z ≤ d ⟺ z − (d + 1) < 0:
+                            // depth values are 24-bit, so no difference overflows.
+                            let diff = if D == LESS_WRITE {
+                                _mm256_sub_epi32(zv, dv)
+                            } else {
+                                _mm256_sub_epi32(zv, _mm256_add_epi32(dv, one_i))
+                            };
+                            let q = _mm256_and_si256(cq, diff);
+                            if _mm256_movemask_ps(_mm256_castsi256_ps(q)) == 0 {
+                                continue;
+                            }
+                            // SAFETY: as the load.
+                            unsafe { _mm256_storeu_si256(dp, blend_sign(q, zv, dv)) };
+                            q
+                        };
+                        let mut fx = [0.0f32; BLOCK];
+                        // SAFETY: `fx` is 8 floats, written unaligned.
+                        unsafe { _mm256_storeu_ps(fx.as_mut_ptr(), bfx) };
+                        let c = load(&shade.shade(bx, fy, &fx, true));
+                        // SAFETY: i0 + 8 <= len (`y_plain`), the colour buffer's length.
+                        let cp = unsafe { cbase.add(i0) } as *mut __m256i;
+                        // SAFETY: 8 u32s in the buffer from `cp`, unaligned.
+                        let dc = unsafe { _mm256_loadu_si256(cp) };
+                        // The whole lanes as a byte blend: a float blend by the
+                        // sign bits here, after the load from the same address,
+                        // becomes a masked store, slow on some CPUs.
+                        let w = _mm256_srai_epi32::<31>(q);
                         // SAFETY: as the load.
-                        unsafe { _mm256_storeu_si256(dp, select_lanes(m, zv, dv)) };
+                        unsafe { _mm256_storeu_si256(cp, select_lanes(w, c, dc)) };
+                    }
+                    while !$plain && x < x_end {
+                        // Inside iff no edge value is negative, and in the rectangle.
+                        let s = _mm256_or_si256(_mm256_or_si256(e[0], e[1]), e[2]);
+                        let mut m = _mm256_andnot_si256(
+                            _mm256_srai_epi32::<31>(s),
+                            _mm256_cmpgt_epi32(x1, xv),
+                        );
+                        let (bx, bxv) = (x, xv);
+                        x += BLOCK as i32;
+                        xv = _mm256_add_epi32(xv, eight);
+                        for i in 0..3 {
+                            e[i] = _mm256_add_epi32(e[i], step[i]);
+                        }
+                        if none(m) {
+                            continue;
+                        }
+                        let i0 = (this_row + bx as isize) as usize;
+                        if i0 + BLOCK > len {
+                            let mut ma = [0u32; BLOCK];
+                            store(&mut ma, m);
+                            let bufs = (&mut color[..], &mut depth[..], &mut stencil[..]);
+                            super::tail(t, st, bufs, i0, bx, fy, &ma, shade, blend, true);
+                            continue;
+                        }
+                        // The pixels' x: `bx as f32 + l` in the portable loop, the
+                        // same exact integers (coordinates are below
+                        // context::MAX_SIZE = 16384 < 2^24).
+                        let fxv = _mm256_cvtepi32_ps(bxv);
+                        let zv = if D == NO_DEPTH {
+                            _mm256_setzero_si256()
+                        } else {
+                            zvals(zdx, za0, zdy, fxv, vy)
+                        };
+                        if let Some(sb) = sten {
+                            // The stencil test and its operations with the depth
+                            // result (§4.1.5–4.1.6).
+                            let sbuf: &mut [u8; BLOCK] =
+                                (&mut stencil[i0..i0 + BLOCK]).try_into().unwrap();
+                            let d = ztest.map(|_| {
+                                <&mut [u32; BLOCK]>::try_from(&mut depth[i0..i0 + BLOCK]).unwrap()
+                            });
+                            m = stencil_block(&sb.s, sb.writes, sbuf, d, ztest, write_z, zv, m);
+                        } else if D != NO_DEPTH {
+                            // SAFETY: i0 + 8 <= len, the depth buffer's length
+                            // (checked by the caller with the depth test on).
+                            let dp = unsafe { depth.as_mut_ptr().add(i0) } as *mut __m256i;
+                            // SAFETY: 8 u32s in the buffer from `dp`, unaligned.
+                            let dv = unsafe { _mm256_loadu_si256(dp) };
+                            let pass = match D {
+                                LESS_WRITE => _mm256_cmpgt_epi32(dv, zv),
+                                LEQUAL_WRITE => _mm256_xor_si256(
+                                    _mm256_cmpgt_epi32(zv, dv),
+                                    _mm256_set1_epi32(-1),
+                                ),
+                                _ => compare(st.depth_func, zv, dv),
+                            };
+                            m = _mm256_and_si256(m, pass);
+                            if D != OTHER || write_z {
+                                // SAFETY: as the load.
+                                unsafe { _mm256_storeu_si256(dp, select_lanes(m, zv, dv)) };
+                            }
+                        }
+                        // No colour to write (a stencil or depth-only pass): no
+                        // shading either.
+                        if cmask == 0 || none(m) {
+                            continue;
+                        }
+                        let mut fx = [0.0f32; BLOCK];
+                        // SAFETY: `fx` is 8 floats, written unaligned.
+                        unsafe { _mm256_storeu_ps(fx.as_mut_ptr(), fxv) };
+                        let c = load(&shade.shade(bx, fy, &fx, true));
+                        // SAFETY: i0 + 8 <= len, the colour buffer's length.
+                        let cp = unsafe { color.as_mut_ptr().add(i0) } as *mut __m256i;
+                        // SAFETY: 8 u32s in the buffer from `cp`, unaligned.
+                        let dc = unsafe { _mm256_loadu_si256(cp) };
+                        let c = match blend {
+                            None => c,
+                            Some(Blender::Over) => blend_v(true, c, dc),
+                            Some(Blender::Additive) => blend_v(false, c, dc),
+                            Some(Blender::Linear(lb)) => {
+                                let (mut sa, mut da) = ([0u32; BLOCK], [0u32; BLOCK]);
+                                store(&mut sa, c);
+                                store(&mut da, dc);
+                                load(&lb.apply(&sa, &da))
+                            }
+                        };
+                        let w = _mm256_and_si256(m, cm);
+                        // SAFETY: as the load.
+                        unsafe { _mm256_storeu_si256(cp, select_lanes(w, c, dc)) };
                     }
                 }
-                // No colour to write (a stencil or depth-only pass): no
-                // shading either.
-                if cmask == 0 || none(m) {
-                    continue;
-                }
-                let mut fx = [0.0f32; BLOCK];
-                // SAFETY: `fx` is 8 floats, written unaligned.
-                unsafe { _mm256_storeu_ps(fx.as_mut_ptr(), fxv) };
-                let c = load(&shade.shade(bx, fy, &fx, true));
-                // SAFETY: i0 + 8 <= len, the colour buffer's length.
-                let cp = unsafe { color.as_mut_ptr().add(i0) } as *mut __m256i;
-                // SAFETY: 8 u32s in the buffer from `cp`, unaligned.
-                let dc = unsafe { _mm256_loadu_si256(cp) };
-                let c = match blend {
-                    None => c,
-                    Some(Blender::Over) => blend_v(true, c, dc),
-                    Some(Blender::Additive) => blend_v(false, c, dc),
-                    Some(Blender::Linear(lb)) => {
-                        let (mut sa, mut da) = ([0u32; BLOCK], [0u32; BLOCK]);
-                        store(&mut sa, c);
-                        store(&mut da, dc);
-                        load(&lb.apply(&sa, &da))
-                    }
-                };
-                let w = _mm256_and_si256(m, cm);
-                // SAFETY: as the load.
-                unsafe { _mm256_storeu_si256(cp, select_lanes(w, c, dc)) };
-            }
+            };
         }
+        rows!(true, r.y0..y_plain);
+        rows!(false, y_plain..r.y1);
     }
 
     /// Whether no lane of the mask `m` (each all ones or zeros) is set. The
@@ -928,6 +1052,20 @@ mod avx2 {
     fn select_lanes(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
         // SAFETY: only called from functions compiled with AVX2.
         unsafe { _mm256_blendv_epi8(y, x, m) }
+    }
+
+    /// Per lane, `x` where the sign bit of `m` is set, else `y` (a bitwise
+    /// choice: the float blend moves the bits unchanged).
+    #[inline(always)]
+    fn blend_sign(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
+        // SAFETY: only called from functions compiled with AVX2.
+        unsafe {
+            _mm256_castps_si256(_mm256_blendv_ps(
+                _mm256_castsi256_ps(y),
+                _mm256_castsi256_ps(x),
+                _mm256_castsi256_ps(m),
+            ))
+        }
     }
 
     /// `(x & m) | (y & !m)`.

@@ -278,6 +278,10 @@ fn prefetch<T>(p: &T, len: usize) {
 
 #[inline(always)]
 fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
+    // Whether the untextured fast kernel takes the triangles of the state
+    // with this index (`fast::fits`), kept while the state stays the same:
+    // the checks, once per state rather than per triangle and tile.
+    let mut fits: Option<(u32, bool)> = None;
     for (k, cmd) in bin.iter().enumerate() {
         // A tile's triangles are scattered over the scene (each is binned
         // where it lies): many small ones spend more time waiting for
@@ -303,7 +307,24 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let t = &scene.tris[i as usize];
                 let st = &scene.states[t.state as usize];
                 let planes = &scene.planes[t.planes as usize..][..st.varyings.count()];
-                raster_tri(t, scene.aa_of(t), planes, st, tile)
+                let aa = scene.aa_of(t);
+                let fast = match fits {
+                    Some((s, f)) if s == t.state => f,
+                    _ => {
+                        let f = fast::fits(st);
+                        fits = Some((t.state, f));
+                        f
+                    }
+                };
+                if fast && aa.is_none() {
+                    // What `raster_tri` would do, without its checks.
+                    let r = t.bbox.intersect(&tile_rect(tile));
+                    if !r.is_empty() {
+                        fast::raster_tri(t, planes, st, tile, r, t.flat);
+                    }
+                    continue;
+                }
+                raster_tri(t, aa, planes, st, tile)
             }
             Cmd::Line(i) => {
                 let q = &scene.lines[i as usize];
@@ -430,6 +451,19 @@ fn raster_tri<const E: usize>(
     if r.is_empty() {
         return;
     }
+    // Triangles only (lines keep the row cut below).
+    let fast_tri = (t as &dyn std::any::Any)
+        .downcast_ref::<setup::Tri>()
+        .filter(|_| aa.is_none() && fast::fits_ops(st));
+    // Untextured first: no texture shader to build (most small triangles;
+    // `run_tile` sends them to `fast_tri` without this function).
+    if let (Some(t3), true) = (fast_tri, fast::fits(st)) {
+        return fast::raster_tri(t3, p, st, tile, r, t.flat);
+    }
+    let tex = textured::TexShader::new(st, t.flat);
+    if let (Some(t3), Some(Some(f))) = (fast_tri, tex.as_ref().map(|sh| sh.fast())) {
+        return fast::raster_tri_tex(t3, p, st, tile, r, f);
+    }
     // Flat colour planes are constants: convert once.
     let flat = t.flat.then(|| {
         let mut a = [0.0f32; setup::NV];
@@ -438,18 +472,6 @@ fn raster_tri<const E: usize>(
         }
         setup::flat_rgba(&a, st.varyings.color_sum)
     });
-    // Triangles only (lines keep the row cut below).
-    let fast_tri = (t as &dyn std::any::Any)
-        .downcast_ref::<setup::Tri>()
-        .filter(|_| aa.is_none() && fast::fits_ops(st));
-    // Untextured first: no texture shader to build (most small triangles).
-    if let (Some(t3), true) = (fast_tri, fast::fits(st)) {
-        return fast::raster_tri(t3, p, st, tile, r, flat);
-    }
-    let tex = textured::TexShader::new(st, t.flat);
-    if let (Some(t3), Some(Some(f))) = (fast_tri, tex.as_ref().map(|sh| sh.fast())) {
-        return fast::raster_tri_tex(t3, p, st, tile, r, f);
-    }
     let edges = t.edges;
     let Tile {
         color,
