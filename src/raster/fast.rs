@@ -7,7 +7,11 @@
 //! and pixels in registers, with the depth test as a type parameter (none,
 //! GL_LESS or GL_LEQUAL with the write, any other) and flat and smooth
 //! shading as two types, so the commonest blocks are straight-line code;
-//! elsewhere `run_portable` matches the uniform state once per block.
+//! with no stencil, blend or colour mask ("plain") a block's lanes pass by
+//! one sign bit (edges, the rectangle's right edge and the depth
+//! difference), and the rows clear of the buffers' end run without any
+//! call, so their vectors stay in registers; elsewhere `run_portable`
+//! matches the uniform state once per block.
 //! Both divide the edges by 256 (same signs, 32-bit lanes even for
 //! full-window triangles, `Cover`) and limit long rows to the span the
 //! edges allow (`SpanBounds::span`). Textured triangles the 8-lane textured
