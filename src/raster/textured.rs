@@ -26,6 +26,9 @@ pub struct TexShader<'a> {
     fog: Option<(super::fragment::Fog, usize)>,
     /// The 8-lane kernel, when the state is one it handles.
     fast: Option<fast::Fast<'a>>,
+    /// Whether a sampler needs the λ of each quad's vector neighbour
+    /// (`Sampler::sample_f32`).
+    partners: bool,
 }
 
 impl<'a> TexShader<'a> {
@@ -44,7 +47,9 @@ impl<'a> TexShader<'a> {
         });
         let color_sum = st.varyings.color_sum;
         let fog = st.fog.zip(st.varyings.fog_plane());
+        let partners = samplers.iter().flatten().any(Sampler::needs_partner);
         Some(TexShader {
+            partners,
             stages,
             samplers,
             first,
@@ -74,10 +79,28 @@ impl<'a> TexShader<'a> {
         ]
     }
 
+    /// λ of every stage for the quad whose top-left pixel is (qx, qy).
+    #[inline(always)]
+    fn quad_lambda(&self, p: &[Plane], oow: &Plane, qx: f32, qy: f32) -> [f32; MAX_UNITS] {
+        let mut l = [0.0; MAX_UNITS];
+        for (i, s) in self.samplers.iter().enumerate() {
+            if let Some(s) = s {
+                l[i] = s.lambda(
+                    self.coord(p, oow, i, qx, qy),
+                    self.coord(p, oow, i, qx + 1.0, qy),
+                    self.coord(p, oow, i, qx, qy + 1.0),
+                );
+            }
+        }
+        l
+    }
+
     /// The fragment colours of a block of `BLOCK` pixels of row `y` from
     /// `x` (only the lanes in `mask`): the level of detail once per 2×2
     /// quad, from the finite differences at the quad's top-left pixel
-    /// (FINDINGS §6.3: constant per quad).
+    /// (FINDINGS §6.3: constant per quad), and, where a sampler needs it,
+    /// that of the quad llvmpipe shades beside it in one vector (columns
+    /// x & !3 … + 3, `Sampler::sample_f32`).
     #[inline(always)]
     pub fn shade_block<const BLOCK: usize>(
         &self,
@@ -97,6 +120,7 @@ impl<'a> TexShader<'a> {
         let qy = (y & !1) as f32;
         let q0 = x & !1;
         let mut lod = [[0.0f32; MAX_UNITS]; BLOCK];
+        let mut partner = [[0.0f32; MAX_UNITS]; BLOCK];
         let nq = ((x + BLOCK as i32 - 1 - q0) / 2 + 1) as usize;
         for (j, l) in lod.iter_mut().enumerate().take(nq.min(BLOCK)) {
             // Skip quads no covered lane belongs to.
@@ -108,16 +132,12 @@ impl<'a> TexShader<'a> {
             {
                 continue;
             }
-            let fq = qx as f32;
-            for (i, s) in self.samplers.iter().enumerate() {
-                if let Some(s) = s {
-                    l[i] = s.lambda(
-                        self.coord(p, oow, i, fq, qy),
-                        self.coord(p, oow, i, fq + 1.0, qy),
-                        self.coord(p, oow, i, fq, qy + 1.0),
-                    );
-                }
-            }
+            *l = self.quad_lambda(p, oow, qx as f32, qy);
+            partner[j] = if self.partners {
+                self.quad_lambda(p, oow, (qx ^ 2) as f32, qy)
+            } else {
+                *l
+            };
         }
         let fy = y as f32;
         for (k, o) in out.iter_mut().enumerate() {
@@ -141,9 +161,9 @@ impl<'a> TexShader<'a> {
                 [0.0; 3]
             };
             let j = ((px - q0) / 2) as usize;
-            let mut coords = [([0.0; 3], 0.0); MAX_UNITS];
+            let mut coords = [([0.0; 3], 0.0, 0.0); MAX_UNITS];
             for (i, c) in coords.iter_mut().enumerate().take(self.stages.len()) {
-                *c = (self.coord(p, oow, i, fx, fy), lod[j][i]);
+                *c = (self.coord(p, oow, i, fx, fy), lod[j][i], partner[j][i]);
             }
             let z = self.fog.map_or(0.0, |(_, fp)| p[fp].eval(fx, fy) * w);
             *o = self.fragment(cf, sec, &coords, z);
@@ -167,35 +187,35 @@ impl<'a> TexShader<'a> {
             let iq = 1.0 / a[b + 3];
             [a[b] * iq, a[b + 1] * iq, a[b + 2] * iq]
         };
-        let mut coords = [([0.0; 3], 0.0); MAX_UNITS];
+        let mut coords = [([0.0; 3], 0.0, 0.0); MAX_UNITS];
         for (i, (c, st)) in coords.iter_mut().zip(self.stages).enumerate() {
             let v = proj(attrs, st.unit);
             let lambda = self.samplers[i]
                 .as_ref()
                 .map_or(0.0, |s| s.lambda(v, proj(next, st.unit), v));
-            *c = (v, lambda);
+            // No neighbour quad here: its own λ stands for it.
+            *c = (v, lambda, lambda);
         }
         self.fragment(cf, sec, &coords, attrs[slot::FOG])
     }
 
-    /// Texturing of one fragment: every stage's texel (coordinates and the
-    /// LOD quad from `coords(stage)`), the environments in unit order, the
-    /// colour sum.
+    /// Texturing of one fragment: every stage's texel (coordinates, λ and
+    /// the vector neighbour's λ from `coords[stage]`), the environments in
+    /// unit order, the colour sum.
     #[inline(always)]
     fn fragment(
         &self,
         cf: [f32; 4],
         sec: [f32; 3],
-        coords: &[(Coord, f32); MAX_UNITS],
+        coords: &[(Coord, f32, f32); MAX_UNITS],
         fog_z: f32,
     ) -> [u8; 4] {
         let mut texels: [Option<([f32; 4], crate::texture::format::BaseFormat)>; MAX_UNITS] =
             [None; MAX_UNITS];
         for (i, (s, sampler)) in self.stages.iter().zip(&self.samplers).enumerate() {
             let Some(sampler) = sampler else { continue };
-            let (c, lambda) = coords[i];
-            let t = sampler.sample(c, lambda);
-            texels[s.unit] = Some((t.map(|v| v as f32 * (1.0 / 255.0)), s.base));
+            let (c, lambda, partner) = coords[i];
+            texels[s.unit] = Some((sampler.sample_f32(c, lambda, partner), s.base));
         }
         let mut cp = cf;
         for s in self.stages {

@@ -10,6 +10,7 @@ pub mod format;
 pub mod namespace;
 pub mod object;
 pub mod sample;
+pub mod sample_float;
 pub mod texgen;
 
 use object::TexTarget;

@@ -7,6 +7,7 @@
 
 use super::format::BaseFormat;
 use super::object::{Filter, Params, TexImage, TexObject, TexTarget, Texels, Wrap};
+use super::sample_float;
 use crate::math::{rne, unorm8};
 
 /// GL_MAX_TEXTURE_LOD_BIAS (as llvmpipe).
@@ -28,6 +29,20 @@ pub fn fast_log2(x: f32) -> f32 {
     e as f32 + (m - 1.0)
 }
 
+/// The LOD bias a draw applies (§3.8.8: the texture object's plus the
+/// unit's GL_TEXTURE_LOD_BIAS, clamped to ±GL_MAX_TEXTURE_LOD_BIAS),
+/// rounded to a multiple of 1/256 as Mesa's state tracker does before
+/// handing it to llvmpipe (`st_convert_sampler`: "only the values that AMD
+/// GCN can represent", `roundf(bias·256)/256`). Measured: a bias of 0.7
+/// acts as 179/256, 0.3 as 77/256, −0.2 as −51/256 (the lerp weights of a
+/// LINEAR_MIPMAP_LINEAR ramp follow these to the last bit; 0.7 itself is
+/// off by one in 1 of 3 pixels).
+#[inline]
+pub fn lod_bias(object: f32, unit: f32) -> f32 {
+    let b = (object + unit).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+    (b * 256.0).round() / 256.0
+}
+
 /// A sampler: one texture object bound to one target, as a draw sees it.
 pub struct Sampler<'a> {
     pub obj: &'a TexObject,
@@ -36,6 +51,13 @@ pub struct Sampler<'a> {
     pub unit_bias: f32,
     /// q of §3.8.8, the last mipmap level used.
     q: usize,
+    /// Whether llvmpipe filters this texture in float (`sample_float`).
+    float: bool,
+    /// On the float path, whether the minification and magnification
+    /// filters differ in kind (one LINEAR, the other NEAREST): then a
+    /// NEAREST fragment's result depends on its vector neighbour quad
+    /// (see `sample_f32`).
+    mixed: bool,
 }
 
 /// Texture coordinates of one fragment after the division by q: s, t, r
@@ -45,12 +67,21 @@ pub type Coord = [f32; 3];
 impl<'a> Sampler<'a> {
     pub fn new(obj: &'a TexObject, target: TexTarget, unit_bias: f32) -> Self {
         let base = obj.params.base_level.max(0) as usize;
+        let float = sample_float::takes_float_path(obj, target);
         Sampler {
             obj,
             target,
             unit_bias,
             q: obj.last_level().unwrap_or(base),
+            float,
+            mixed: float
+                && min_linear(obj.params.min_filter) != (obj.params.mag_filter == Filter::Linear),
         }
+    }
+
+    /// Whether `sample_f32` reads its `partner` λ.
+    pub fn needs_partner(&self) -> bool {
+        self.mixed
     }
 
     #[inline(always)]
@@ -131,16 +162,80 @@ impl<'a> Sampler<'a> {
         }
         let rho2 = rx.max(ry);
         let p = self.params();
-        let bias = (p.lod_bias + self.unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
+        let bias = lod_bias(p.lod_bias, self.unit_bias);
         let l = 0.5 * fast_log2(rho2) + bias;
         l.max(p.min_lod).min(p.max_lod)
     }
 
     /// The filtered texel for coordinates `c` at level of detail `lambda`,
     /// as RGBA8 laid out by `BaseFormat::texel` (depth textures: the
-    /// comparison result or the depth, by GL_DEPTH_TEXTURE_MODE).
+    /// comparison result or the depth, by GL_DEPTH_TEXTURE_MODE), in
+    /// llvmpipe's 8-bit arithmetic (its AoS path).
     #[inline(always)]
     pub fn sample(&self, c: Coord, lambda: f32) -> [u8; 4] {
+        self.select_levels(
+            c,
+            lambda,
+            |face, level, st, linear| self.filter_level(face, level, st, linear),
+            |t1, t2, f| {
+                let w = mip_weight8(f);
+                std::array::from_fn(|k| lerp8(t1[k], t2[k], w))
+            },
+        )
+    }
+
+    /// The filtered texel as the texture function receives it (§3.8.13:
+    /// components on [0, 1]), from the path llvmpipe takes for this
+    /// texture: the 8-bit texel k as `k·(1/255)` (gallivm's unorm8 →
+    /// float), or, for the wrap modes llvmpipe filters in float
+    /// (`sample_float`), the unrounded float result.
+    ///
+    /// `partner` is the λ of the other quad llvmpipe shades in the same
+    /// 8-wide vector (the 2×2 quads of one half of a 4×4 block, side by
+    /// side: pixel columns x & !3 … + 3; computed from the same
+    /// primitive's planes, covered or not). On the float path with a
+    /// LINEAR and a NEAREST filter (`lp_build_sample_general` with more
+    /// than one LOD per vector): when either quad of the vector filters linearly, the whole
+    /// vector goes through `lp_build_sample_mipmap_both`, which gives the
+    /// NEAREST fragments the linear texel pair with the weights forced to
+    /// 1 (weight > ½) or 0 — so GL_CLAMP's s·n ≤ 0 selects the border, and
+    /// an s·n on a texel boundary the lower texel. Pass `lambda` itself
+    /// where there is no such neighbour.
+    #[inline(always)]
+    pub fn sample_f32(&self, c: Coord, lambda: f32, partner: f32) -> [f32; 4] {
+        if self.float {
+            let p = self.params();
+            let lin = |l: f32| {
+                if l > MAG_SWITCH {
+                    min_linear(p.min_filter)
+                } else {
+                    p.mag_filter == Filter::Linear
+                }
+            };
+            let partner_linear = self.mixed && lin(partner);
+            return self.select_levels(
+                c,
+                lambda,
+                |face, level, st, linear| {
+                    self.filter_level_f32(face, level, st, linear, !linear && partner_linear)
+                },
+                |t1, t2, f| sample_float::lerp4(f, t1, t2),
+            );
+        }
+        self.sample(c, lambda).map(|v| v as f32 * (1.0 / 255.0))
+    }
+
+    /// The mipmap level(s) for `lambda` (§3.8.9) and the filter within
+    /// each: `level(face, level, coords, linear)` filters one level,
+    /// `mix(τ1, τ2, frac λ)` blends two (equations 3.24–3.25).
+    #[inline(always)]
+    fn select_levels<T>(
+        &self,
+        c: Coord,
+        lambda: f32,
+        level: impl Fn(usize, usize, Coord, bool) -> T,
+        mix: impl Fn(T, T, f32) -> T,
+    ) -> T {
         let p = self.params();
         let (face, st) = if self.target == TexTarget::CubeMap {
             let (f, a) = Self::cube_face(c);
@@ -150,15 +245,12 @@ impl<'a> Sampler<'a> {
         };
         let base = p.base_level as usize;
         if lambda <= MAG_SWITCH {
-            return self.filter_level(face, base, st, p.mag_filter == Filter::Linear);
+            return level(face, base, st, p.mag_filter == Filter::Linear);
         }
         let q = self.q;
-        let linear = matches!(
-            p.min_filter,
-            Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
-        );
+        let linear = min_linear(p.min_filter);
         match p.min_filter {
-            Filter::Nearest | Filter::Linear => self.filter_level(face, base, st, linear),
+            Filter::Nearest | Filter::Linear => level(face, base, st, linear),
             Filter::NearestMipmapNearest | Filter::LinearMipmapNearest => {
                 // Equation 3.23.
                 let d = if lambda <= 0.5 {
@@ -167,20 +259,45 @@ impl<'a> Sampler<'a> {
                     let d = ((base as f32 + lambda + 0.5).ceil() - 1.0).max(base as f32);
                     (d as usize).min(q)
                 };
-                self.filter_level(face, d, st, linear)
+                level(face, d, st, linear)
             }
             Filter::NearestMipmapLinear | Filter::LinearMipmapLinear => {
                 // Equations 3.24–3.25, then τ = (1 − frac λ)·τ1 + frac λ·τ2.
                 let lb = base as f32 + lambda;
                 if lb >= q as f32 {
-                    return self.filter_level(face, q, st, linear);
+                    return level(face, q, st, linear);
                 }
                 let d1 = (lb.floor() as usize).max(base);
-                let t1 = self.filter_level(face, d1, st, linear);
-                let t2 = self.filter_level(face, (d1 + 1).min(q), st, linear);
-                let w = weight8(lambda - lambda.floor());
-                std::array::from_fn(|k| lerp8(t1[k], t2[k], w))
+                let t1 = level(face, d1, st, linear);
+                let t2 = level(face, (d1 + 1).min(q), st, linear);
+                mix(t1, t2, lambda - lambda.floor())
             }
+        }
+    }
+
+    /// One level filtered by the float path (`sample_float`); `forced`:
+    /// NEAREST by the linear texel pair with 0/1 weights (`sample_f32`).
+    #[inline(always)]
+    fn filter_level_f32(
+        &self,
+        face: usize,
+        level: usize,
+        c: Coord,
+        linear: bool,
+        forced: bool,
+    ) -> [f32; 4] {
+        let Some(img) = self.obj.image(face, level) else {
+            return [0.0, 0.0, 0.0, 1.0];
+        };
+        let fetch = sample_float::FloatFetch {
+            img,
+            p: self.params(),
+            dims: self.target.dims(),
+        };
+        if linear || forced {
+            fetch.linear(c, forced)
+        } else {
+            fetch.nearest(c)
         }
     }
 
@@ -209,6 +326,15 @@ impl<'a> Sampler<'a> {
     }
 }
 
+/// Whether a minification filter filters each level linearly.
+#[inline(always)]
+fn min_linear(f: Filter) -> bool {
+    matches!(
+        f,
+        Filter::Linear | Filter::LinearMipmapNearest | Filter::LinearMipmapLinear
+    )
+}
+
 /// Face coordinates of direction `c` on face `f` (table 3.20), without
 /// choosing the face.
 fn face_coords(f: usize, c: Coord) -> [f32; 2] {
@@ -229,6 +355,17 @@ fn face_coords(f: usize, c: Coord) -> [f32; 2] {
 #[inline(always)]
 fn weight8(f: f32) -> u32 {
     rne(f * 256.0).clamp(0.0, 256.0) as u32
+}
+
+/// The 8-bit weight of the second mipmap level of LINEAR_MIPMAP_*
+/// filtering in llvmpipe's 8-bit path (`lp_build_sample_mipmap` of
+/// lp_bld_sample_aos.c): frac(λ)·256 truncated (`fptosi`), not rounded as
+/// the texel weights are. Measured: rounding instead leaves ±1 in about a
+/// third of the pixels of LINEAR_MIPMAP_LINEAR and NEAREST_MIPMAP_LINEAR
+/// cells of `c-examples/tex_wrap_filters.c`.
+#[inline(always)]
+fn mip_weight8(f: f32) -> u32 {
+    ((f * 256.0) as u32).min(256)
 }
 
 /// The switch-over point c between magnification (λ ≤ c) and
@@ -565,9 +702,89 @@ mod tests {
         assert_eq!(s.sample(c, 0.5)[0], 30);
         // λ = 0.75 between levels 0 and 1: w = 192 → (60·192 + 128) >> 8 = 45.
         assert_eq!(s.sample(c, 0.75)[0], 45);
+        // The level weight is truncated (llvmpipe's fptosi): λ = 0.5921875
+        // → 151.6 → w = 151 → (60·151 + 128) >> 8 = 35 (rounded, 152 would
+        // give 36).
+        assert_eq!(s.sample(c, 0.592_187_5)[0], 35);
         // λ from a quad minifying by 2: ρ = 2 → λ = 1.
         let l = s.lambda([0.0; 3], [2.0 / 8.0, 0.0, 0.0], [0.0, 2.0 / 8.0, 0.0]);
         assert!((l - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn lod_bias_is_rounded_to_256ths() {
+        // Measured against llvmpipe (a LINEAR_MIPMAP_LINEAR ramp).
+        assert_eq!(lod_bias(0.7, 0.0), 179.0 / 256.0);
+        assert_eq!(lod_bias(0.3, 0.0), 77.0 / 256.0);
+        assert_eq!(lod_bias(-0.2, 0.0), -51.0 / 256.0);
+        // The sum is rounded, not each part: 0.35 + 0.35 → 179.2/256.
+        assert_eq!(lod_bias(0.35, 0.35), 179.0 / 256.0);
+        assert_eq!(lod_bias(20.0, 3.0), MAX_LOD_BIAS);
+        assert_eq!(lod_bias(0.0, 0.0), 0.0);
+    }
+
+    fn ramp_2x1(wrap: Wrap, min: Filter, mag: Filter) -> TexObject {
+        let mut o = tex2d(2, 1, |i, _| [if i == 1 { 255 } else { 0 }, 0, 0, 255]);
+        o.params.wrap = [wrap; 3];
+        o.params.min_filter = min;
+        o.params.mag_filter = mag;
+        o.params.border_color = [0.0, 0.0, 1.0, 1.0];
+        o
+    }
+
+    #[test]
+    fn non_simple_wraps_filter_in_float() {
+        // GL_CLAMP: s = 0.5 → u = 0.5, halfway between 0 and 255 texels:
+        // exactly 0.5 in float (the 8-bit path would give 128/255).
+        let o = ramp_2x1(Wrap::Clamp, Filter::Linear, Filter::Linear);
+        let s = sampler(&o);
+        let t = s.sample_f32([0.5, 0.5, 0.0], -1.0, -1.0);
+        assert_eq!(t, [0.5, 0.0, 0.0, 1.0]);
+        // Beyond the right edge s·2 is clamped to 2: u = 1.5, half the
+        // last texel, half the (float, unquantized) border colour.
+        let t = s.sample_f32([1.2, 0.5, 0.0], -1.0, -1.0);
+        assert_eq!(t, [0.5, 0.0, 0.5, 1.0]);
+        // REPEAT stays on the 8-bit path: (0·128 + 255·128 + 128) >> 8.
+        let o = ramp_2x1(Wrap::Repeat, Filter::Linear, Filter::Linear);
+        let t = sampler(&o).sample_f32([0.5, 0.5, 0.0], -1.0, -1.0);
+        assert_eq!(t[0], 128.0 * (1.0 / 255.0));
+    }
+
+    #[test]
+    fn float_path_choice_follows_the_used_axes() {
+        use sample_float::takes_float_path as float;
+        let mut o = tex2d(2, 2, |_, _| [0; 4]);
+        assert!(!float(&o, TexTarget::T2D));
+        o.params.wrap = [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Clamp];
+        assert!(!float(&o, TexTarget::T2D), "r is not used by a 2D image");
+        assert!(float(&o, TexTarget::T3D));
+        o.params.wrap = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::Repeat];
+        assert!(float(&o, TexTarget::T2D));
+        assert!(!float(&o, TexTarget::T1D), "t is not used by a 1D image");
+        o.params.wrap = [Wrap::ClampToBorder; 3];
+        assert!(
+            !float(&o, TexTarget::CubeMap),
+            "llvmpipe forces CLAMP_TO_EDGE"
+        );
+    }
+
+    #[test]
+    fn nearest_beside_a_linear_quad_uses_the_linear_texels() {
+        // GL_CLAMP with a NEAREST minification and a LINEAR magnification
+        // filter: a minified fragment at s ≤ 0 samples texel 0 — unless the
+        // quad beside it in llvmpipe's vector magnifies: then its NEAREST
+        // is the linear pair (border, texel 0) at weight ½ → 0, the border.
+        let o = ramp_2x1(Wrap::Clamp, Filter::Nearest, Filter::Linear);
+        let s = sampler(&o);
+        let c = [-0.3, 0.5, 0.0];
+        assert_eq!(s.sample_f32(c, 0.5, 0.5), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(s.sample_f32(c, 0.5, -0.5), [0.0, 0.0, 1.0, 1.0]);
+        // On a texel boundary (s·2 = 1) the lower texel instead of the upper.
+        let c = [0.5, 0.5, 0.0];
+        assert_eq!(s.sample_f32(c, 0.5, 0.5)[0], 1.0);
+        assert_eq!(s.sample_f32(c, 0.5, -0.5)[0], 0.0);
+        // The linear fragment itself filters as usual.
+        assert_eq!(s.sample_f32(c, -0.5, 0.5)[0], 0.5);
     }
 
     #[test]

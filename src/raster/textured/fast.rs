@@ -16,7 +16,7 @@ use super::super::unorm8_v;
 use crate::texture::env::EnvMode;
 use crate::texture::format::BaseFormat;
 use crate::texture::object::{Filter, TexTarget, Texels, Wrap, MAX_LEVELS};
-use crate::texture::sample::{MAG_SWITCH, MAX_LOD_BIAS};
+use crate::texture::sample::{lod_bias, MAG_SWITCH};
 use crate::texture::Stage;
 use std::cell::Cell;
 
@@ -214,7 +214,7 @@ impl<'a> Fast<'a> {
             flat,
             need_lod: p.min_filter != p.mag_filter,
             size: [img.size[0] as f32, img.size[1] as f32],
-            bias: (p.lod_bias + s.env.lod_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS),
+            bias: lod_bias(p.lod_bias, s.env.lod_bias),
             min_lod: p.min_lod,
             max_lod: p.max_lod,
             mag_lin: lin(p.mag_filter),
@@ -472,7 +472,7 @@ impl<'a> Fast<'a> {
                     b[l] = min_c(d + 1.0, q);
                     // Zero at the top and when magnified.
                     let keep = !((lb >= q) | (lm <= cs)) as u32;
-                    w[l] = weight8(lm - lm.floor()) & keep.wrapping_neg();
+                    w[l] = mip_weight8(lm - lm.floor()) & keep.wrapping_neg();
                 }
             }
         }
@@ -988,6 +988,15 @@ fn weight8(f: f32) -> u32 {
     ((f * 256.0).max(0.0).min(256.0) + 8_388_608.0).to_bits() - 0x4B00_0000
 }
 
+/// `mip_weight8` of sample.rs: frac(λ)·256 truncated (llvmpipe's 8-bit
+/// path converts the level weight with `fptosi`), clamped to [0, 256];
+/// a NaN becomes 0 (the caller masks such lanes anyway).
+#[allow(clippy::manual_clamp)]
+#[inline(always)]
+fn mip_weight8(f: f32) -> u32 {
+    (f * 256.0).max(0.0).min(256.0) as i32 as u32
+}
+
 /// An integer-valued `v` with |v| < 2²² as an i32 (without the saturating
 /// conversion, which does not vectorize).
 #[inline(always)]
@@ -1212,6 +1221,13 @@ mod tests {
             let want = crate::math::rne(f * 256.0).clamp(0.0, 256.0) as u32;
             assert_eq!(weight8(f), want, "{f}");
         }
+        // The mipmap weight truncates (sample.rs `mip_weight8`).
+        for k in 0..=300_000 {
+            let f = k as f32 / 262_144.0 - 0.1;
+            let want = ((f * 256.0) as u32).min(256);
+            assert_eq!(mip_weight8(f), want, "{f}");
+        }
+        assert_eq!(mip_weight8(f32::NAN), 0);
         for v in [0.0f32, -0.0, 1.0, -1.0, 15.0, 4_194_303.0, -4_194_303.0] {
             assert_eq!(small_int(v), v as i32, "{v}");
         }

@@ -1,0 +1,154 @@
+//! Texture sampling bit for bit: `c-examples/tex_wrap_filters.c` (every wrap
+//! mode × filter × texture environment, the other formats, a
+//! non-power-of-two texture, LOD bias, 1D and 3D) must render exactly what
+//! Mesa's llvmpipe renders, pixel for pixel, where the compare suite only
+//! asks for ±1. It pins llvmpipe's float filtering path for GL_CLAMP,
+//! GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT (`src/texture/sample_float.rs`),
+//! its NEAREST-inside-linear rule when the two filters differ, the 8-bit
+//! path's truncated mipmap weight and the LOD bias rounded to 1/256
+//! (`src/texture/sample.rs`).
+//!
+//! Expected: live Mesa where the system libOSMesa is installed (it must also
+//! still equal the committed `tests/reference/tex_wrap_filters.png`), the
+//! committed reference elsewhere (SOFTGL_REQUIRE_LIVE=1 forbids that).
+//!
+//! Run: `cargo test -p softgl-harness --release --test tex_float`
+
+use image::RgbaImage;
+use softgl_harness::compare::{read_pam, read_png, run_with_timeout};
+use softgl_harness::{
+    build_softgl, command, compile_c, out_dir, root, system_osmesa_available, LinkWith, RunOn,
+};
+use std::path::Path;
+use std::time::Duration;
+
+const SCENE: &str = "tex_wrap_filters";
+/// The scene's cells (its header comment): 24×24 pixels, 21 to a row.
+const CELL: u32 = 24;
+
+/// Pixels (x, y in the image, top row 0) where softgl is known to differ
+/// from Mesa, and why. Cell 18 (REPEAT, LINEAR_MIPMAP_NEAREST/NEAREST,
+/// MODULATE) pixel (8, 19): green 73 for Mesa's 72 on llvmpipe's 8-bit
+/// path; the same pixel's texel matches under REPLACE (cell 22), so the
+/// one-off is in the colour or the product, not in the sampler (not
+/// resolved).
+const KNOWN: &[(u32, u32)] = &[(18 * CELL + 8, 19)];
+
+/// The cell a pixel belongs to, for the failure message.
+fn cell_name(x: u32, y: u32, width: u32) -> String {
+    let c = (y / CELL) * (width / CELL) + x / CELL;
+    let wraps = [
+        "REPEAT",
+        "CLAMP",
+        "CLAMP_TO_EDGE",
+        "CLAMP_TO_BORDER",
+        "MIRRORED_REPEAT",
+        "s REPEAT/t CLAMP",
+        "s MIRRORED/t EDGE",
+    ];
+    let filters = ["N/N", "L/L", "NMN/L", "LMN/N", "NML/L", "LML/L"];
+    let envs = ["MODULATE", "DECAL", "BLEND", "ADD", "REPLACE", "COMBINE"];
+    let c = c as usize;
+    if c < 252 {
+        return format!(
+            "cell {c}: {} {} {}",
+            wraps[c / 36],
+            filters[c / 6 % 6],
+            envs[c % 6]
+        );
+    }
+    let k = c - 252;
+    let what = match k {
+        0..=34 => format!("format {} {}", k / 7, wraps[k % 7]),
+        35..=48 => format!("6x5 {}", wraps[(k - 35) / 2]),
+        49..=55 => format!("LOD bias {}", wraps[k - 49]),
+        56..=69 => format!("1D {}", wraps[(k - 56) / 2]),
+        _ => format!("3D {}", wraps[(k - 70).min(13) / 2]),
+    };
+    format!("cell {c}: {what}")
+}
+
+/// Every pixel where `a` and `b` differ, outside `KNOWN`.
+fn differences(a: &RgbaImage, b: &RgbaImage) -> Vec<String> {
+    assert_eq!(a.dimensions(), b.dimensions(), "image sizes differ");
+    let mut v = Vec::new();
+    for (x, y, pa) in a.enumerate_pixels() {
+        let pb = b.get_pixel(x, y);
+        if pa != pb && !KNOWN.contains(&(x, y)) {
+            v.push(format!(
+                "({x}, {y}) {}: expected {:?}, softgl {:?}",
+                cell_name(x, y, a.width()),
+                pa.0,
+                pb.0
+            ));
+        }
+    }
+    v
+}
+
+fn render(exe: &Path, on: RunOn, lib: &Path, out: &Path) -> RgbaImage {
+    let pam = out.join(format!("{SCENE}.{on:?}.pam"));
+    let _ = std::fs::remove_file(&pam);
+    let mut cmd = command(exe, on, lib);
+    cmd.arg(&pam);
+    run_with_timeout(cmd, &pam.with_extension("log"), Duration::from_secs(60))
+        .unwrap_or_else(|e| panic!("{SCENE} on {on:?}: {e}"));
+    read_pam(&pam).unwrap()
+}
+
+#[test]
+fn tex_wrap_filters_is_bit_identical_to_llvmpipe() {
+    let live = system_osmesa_available();
+    let require_live =
+        std::env::var("SOFTGL_REQUIRE_LIVE").is_ok_and(|v| !v.is_empty() && v != "0");
+    assert!(
+        live || !require_live,
+        "SOFTGL_REQUIRE_LIVE is set but the system libOSMesa is not available"
+    );
+    let lib = build_softgl();
+    let out = out_dir("tex_float");
+    let src = root().join("c-examples").join(format!("{SCENE}.c"));
+    let exe = out.join(SCENE);
+    let inc = [root().join("c-examples")];
+    let link = if live {
+        LinkWith::SystemOsmesa
+    } else {
+        LinkWith::Softgl
+    };
+    compile_c(&src, &exe, link, &lib, &inc);
+    let reference = read_png(&root().join(format!("tests/reference/{SCENE}.png"))).unwrap();
+    let expected = if live {
+        let mesa = render(&exe, RunOn::Mesa, &lib, &out);
+        let stale = differences(&reference, &mesa);
+        assert!(
+            stale.is_empty(),
+            "live Mesa differs from tests/reference/{SCENE}.png at {} pixels, e.g. {}",
+            stale.len(),
+            stale[0]
+        );
+        mesa
+    } else {
+        reference
+    };
+    let actual = render(&exe, RunOn::Softgl, &lib, &out);
+    let diffs = differences(&expected, &actual);
+    assert!(
+        diffs.is_empty(),
+        "{} pixels differ from Mesa:\n{}",
+        diffs.len(),
+        diffs
+            .iter()
+            .take(40)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    // The known pixels still differ (else drop them from KNOWN).
+    for &(x, y) in KNOWN {
+        assert_ne!(
+            expected.get_pixel(x, y),
+            actual.get_pixel(x, y),
+            "({x}, {y}) now matches: remove it from KNOWN"
+        );
+    }
+}
