@@ -1,6 +1,6 @@
-/* tex_wrap_filters.c - every wrap mode x filter x texture environment, 504x400.
+/* tex_wrap_filters.c - every wrap mode x filter x texture environment, 504x408.
  *
- * Written for the softgl project.  A grid of 21 x 16 cells of 24x24 pixels,
+ * Written for the softgl project.  A grid of 21 x 17 cells of 24x24 pixels,
  * each a quad in perspective (w = 1 at its bottom edge, 3.5 at its top)
  * whose texture coordinates run from -1.3 to 2.2 in s and -0.7 to 1.9 in t:
  * the bottom of a cell magnifies the texture, the top minifies it, and
@@ -22,6 +22,10 @@
  * each wrap mode; a non-power-of-two 6x5 texture (LINEAR and
  * NEAREST_MIPMAP_LINEAR); a 1D texture (LINEAR, LINEAR_MIPMAP_LINEAR); a
  * 4x4x4 3D texture with r from -0.6 to 1.7 (LINEAR); GL_TEXTURE_LOD_BIAS 0.7.
+ * Row 16: a cube map of 4x4 faces, (s, t, r) as the direction, NEAREST and
+ * LINEAR for each wrap mode (llvmpipe clamps cube maps to the edge
+ * whatever the mode); the 8x8 texture without mipmaps, minified LINEAR and
+ * magnified NEAREST, for each wrap mode.
  *
  * Blending is off, so alpha reaches the buffer as the texture function
  * computed it.
@@ -30,7 +34,7 @@
 #include "common.h"
 
 #define W 504
-#define H 400
+#define H 408
 #define CELL 24
 #define COLS (W / CELL)
 
@@ -227,6 +231,39 @@ int main(int argc, char **argv)
         draw_cell();
     }
     glDisable(GL_TEXTURE_3D);
+
+    /* Cube map, 4x4 faces (14 cells). */
+    GLuint texc;
+    glGenTextures(1, &texc);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, texc);
+    {
+        static GLubyte dc[4 * 4 * 4];
+        for (int f = 0; f < 6; f++) {
+            for (int i = 0; i < 4 * 4 * 4; i++)
+                dc[i] = texel_byte(10 + f, i / 4, i % 4);
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGBA, 4, 4, 0, GL_RGBA,
+                         GL_UNSIGNED_BYTE, dc);
+        }
+    }
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    for (int w = 0; w < 7; w++) {
+        params(GL_TEXTURE_CUBE_MAP, w, GL_NEAREST, GL_NEAREST);
+        draw_cell();
+        params(GL_TEXTURE_CUBE_MAP, w, GL_LINEAR, GL_LINEAR);
+        draw_cell();
+    }
+    glDisable(GL_TEXTURE_CUBE_MAP);
+
+    /* 8x8 without mipmaps, LINEAR minified, NEAREST magnified (7 cells). */
+    glBindTexture(GL_TEXTURE_2D, tex);
+    load_2d(GL_RGBA, 8, 8, 0);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.0f);
+    glEnable(GL_TEXTURE_2D);
+    for (int w = 0; w < 7; w++) {
+        params(GL_TEXTURE_2D, w, GL_LINEAR, GL_NEAREST);
+        draw_cell();
+    }
+    glDisable(GL_TEXTURE_2D);
 
     GLenum err = glGetError();
     int rc = example_end(&ex);

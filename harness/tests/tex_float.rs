@@ -1,12 +1,12 @@
 //! Texture sampling bit for bit: `c-examples/tex_wrap_filters.c` (every wrap
 //! mode × filter × texture environment, the other formats, a
-//! non-power-of-two texture, LOD bias, 1D and 3D) must render exactly what
+//! non-power-of-two texture, LOD bias, 1D, 3D and cube maps) must render exactly what
 //! Mesa's llvmpipe renders, pixel for pixel, where the compare suite only
 //! asks for ±1. It pins llvmpipe's float filtering path for GL_CLAMP,
 //! GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT (`src/texture/sample_float.rs`),
 //! its NEAREST-inside-linear rule when the two filters differ, the 8-bit
-//! path's truncated mipmap weight and the LOD bias rounded to 1/256
-//! (`src/texture/sample.rs`).
+//! path's truncated mipmap weight, the LOD bias rounded to 1/256 and the
+//! cube maps' CLAMP_TO_EDGE (`src/texture/sample.rs`).
 //!
 //! Expected: live Mesa where the system libOSMesa is installed (it must also
 //! still equal the committed `tests/reference/tex_wrap_filters.png`), the
@@ -25,14 +25,6 @@ use std::time::Duration;
 const SCENE: &str = "tex_wrap_filters";
 /// The scene's cells (its header comment): 24×24 pixels, 21 to a row.
 const CELL: u32 = 24;
-
-/// Pixels (x, y in the image, top row 0) where softgl is known to differ
-/// from Mesa, and why. Cell 18 (REPEAT, LINEAR_MIPMAP_NEAREST/NEAREST,
-/// MODULATE) pixel (8, 19): green 73 for Mesa's 72 on llvmpipe's 8-bit
-/// path; the same pixel's texel matches under REPLACE (cell 22), so the
-/// one-off is in the colour or the product, not in the sampler (not
-/// resolved).
-const KNOWN: &[(u32, u32)] = &[(18 * CELL + 8, 19)];
 
 /// The cell a pixel belongs to, for the failure message.
 fn cell_name(x: u32, y: u32, width: u32) -> String {
@@ -63,18 +55,20 @@ fn cell_name(x: u32, y: u32, width: u32) -> String {
         35..=48 => format!("6x5 {}", wraps[(k - 35) / 2]),
         49..=55 => format!("LOD bias {}", wraps[k - 49]),
         56..=69 => format!("1D {}", wraps[(k - 56) / 2]),
-        _ => format!("3D {}", wraps[(k - 70).min(13) / 2]),
+        70..=83 => format!("3D {}", wraps[(k - 70) / 2]),
+        84..=97 => format!("cube map {}", wraps[(k - 84) / 2]),
+        _ => format!("LINEAR/NEAREST no mipmaps {}", wraps[(k - 98).min(6)]),
     };
     format!("cell {c}: {what}")
 }
 
-/// Every pixel where `a` and `b` differ, outside `KNOWN`.
+/// Every pixel where `a` and `b` differ.
 fn differences(a: &RgbaImage, b: &RgbaImage) -> Vec<String> {
     assert_eq!(a.dimensions(), b.dimensions(), "image sizes differ");
     let mut v = Vec::new();
     for (x, y, pa) in a.enumerate_pixels() {
         let pb = b.get_pixel(x, y);
-        if pa != pb && !KNOWN.contains(&(x, y)) {
+        if pa != pb {
             v.push(format!(
                 "({x}, {y}) {}: expected {:?}, softgl {:?}",
                 cell_name(x, y, a.width()),
@@ -143,12 +137,4 @@ fn tex_wrap_filters_is_bit_identical_to_llvmpipe() {
             .collect::<Vec<_>>()
             .join("\n")
     );
-    // The known pixels still differ (else drop them from KNOWN).
-    for &(x, y) in KNOWN {
-        assert_ne!(
-            expected.get_pixel(x, y),
-            actual.get_pixel(x, y),
-            "({x}, {y}) now matches: remove it from KNOWN"
-        );
-    }
 }

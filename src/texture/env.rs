@@ -356,6 +356,8 @@ impl TexEnv {
     ///   arrive as `k as f32 * (1.0 / 255.0)` (gallivm's unorm8 → float),
     ///   not `k as f32 / 255.0`: the two differ for 126 of the 256 values
     ///   and the probe's BLEND, INTERPOLATE and ADD_SIGNED results see it.
+    ///   Textures llvmpipe filters in float (`sample_float`) arrive
+    ///   unrounded.
     /// * `crossbar`: every unit's texel and base format, `None` for a unit
     ///   that is disabled or has an incomplete texture; read by GL_TEXTUREn
     ///   sources. The spec leaves a reference to such a unit undefined

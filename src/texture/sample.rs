@@ -312,9 +312,19 @@ impl<'a> Sampler<'a> {
             self.target.dims()
         };
         let p = self.params();
+        // llvmpipe samples cube maps with CLAMP_TO_EDGE whatever their
+        // wrap modes (`lp_build_sample_soa_code`: gallium drops texture
+        // borders and seamless filtering ignores the modes; measured:
+        // REPEAT and CLAMP on a cube map give CLAMP_TO_EDGE's pixels).
+        let wrap = if self.target == TexTarget::CubeMap {
+            [Wrap::ClampToEdge; 3]
+        } else {
+            p.wrap
+        };
         let fetch = Fetch {
             img,
             p,
+            wrap,
             dims,
             r: c[2],
         };
@@ -387,6 +397,8 @@ fn lerp8(a: u8, b: u8, w: u32) -> u8 {
 struct Fetch<'a> {
     img: &'a TexImage,
     p: &'a Params,
+    /// The wrap modes of s, t, r.
+    wrap: [Wrap; 3],
     dims: usize,
     /// The r coordinate (depth comparison reference).
     r: f32,
@@ -406,7 +418,7 @@ impl Fetch<'_> {
     #[inline(always)]
     fn nearest_index(&self, s: f32, k: usize) -> Idx {
         let n = self.size(k);
-        let wrap = self.p.wrap[k];
+        let wrap = self.wrap[k];
         let s = match wrap {
             Wrap::Clamp | Wrap::ClampToEdge => s.clamp(0.0, 1.0),
             Wrap::MirroredRepeat => mirror(s),
@@ -426,7 +438,7 @@ impl Fetch<'_> {
     #[inline(always)]
     fn linear_index(&self, s: f32, k: usize) -> (Idx, Idx, u32) {
         let n = self.size(k);
-        let wrap = self.p.wrap[k];
+        let wrap = self.wrap[k];
         let s = match wrap {
             Wrap::Clamp => s.clamp(0.0, 1.0),
             Wrap::ClampToEdge => s.clamp(0.0, 1.0),
@@ -785,6 +797,44 @@ mod tests {
         assert_eq!(s.sample_f32(c, 0.5, -0.5)[0], 0.0);
         // The linear fragment itself filters as usual.
         assert_eq!(s.sample_f32(c, -0.5, 0.5)[0], 0.5);
+    }
+
+    #[test]
+    fn cube_maps_clamp_to_edge_whatever_their_wrap_modes() {
+        // A 2×2 +X face, red ramp along s; s = 0.95 on the face is u = 1.4
+        // in texels: CLAMP_TO_EDGE gives texel 1, REPEAT would blend in
+        // texel 0 (40 %).
+        let mut o = TexObject::new(TexTarget::CubeMap);
+        for f in 0..6 {
+            o.faces[f][0] = Some(Arc::new(TexImage {
+                size: [2, 2, 1],
+                border: 0,
+                internal_format: GL_RGBA as i32,
+                base: BaseFormat::Rgba,
+                texels: Texels::Rgba8(vec![
+                    [0, 0, 0, 255],
+                    [200, 0, 0, 255],
+                    [0, 0, 0, 255],
+                    [200, 0, 0, 255],
+                ]),
+            }));
+        }
+        o.params.min_filter = Filter::Linear;
+        o.params.mag_filter = Filter::Linear;
+        // +X: s = 0.5·(−rz/rx + 1) = 0.95 → rz = −0.9.
+        let dir = [1.0, 0.0, -0.9];
+        let edge = Sampler::new(&o, TexTarget::CubeMap, 0.0).sample(dir, -1.0);
+        assert_eq!(edge[0], 200);
+        for w in [
+            Wrap::Repeat,
+            Wrap::Clamp,
+            Wrap::ClampToBorder,
+            Wrap::MirroredRepeat,
+        ] {
+            o.params.wrap = [w; 3];
+            let s = Sampler::new(&o, TexTarget::CubeMap, 0.0);
+            assert_eq!(s.sample(dir, -1.0), edge, "{w:?}");
+        }
     }
 
     #[test]

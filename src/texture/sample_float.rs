@@ -13,7 +13,7 @@
 //! `llvm.fmuladd`), along s first, then t, then r, then between the two
 //! mipmap levels with `frac(λ)`; the result reaches the texture function
 //! unrounded. Cube maps never take it (llvmpipe forces their wraps to
-//! CLAMP_TO_EDGE). GL 1.5 §3.8.7 (wrap modes), §3.8.8 (equations
+//! CLAMP_TO_EDGE, as `sample.rs` does). GL 1.5 §3.8.7 (wrap modes), §3.8.8 (equations
 //! 3.19–3.22 and the border), §3.8.9 (equations 3.23–3.25).
 //!
 //! Measured against live Mesa by `c-examples/tex_wrap_filters.c`
