@@ -990,11 +990,15 @@ fn weight8(f: f32) -> u32 {
 
 /// `mip_weight8` of sample.rs: frac(λ)·256 truncated (llvmpipe's 8-bit
 /// path converts the level weight with `fptosi`), clamped to [0, 256];
-/// a NaN becomes 0 (the caller masks such lanes anyway).
+/// a NaN becomes 0 (the caller masks such lanes anyway). Truncation of
+/// the clamped value is its floor: `weight8`'s round to nearest, less one
+/// where that rounded up (plain lane code, no saturating conversion).
 #[allow(clippy::manual_clamp)]
 #[inline(always)]
 fn mip_weight8(f: f32) -> u32 {
-    (f * 256.0).max(0.0).min(256.0) as i32 as u32
+    let x = (f * 256.0).max(0.0).min(256.0);
+    let r = (x + 8_388_608.0).to_bits() - 0x4B00_0000;
+    r - ((r as i32 as f32) > x) as u32
 }
 
 /// An integer-valued `v` with |v| < 2²² as an i32 (without the saturating
