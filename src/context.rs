@@ -153,6 +153,8 @@ impl ContextBuilder {
             accum_bits: self.accum_bits,
             accum,
             begin: None,
+            vert_room: 0,
+            stream_verts: false,
             verts: Vec::new(),
             mat_runs: Vec::new(),
             tex_capture: 0,
@@ -227,6 +229,18 @@ pub struct Context {
     /// The open glBegin, if any.
     pub(crate) begin: Option<Primitive>,
     pub(crate) verts: Vec<Vertex>,
+    /// While a glBegin is open: how many vertices glVertex's fast path
+    /// may hold in `verts` (0 when it must not run; set at glBegin, see
+    /// `update_vert_room`).
+    pub(crate) vert_room: usize,
+    /// This glBegin's vertices are drawn a chunk ([`CHUNK_VERTS`]) at a
+    /// time as they arrive, instead of all at glEnd: independent
+    /// primitives, unlit, with nothing recorded beside position and
+    /// colour — the batches `draw_indexed` draws chunk by chunk anyway,
+    /// so the primitives and their order are the same, and the vertices
+    /// stay in the cache instead of streaming through memory (200k
+    /// triangles: 26 MB written and read back).
+    pub(crate) stream_verts: bool,
     /// Materials set between glBegin and glEnd, by first vertex.
     pub(crate) mat_runs: Vec<MaterialRun>,
     /// Units whose texture coordinates glVertex records (textured units),

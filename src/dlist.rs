@@ -195,6 +195,14 @@ impl ListState {
         self.building.is_some() && self.suppress == 0
     }
 
+    /// Whether a list is being built (whether or not recording is
+    /// suppressed this moment, as while GL_COMPILE_AND_EXECUTE runs a
+    /// command).
+    #[inline]
+    pub(crate) fn building(&self) -> bool {
+        self.building.is_some()
+    }
+
     /// Records `item`; true when the command is also to be executed now
     /// (GL_COMPILE_AND_EXECUTE).
     pub(crate) fn push(&mut self, item: Item) -> bool {

@@ -160,22 +160,53 @@ fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
     o
 }
 
-/// Perspective divide and viewport transform in llvmpipe's float order
-/// (FINDINGS §0.1): reciprocal first, fused multiply-adds for the viewport.
-#[inline(always)]
-fn to_window<const N: usize>(ps: &PrimState, c: &ClipVert<N>) -> WinVert {
-    let [vx, vy, vw, vh] = ps.viewport;
-    let oow = 1.0f32 / c.clip[3];
-    let nx = c.clip[0] * oow;
-    let ny = c.clip[1] * oow;
-    let nz = c.clip[2] * oow;
-    let hw = vw * 0.5;
-    let hh = vh * 0.5;
-    let x = nx.mul_add(hw, vx + hw);
-    let y = ny.mul_add(-hh, (ps.fb_h as f32 - vy) - hh);
-    let [n, f] = ps.depth_range;
-    let z = nz.mul_add((f - n) * 0.5, (f + n) * 0.5);
-    WinVert { x, y, z, oow }
+/// The viewport transform's terms (§2.11.1), computed once per batch:
+/// the same values `to_window` would compute per vertex (each is one
+/// float operation on the batch's constants), so hoisting them changes no
+/// result.
+#[derive(Clone, Copy)]
+struct ViewTerms {
+    /// Half the viewport width and height.
+    hw: f32,
+    hh: f32,
+    /// `vx + hw`, `(fb_h − vy) − hh`: the window centre.
+    cx: f32,
+    cy: f32,
+    /// `(f − n)/2`, `(f + n)/2` of the depth range.
+    zs: f32,
+    zc: f32,
+}
+
+impl ViewTerms {
+    #[inline(always)]
+    fn new(ps: &PrimState) -> Self {
+        let [vx, vy, vw, vh] = ps.viewport;
+        let hw = vw * 0.5;
+        let hh = vh * 0.5;
+        let [n, f] = ps.depth_range;
+        ViewTerms {
+            hw,
+            hh,
+            cx: vx + hw,
+            cy: (ps.fb_h as f32 - vy) - hh,
+            zs: (f - n) * 0.5,
+            zc: (f + n) * 0.5,
+        }
+    }
+
+    /// Perspective divide and viewport transform in llvmpipe's float order
+    /// (FINDINGS §0.1): reciprocal first, fused multiply-adds for the viewport.
+    #[inline(always)]
+    fn to_window<const N: usize>(&self, c: &ClipVert<N>) -> WinVert {
+        let oow = 1.0f32 / c.clip[3];
+        let nx = c.clip[0] * oow;
+        let ny = c.clip[1] * oow;
+        let nz = c.clip[2] * oow;
+        let x = nx.mul_add(self.hw, self.cx);
+        let y = ny.mul_add(-self.hh, self.cy);
+        let z = nz.mul_add(self.zs, self.zc);
+        WinVert { x, y, z, oow }
+    }
 }
 
 /// Each vertex's clip mask, and its window position when it is inside (one
@@ -199,19 +230,28 @@ fn window_pass<const N: usize>(
     codes.resize(v.len(), 0);
     win.resize(v.len(), OUTSIDE);
     let user = &ps.user_clip;
-    for ((c, code), w) in v.iter().zip(codes.iter_mut()).zip(win.iter_mut()) {
+    let vt = ViewTerms::new(ps);
+    let pairs = v.iter().zip(codes.iter_mut()).zip(win.iter_mut());
+    if user.count == 0 {
+        // No user planes (the usual case): the view volume alone, without
+        // the plane loop's per-vertex test.
+        for ((c, code), w) in pairs {
+            let o = view_code(&c.clip);
+            *code = o;
+            if o == 0 {
+                *w = vt.to_window(c);
+            }
+        }
+        return;
+    }
+    for ((c, code), w) in pairs {
         let o = outcode(&c.clip, user);
         *code = o;
         if o == 0 {
-            *w = to_window(ps, c);
+            *w = vt.to_window(c);
         }
     }
 }
-
-/// What [`Assembler::eight_tris`] makes of a lane: None to leave to
-/// `Assembler::tri`, else the triangle's edges and bounding box when it is
-/// neither culled nor empty.
-type LaneGeo = Option<Option<([setup::Edge; 3], Rect)>>;
 
 /// Where primitives that survive clipping and culling go instead of setup
 /// and binning in GL_SELECT and GL_FEEDBACK mode (GL 1.5 §5.2, §5.3):
@@ -570,40 +610,34 @@ impl<'a> Assembler<'a> {
             t.rgba[k] = rgba;
         }
         let snapped = setup::soa::snap_lanes(&t);
-        // Per lane: None to leave to `tri`, else its edges and bounding
-        // box when it is neither culled nor empty.
-        let mut geo: [LaneGeo; LANES] = [None; LANES];
+        // The integer part of setup (area, edges, box) and the planes of
+        // all eight; a lane is taken when it is inside with coordinates in
+        // range (else `tri` does it).
+        let geo = setup::soa::edges_lanes(&snapped, self.ps.clip);
+        let mut take = [false; LANES];
         let mut swap = [false; LANES];
         for l in 0..LANES {
-            if !(inside[l] && snapped.ok[l]) {
-                continue;
-            }
-            let (sx, sy) = (&snapped.sx, &snapped.sy);
-            let s = setup::Snapped::from_fixed(
-                [sx[0][l] as i64, sx[1][l] as i64, sx[2][l] as i64],
-                [sy[0][l] as i64, sy[1][l] as i64, sy[2][l] as i64],
-            );
-            swap[l] = s.area < 0;
-            geo[l] = Some(if self.culled(s.area) {
-                None
-            } else {
-                setup::edges_bbox(&s, self.ps.clip)
-            });
+            take[l] = inside[l] & snapped.ok[l];
+            swap[l] = geo.area[l] < 0;
         }
         let planes = setup::soa::setup_lanes(&t, &swap);
-        for (l, g) in geo.iter().enumerate() {
+        // Once for the group rather than before each triangle as `tri`
+        // does: a scene may end up to seven triangles past its limit,
+        // which changes nothing but where it is split (the image does not
+        // depend on that).
+        self.flush_if_full();
+        for l in 0..LANES {
             let i = base + 3 * l;
-            let Some(g) = g else {
+            if !take[l] {
                 self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
                 continue;
-            };
-            self.flush_if_full();
-            let Some((edges, bbox)) = g else {
-                continue;
-            };
-            if !planes.ok[l] {
+            }
+            // As `edges_bbox` and `setup_snapped` drop them: culled, zero
+            // area or no pixel in the clip rectangle, 1/area not finite.
+            if self.culled(geo.area[l]) || !geo.ok[l] || !planes.ok[l] {
                 continue;
             }
+            let (edges, bbox) = geo.get(l);
             let pool = &mut self.scene.planes;
             let start = pool.len() as u32;
             if self.ps.flat {
@@ -620,8 +654,8 @@ impl<'a> Assembler<'a> {
                 pool.extend_from_slice(&[p[0].get(l), p[1].get(l), p[2].get(l), p[3].get(l)]);
             }
             self.scene.add_tri(setup::Tri {
-                edges: *edges,
-                bbox: *bbox,
+                edges,
+                bbox,
                 z: planes.z.get(l),
                 oow: planes.oow.get(l),
                 planes: start,

@@ -232,6 +232,22 @@ fn lane_snap_and_planes_match_scalar() {
             }
         }
         let s = soa::snap_lanes(&t);
+        // A clip rectangle that some boxes miss or straddle.
+        let clip = [
+            Rect {
+                x0: 0,
+                y0: 0,
+                x1: 640,
+                y1: 480,
+            },
+            Rect {
+                x0: 100,
+                y0: 50,
+                x1: 300,
+                y1: 200,
+            },
+        ][round / 4 % 2];
+        let e = soa::edges_lanes(&s, clip);
         let swap: [bool; soa::LANES] = std::array::from_fn(|_| rng.next() % 2 == 1);
         let r = soa::setup_lanes(&t, &swap);
         for l in 0..soa::LANES {
@@ -247,6 +263,12 @@ fn lane_snap_and_planes_match_scalar() {
                     assert_eq!(s.sx[k][l] as i64, sx[k]);
                     assert_eq!(s.sy[k][l] as i64, sy[k]);
                 }
+                // The integer part: area, edges and box as `edges_bbox`
+                // makes them, or dropped where it drops the triangle.
+                let sn = setup::Snapped::from_fixed(sx, sy);
+                assert_eq!(e.area[l], sn.area, "round {round} lane {l}");
+                let want = setup::edges_bbox(&sn, clip);
+                assert_eq!(e.ok[l].then(|| e.get(l)), want, "round {round} lane {l}");
             }
             assert_eq!(
                 bits(lane_planes(&r, l)),

@@ -1,7 +1,7 @@
 //! Immediate mode (GL 1.5 §2.6–2.7): glBegin/glEnd, glVertex, the current
 //! colour, normal and texture coordinates, glRect.
 
-use crate::context::Context;
+use crate::context::{Context, CHUNK_VERTS};
 use crate::dlist::{compile, Item};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
@@ -27,7 +27,57 @@ impl Context {
         for t in &mut self.tex_verts {
             t.clear();
         }
+        // Nothing can change these until glEnd: every command that would
+        // is an error inside glBegin/glEnd, and so are glNewList/glEndList.
+        self.stream_verts = self.plain_vertex()
+            && !self.dl.building()
+            && matches!(
+                mode,
+                Primitive::Triangles | Primitive::Lines | Primitive::Points
+            )
+            && !self.st.light.enabled
+            && !(mode == Primitive::Points && self.st.raster.point.attenuated());
+        if self.stream_verts {
+            self.verts.reserve(CHUNK_VERTS);
+        }
+        self.update_vert_room();
         Ok(())
+    }
+
+    /// Sets [`Context::vert_room`]: how many vertices [`Self::vertex_fast`]
+    /// may hold (0: none, it declines), so that its per-vertex test is one
+    /// compare. It is the vector's capacity (the fast path never
+    /// allocates), or a chunk when the batch streams.
+    #[inline]
+    fn update_vert_room(&mut self) {
+        // A list being built (also while glBegin ran under
+        // GL_COMPILE_AND_EXECUTE, with its recording suppressed) records
+        // every vertex: the general path.
+        self.vert_room = if self.plain_vertex() && !self.dl.building() {
+            if self.stream_verts {
+                CHUNK_VERTS.min(self.verts.capacity())
+            } else {
+                self.verts.capacity()
+            }
+        } else {
+            0
+        };
+    }
+
+    /// Draws the vertices of a streaming batch so far when they fill a
+    /// chunk (see [`Context::stream_verts`]).
+    #[inline]
+    fn stream_chunk(&mut self) {
+        if !self.stream_verts || self.verts.len() < CHUNK_VERTS {
+            return;
+        }
+        let Some(mode) = self.begin else {
+            return;
+        };
+        let verts = std::mem::take(&mut self.verts);
+        self.draw_vertices(mode, &verts);
+        self.verts = verts;
+        self.verts.clear();
     }
 
     /// glEnd: draws the vertices since glBegin. GL_INVALID_OPERATION
@@ -37,6 +87,8 @@ impl Context {
         let Some(mode) = self.begin.take() else {
             return Err(Error::InvalidOperation);
         };
+        self.vert_room = 0;
+        self.stream_verts = false;
         let verts = std::mem::take(&mut self.verts);
         self.draw_vertices(mode, &verts);
         self.verts = verts;
@@ -69,15 +121,15 @@ impl Context {
 
     /// The common case of [`Self::vertex`], inlined into the C entry
     /// points: inside glBegin/glEnd with nothing but position, colour and
-    /// normal to record, and no list being built. False (having done
-    /// nothing) when the general path must run. It cannot panic, so the C
-    /// layer may call it outside its `catch_unwind`.
+    /// normal to record, no list being built, and room for the vertex
+    /// ([`Context::vert_room`], which glBegin sets, says all of it). False
+    /// (having done nothing) when the general path must run. It cannot
+    /// panic, so the C layer may call it outside its `catch_unwind`.
     #[inline]
     pub fn vertex_fast(&mut self, x: f32, y: f32, z: f32, w: f32) -> bool {
-        // A full vector declines too: the general path grows it (once per
-        // doubling), so this path never allocates.
-        if !self.plain_vertex() || self.dl.compiling() || self.verts.len() == self.verts.capacity()
-        {
+        // Within the capacity, so this path never allocates (the general
+        // path grows the vector, or draws a streamed chunk).
+        if self.verts.len() >= self.vert_room {
             return false;
         }
         self.verts.push(Vertex {
@@ -117,6 +169,7 @@ impl Context {
             return;
         }
         if self.begin.is_some() {
+            self.stream_chunk();
             self.verts.push(Vertex {
                 obj: [x, y, z, w],
                 color: self.st.current.color,
@@ -138,6 +191,7 @@ impl Context {
                 m &= m - 1;
                 self.tex_verts[u].push(self.st.current.texcoord[u]);
             }
+            self.update_vert_room();
         }
     }
 

@@ -153,7 +153,10 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
-    #[inline]
+    /// Bins `cmd` in every tile `r` touches. Inlined into the callers
+    /// (the set-up of every small triangle ends here): the one-tile case
+    /// is a few instructions, the loop over several tiles out of line.
+    #[inline(always)]
     fn bin_rect(&mut self, r: &Rect, cmd: Cmd) {
         let ts = self.tile_size;
         // The tile size is a power of two: a shift instead of a division
@@ -170,6 +173,12 @@ impl Scene {
             self.cmd_count += 1;
             return;
         }
+        self.bin_tiles([tx0, ty0, tx1, ty1], cmd);
+    }
+
+    /// [`Self::bin_rect`] over the tiles `tx0..=tx1` × `ty0..=ty1`.
+    #[inline(never)]
+    fn bin_tiles(&mut self, [tx0, ty0, tx1, ty1]: [i32; 4], cmd: Cmd) {
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 self.bins[(ty * self.tiles_x + tx) as usize].push(cmd);
@@ -178,7 +187,7 @@ impl Scene {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn add_tri(&mut self, t: Tri) {
         let idx = self.tris.len() as u32;
         let bb = t.bbox;

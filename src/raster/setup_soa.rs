@@ -183,14 +183,17 @@ fn plane(t: &Terms, a: [&Lanes; 3]) -> PlaneLanes {
 
 /// Lane `l` with `swap[l]` takes vertex 1 as its first and vertex 0 as its
 /// second: setup order, as `setup_snapped` reorders a clockwise triangle.
+/// `swap` as lane masks (all ones: swapped): a bitwise select moves the
+/// values unchanged, in vector registers, where a branch per lane was
+/// mispredicted for half the triangles.
 #[inline(always)]
-fn ordered(v: &[Lanes; 3], swap: &[bool; LANES]) -> [Lanes; 3] {
+fn ordered(v: &[Lanes; 3], swap: &[u32; LANES]) -> [Lanes; 3] {
     let mut o = *v;
     for l in 0..LANES {
-        if swap[l] {
-            o[0][l] = v[1][l];
-            o[1][l] = v[0][l];
-        }
+        let m = swap[l];
+        let (a, b) = (v[0][l].to_bits(), v[1][l].to_bits());
+        o[0][l] = f32::from_bits((a & !m) | (b & m));
+        o[1][l] = f32::from_bits((b & !m) | (a & m));
     }
     o
 }
@@ -198,6 +201,8 @@ fn ordered(v: &[Lanes; 3], swap: &[bool; LANES]) -> [Lanes; 3] {
 /// The planes of every lane (`swap[l]`: lane `l`'s area is negative).
 #[inline(always)]
 pub fn setup_lanes(t: &TriLanes, swap: &[bool; LANES]) -> SetupLanes {
+    let swap: [u32; LANES] = std::array::from_fn(|l| 0u32.wrapping_sub(swap[l] as u32));
+    let swap = &swap;
     let x = ordered(&t.x, swap);
     let y = ordered(&t.y, swap);
     let mut r = SetupLanes::default();
@@ -239,6 +244,102 @@ pub fn setup_lanes(t: &TriLanes, swap: &[bool; LANES]) -> SetupLanes {
             }
         }
         r.rgba[c] = plane(&terms, [&aw[0], &aw[1], &aw[2]]);
+    }
+    r
+}
+
+/// The integer part of setup ([`super::edges_bbox`]) of every lane:
+/// signed area, the three edge functions (`a[k][l]`, `b[k][l]`, `c[k][l]`
+/// of edge k) and the bounding box within the clip rectangle. `ok[l]`:
+/// the area is not zero and the box is not empty, i.e. `edges_bbox` gives
+/// these edges and this box (for a lane `SnapLanes::ok` holds: its
+/// coordinates are within ±[`MAX_FIXED`], which `edges_bbox` checks
+/// first). Exact integer arithmetic, so the values are the scalar
+/// code's whatever the order; written per lane over arrays so that the
+/// products (of 30-bit differences by 29-bit coordinates) are 32×32→64
+/// multiplies in vector registers.
+#[derive(Clone, Copy, Debug)]
+pub struct EdgeLanes {
+    pub area: [i64; LANES],
+    pub a: [[i64; LANES]; 3],
+    pub b: [[i64; LANES]; 3],
+    pub c: [[i64; LANES]; 3],
+    pub x0: [i32; LANES],
+    pub y0: [i32; LANES],
+    pub x1: [i32; LANES],
+    pub y1: [i32; LANES],
+    pub ok: [bool; LANES],
+}
+
+impl EdgeLanes {
+    /// Lane `l`'s edges and box (meaningful where `ok[l]`).
+    #[inline(always)]
+    pub fn get(&self, l: usize) -> ([super::Edge; 3], super::Rect) {
+        let e = |k: usize| super::Edge {
+            a: self.a[k][l],
+            b: self.b[k][l],
+            c: self.c[k][l],
+        };
+        let r = super::Rect {
+            x0: self.x0[l],
+            y0: self.y0[l],
+            x1: self.x1[l],
+            y1: self.y1[l],
+        };
+        ([e(0), e(1), e(2)], r)
+    }
+}
+
+/// [`EdgeLanes`] of snapped lanes `s` within `clip`.
+#[inline(always)]
+pub fn edges_lanes(s: &SnapLanes, clip: super::Rect) -> EdgeLanes {
+    let mut r = EdgeLanes {
+        area: [0; LANES],
+        a: [[0; LANES]; 3],
+        b: [[0; LANES]; 3],
+        c: [[0; LANES]; 3],
+        x0: [0; LANES],
+        y0: [0; LANES],
+        x1: [0; LANES],
+        y1: [0; LANES],
+        ok: [false; LANES],
+    };
+    let (sx, sy) = (&s.sx, &s.sy);
+    for l in 0..LANES {
+        // Every coordinate is within ±2²⁸ (or was zeroed by the snap):
+        // differences fit an i32 exactly.
+        let d = |v: &[[i32; LANES]; 3], i: usize, j: usize| v[j][l].wrapping_sub(v[i][l]) as i64;
+        // `Snapped::from_fixed`: (x0 − x1)(y2 − y0) − (x2 − x0)(y0 − y1).
+        let area = -d(sx, 0, 1) * d(sy, 0, 2) - d(sx, 0, 2) * -d(sy, 0, 1);
+        r.area[l] = area;
+        let neg = area > 0;
+        for k in 0..3 {
+            let j = (k + 1) % 3;
+            // `edge` with sign −1 when `neg`, else 1: a = −dy·sign,
+            // b = dx·sign, c = (dy·sxi − dx·syi)·sign.
+            let dx = d(sx, k, j);
+            let dy = d(sy, k, j);
+            let (xi, yi) = (sx[k][l] as i64, sy[k][l] as i64);
+            let c0 = dy * xi - dx * yi;
+            let (a, b, c) = if neg { (dy, -dx, -c0) } else { (-dy, dx, c0) };
+            let tie_in = (a > 0) | ((a == 0) & (b < 0));
+            r.a[k][l] = a * 256;
+            r.b[k][l] = b * 256;
+            r.c[k][l] = c - (!tie_in) as i64;
+        }
+        // `bbox3` (in i32: the coordinates fit), then `Rect::intersect`.
+        let (x0, x1, x2) = (sx[0][l], sx[1][l], sx[2][l]);
+        let (y0, y1, y2) = (sy[0][l], sy[1][l], sy[2][l]);
+        let ceil = |a: i32| -((-a) >> 8);
+        let bx0 = ceil(x0.min(x1).min(x2)).max(clip.x0);
+        let by0 = ceil(y0.min(y1).min(y2)).max(clip.y0);
+        let bx1 = ((x0.max(x1).max(x2) >> 8) + 1).min(clip.x1);
+        let by1 = ((y0.max(y1).max(y2) >> 8) + 1).min(clip.y1);
+        r.x0[l] = bx0;
+        r.y0[l] = by0;
+        r.x1[l] = bx1;
+        r.y1[l] = by1;
+        r.ok[l] = (area != 0) & (bx0 < bx1) & (by0 < by1);
     }
     r
 }
