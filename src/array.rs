@@ -713,7 +713,52 @@ fn element<T: Comp>(v: &View, i: usize, norm: bool) -> [f32; 4] {
     c
 }
 
+/// [`element`] of an array of `S` components: one bounds check per
+/// element instead of one per component and a counted loop (the same
+/// reads and conversions).
+#[inline(always)]
+fn element_n<T: Comp, const S: usize>(v: &View, i: usize, norm: bool) -> [f32; 4] {
+    let o = (i - v.lo) * v.stride;
+    let e = &v.bytes[o..o + S * T::N];
+    let mut c = [0.0, 0.0, 0.0, 1.0];
+    for (j, cj) in c.iter_mut().enumerate().take(S) {
+        let x = T::read(&e[j * T::N..]);
+        *cj = if norm { x.norm() } else { x.float() };
+    }
+    c
+}
+
+/// [`fetch_typed`] of an array of `S` components.
+#[inline(always)]
+fn fetch_n<T: Comp, const S: usize>(
+    v: &View,
+    idx: &Indices,
+    norm: bool,
+    mut put: impl FnMut(usize, [f32; 4]),
+) {
+    match *idx {
+        Indices::Range { first, count } => {
+            for k in 0..count {
+                put(k, element_n::<T, S>(v, first + k, norm));
+            }
+        }
+        Indices::List(l) => {
+            for (k, &i) in l.iter().enumerate() {
+                put(k, element_n::<T, S>(v, i as usize, norm));
+            }
+        }
+    }
+}
+
 fn fetch(v: &View, idx: &Indices, norm: bool, put: impl FnMut(usize, [f32; 4])) {
+    // Float arrays of 2, 3 or 4 components (the usual vertex, colour and
+    // normal arrays) take loops of a constant size.
+    match (v.ty, v.size) {
+        (ArrayType::Float, 2) => return fetch_n::<f32, 2>(v, idx, norm, put),
+        (ArrayType::Float, 3) => return fetch_n::<f32, 3>(v, idx, norm, put),
+        (ArrayType::Float, 4) => return fetch_n::<f32, 4>(v, idx, norm, put),
+        _ => {}
+    }
     match v.ty {
         ArrayType::Byte => fetch_typed::<i8>(v, idx, norm, put),
         ArrayType::UnsignedByte => fetch_typed::<u8>(v, idx, norm, put),

@@ -161,7 +161,7 @@ fn outcode(c: &[f32; 4], user: &UserClip) -> u16 {
 }
 
 /// The viewport transform's terms (§2.11.1), computed once per batch:
-/// the same values `to_window` would compute per vertex (each is one
+/// the same values the window transform computed per vertex (each is one
 /// float operation on the batch's constants), so hoisting them changes no
 /// result.
 #[derive(Clone, Copy)]
@@ -197,7 +197,7 @@ impl ViewTerms {
     /// Perspective divide and viewport transform in llvmpipe's float order
     /// (FINDINGS §0.1): reciprocal first, fused multiply-adds for the viewport.
     #[inline(always)]
-    fn to_window<const N: usize>(&self, c: &ClipVert<N>) -> WinVert {
+    fn window<const N: usize>(&self, c: &ClipVert<N>) -> WinVert {
         let oow = 1.0f32 / c.clip[3];
         let nx = c.clip[0] * oow;
         let ny = c.clip[1] * oow;
@@ -239,7 +239,7 @@ fn window_pass<const N: usize>(
             let o = view_code(&c.clip);
             *code = o;
             if o == 0 {
-                *w = vt.to_window(c);
+                *w = vt.window(c);
             }
         }
         return;
@@ -248,7 +248,7 @@ fn window_pass<const N: usize>(
         let o = outcode(&c.clip, user);
         *code = o;
         if o == 0 {
-            *w = vt.to_window(c);
+            *w = vt.window(c);
         }
     }
 }
@@ -404,7 +404,7 @@ impl<'a> Assembler<'a> {
 
     /// [`Self::run`] with hardware FMA, SSE4.1 and AVX2: the window pass,
     /// assembly and the common case of triangle setup are inlined here, so
-    /// `to_window`'s `mul_add`s are single instructions (fused either way)
+    /// `ViewTerms::window`'s `mul_add`s are single instructions (fused either way)
     /// and the snap's round-to-nearest-even is SSE4.1's `roundss` — the
     /// same results in fewer instructions.
     #[cfg(target_arch = "x86_64")]
@@ -614,12 +614,8 @@ impl<'a> Assembler<'a> {
         // all eight; a lane is taken when it is inside with coordinates in
         // range (else `tri` does it).
         let geo = setup::soa::edges_lanes(&snapped, self.ps.clip);
-        let mut take = [false; LANES];
-        let mut swap = [false; LANES];
-        for l in 0..LANES {
-            take[l] = inside[l] & snapped.ok[l];
-            swap[l] = geo.area[l] < 0;
-        }
+        let take: [bool; LANES] = std::array::from_fn(|l| inside[l] & snapped.ok[l]);
+        let swap: [bool; LANES] = std::array::from_fn(|l| geo.area[l] < 0);
         let planes = setup::soa::setup_lanes(&t, &swap);
         // Once for the group rather than before each triangle as `tri`
         // does: a scene may end up to seven triangles past its limit,

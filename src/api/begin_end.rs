@@ -129,7 +129,11 @@ impl Context {
     pub fn vertex_fast(&mut self, x: f32, y: f32, z: f32, w: f32) -> bool {
         // Within the capacity, so this path never allocates (the general
         // path grows the vector, or draws a streamed chunk).
-        if self.verts.len() >= self.vert_room {
+        // (The capacity test is implied by `vert_room`, but spelled out it
+        // lets the compiler drop `push`'s growth call, and with it the
+        // spills of the arguments around it.)
+        let n = self.verts.len();
+        if n >= self.vert_room || n >= self.verts.capacity() {
             return false;
         }
         self.verts.push(Vertex {

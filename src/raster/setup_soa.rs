@@ -181,21 +181,23 @@ fn plane(t: &Terms, a: [&Lanes; 3]) -> PlaneLanes {
     p
 }
 
-/// Lane `l` with `swap[l]` takes vertex 1 as its first and vertex 0 as its
-/// second: setup order, as `setup_snapped` reorders a clockwise triangle.
-/// `swap` as lane masks (all ones: swapped): a bitwise select moves the
-/// values unchanged, in vector registers, where a branch per lane was
+/// Vertices 0 and 1 of one value in setup order: lane `l` with `swap[l]`
+/// takes vertex 1 as its first and vertex 0 as its second, as
+/// `setup_snapped` reorders a clockwise triangle (vertex 2 stays). `swap`
+/// as lane masks (all ones: swapped): a bitwise select moves the values
+/// unchanged, in vector registers, where a branch per lane was
 /// mispredicted for half the triangles.
 #[inline(always)]
-fn ordered(v: &[Lanes; 3], swap: &[u32; LANES]) -> [Lanes; 3] {
-    let mut o = *v;
+fn ordered(v0: &Lanes, v1: &Lanes, swap: &[u32; LANES]) -> (Lanes, Lanes) {
+    let mut o0 = [0.0f32; LANES];
+    let mut o1 = [0.0f32; LANES];
     for l in 0..LANES {
         let m = swap[l];
-        let (a, b) = (v[0][l].to_bits(), v[1][l].to_bits());
-        o[0][l] = f32::from_bits((a & !m) | (b & m));
-        o[1][l] = f32::from_bits((b & !m) | (a & m));
+        let (a, b) = (v0[l].to_bits(), v1[l].to_bits());
+        o0[l] = f32::from_bits((a & !m) | (b & m));
+        o1[l] = f32::from_bits((b & !m) | (a & m));
     }
-    o
+    (o0, o1)
 }
 
 /// The planes of every lane (`swap[l]`: lane `l`'s area is negative).
@@ -203,8 +205,9 @@ fn ordered(v: &[Lanes; 3], swap: &[u32; LANES]) -> [Lanes; 3] {
 pub fn setup_lanes(t: &TriLanes, swap: &[bool; LANES]) -> SetupLanes {
     let swap: [u32; LANES] = std::array::from_fn(|l| 0u32.wrapping_sub(swap[l] as u32));
     let swap = &swap;
-    let x = ordered(&t.x, swap);
-    let y = ordered(&t.y, swap);
+    let (x0, x1) = ordered(&t.x[0], &t.x[1], swap);
+    let (y0, y1) = ordered(&t.y[0], &t.y[1], swap);
+    let (x2, y2) = (&t.x[2], &t.y[2]);
     let mut r = SetupLanes::default();
     let mut terms = Terms {
         x0c: [0.0; LANES],
@@ -215,35 +218,39 @@ pub fn setup_lanes(t: &TriLanes, swap: &[bool; LANES]) -> SetupLanes {
         dy20o: [0.0; LANES],
     };
     for l in 0..LANES {
-        let dx01 = x[0][l] - x[1][l];
-        let dy01 = y[0][l] - y[1][l];
-        let dx20 = x[2][l] - x[0][l];
-        let dy20 = y[2][l] - y[0][l];
+        let dx01 = x0[l] - x1[l];
+        let dy01 = y0[l] - y1[l];
+        let dx20 = x2[l] - x0[l];
+        let dy20 = y2[l] - y0[l];
         let e = dx01 * dy20;
         let f = dy01 * dx20;
         let ooa = 1.0f32 / (e - f);
         r.ok[l] = ooa.is_finite();
-        terms.x0c[l] = x[0][l] - 0.5;
-        terms.y0c[l] = y[0][l] - 0.5;
+        terms.x0c[l] = x0[l] - 0.5;
+        terms.y0c[l] = y0[l] - 0.5;
         terms.dx01o[l] = dx01 * ooa;
         terms.dy01o[l] = dy01 * ooa;
         terms.dx20o[l] = dx20 * ooa;
         terms.dy20o[l] = dy20 * ooa;
     }
-    let z = ordered(&t.z, swap);
-    r.z = plane(&terms, [&z[0], &z[1], &z[2]]);
-    let w = ordered(&t.oow, swap);
-    r.oow = plane(&terms, [&w[0], &w[1], &w[2]]);
+    let (z0, z1) = ordered(&t.z[0], &t.z[1], swap);
+    r.z = plane(&terms, [&z0, &z1, &t.z[2]]);
+    let w = &t.oow;
+    let (w0, w1) = ordered(&w[0], &w[1], swap);
+    r.oow = plane(&terms, [&w0, &w1, &w[2]]);
     for c in 0..4 {
-        let a = ordered(&[t.rgba[0][c], t.rgba[1][c], t.rgba[2][c]], swap);
-        // `rgba_plane`: each vertex's component times its 1/w.
+        // `rgba_plane`: each vertex's component times its 1/w — the
+        // products of each vertex, put in setup order after (the same
+        // values: a lane's two vertices trade places, each with its own
+        // 1/w).
         let mut aw = [[0.0f32; LANES]; 3];
         for k in 0..3 {
             for l in 0..LANES {
-                aw[k][l] = a[k][l] * w[k][l];
+                aw[k][l] = t.rgba[k][c][l] * w[k][l];
             }
         }
-        r.rgba[c] = plane(&terms, [&aw[0], &aw[1], &aw[2]]);
+        let (aw0, aw1) = ordered(&aw[0], &aw[1], swap);
+        r.rgba[c] = plane(&terms, [&aw0, &aw1, &aw[2]]);
     }
     r
 }
