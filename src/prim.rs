@@ -622,9 +622,9 @@ impl<'a> Assembler<'a> {
         // which changes nothing but where it is split (the image does not
         // depend on that).
         self.flush_if_full();
-        for l in 0..LANES {
+        for (l, &taken) in take.iter().enumerate() {
             let i = base + 3 * l;
-            if !take[l] {
+            if !taken {
                 self.tri(v, [i, i + 1, i + 2], i + 2, E_ALL);
                 continue;
             }
