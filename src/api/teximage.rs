@@ -154,16 +154,20 @@ impl Context {
                 Texels::Depth(v.into_iter().map(|z| tr.depth(z).clamp(0.0, 1.0)).collect())
             }
             (_, None) => Texels::Rgba8(alloc(n, storage.store([0, 0, 0, 255]))?),
-            (_, Some(src)) if !self.st.transfer.color_identity() => {
+            (_, Some(src))
+                if !self.st.transfer.color_identity()
+                    || (storage.reduced() && p.ty == PixelType::Float) =>
+            {
                 // Pixel transfer (§3.6.5) on the float groups, then clamp
-                // and convert (§3.6.4 "Final Conversion").
+                // and convert (§3.6.4 "Final Conversion"); float data for
+                // a reduced format is quantized from the float too.
                 let mut f = Vec::new();
                 f.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
                 unpack::unpack_rgba(&self.st.unpack, &img, src, &mut f)?;
                 let tr = &self.st.transfer;
                 Texels::Rgba8(
                     f.into_iter()
-                        .map(|c| storage.store(tr.color(c).map(crate::math::unorm8)))
+                        .map(|c| storage.store_float(tr.color(c)))
                         .collect(),
                 )
             }

@@ -156,6 +156,35 @@ impl Storage {
         self.base.texel_of(q, 0, 255)
     }
 
+    /// [`Storage::store`] for a float group (GL_FLOAT data, or after pixel
+    /// transfer): each component clamped and rounded straight to its bits,
+    /// as Mesa packs floats (`c·(2^n − 1) + 0.5` truncated: an exact tie
+    /// rounds up); going through 8 bits first would round twice
+    /// (measured: 0.0162 in 5 bits is 1, through 8 bits 0).
+    #[inline]
+    pub fn store_float(self, c: [f32; 4]) -> [u8; 4] {
+        let q = [0, 1, 2, 3].map(|k| {
+            let bits = self.bits[k];
+            if bits >= 8 {
+                return crate::math::unorm8(c[k]);
+            }
+            let m = (1u32 << bits) - 1;
+            let v = if c[k].is_nan() || c[k] <= 0.0 {
+                0.0
+            } else {
+                c[k].min(1.0)
+            };
+            expand((v * m as f32 + 0.5) as u32, bits)
+        });
+        self.base.texel_of(q, 0, 255)
+    }
+
+    /// Whether a component keeps fewer than 8 bits.
+    #[inline]
+    pub fn reduced(self) -> bool {
+        self.bits.iter().any(|&b| b < 8)
+    }
+
     /// Bits of R, G, B, A, L, I, depth stored (GL_TEXTURE_*_SIZE): L and
     /// I are kept in the red component.
     pub fn sizes(self) -> [u32; 7] {
@@ -179,7 +208,12 @@ fn requantize(v: u8, bits: u8) -> u8 {
         return v;
     }
     let m = (1u32 << bits) - 1;
-    let q = (2 * u32::from(v) * m + 255) / 510;
+    expand((2 * u32::from(v) * m + 255) / 510, bits)
+}
+
+/// The `bits`-bit value `q` as 8 bits, its bits replicated.
+#[inline]
+fn expand(q: u32, bits: u8) -> u8 {
     let mut out = 0;
     let mut shift = 8 - i32::from(bits);
     while shift > -i32::from(bits) {
@@ -241,6 +275,25 @@ mod tests {
             storage_of(GL_ALPHA4 as i32).unwrap().sizes(),
             [0, 0, 0, 8, 0, 0, 0]
         );
+    }
+
+    #[test]
+    fn float_texels_quantize_once() {
+        let s = storage_of(GL_RGB5_A1 as i32).unwrap();
+        // 0.0162·31 = 0.502 → 1 (→ 8); through 8 bits: 4 → 0.
+        assert_eq!(s.store_float([0.0162, 0.0, 1.5, 0.49]), [8, 0, 255, 0]);
+        assert_eq!(
+            s.store([crate::math::unorm8(0.0162), 0, 255, 125]),
+            [0, 0, 255, 0]
+        );
+        // An exact tie in f32 (34/255 · ¼ · 15 = 0.5) rounds up, as Mesa.
+        let t = 34.0f32 / 255.0 * 0.25;
+        assert_eq!((t * 15.0).to_bits(), 0.5f32.to_bits());
+        let r4 = storage_of(GL_RGBA4 as i32).unwrap();
+        assert_eq!(r4.store_float([t, f32::NAN, -1.0, 1.0]), [17, 0, 0, 255]);
+        // 8-bit components round as every float → unorm8 does.
+        let full = storage_of(GL_RGBA8 as i32).unwrap();
+        assert_eq!(full.store_float([0.5, 0.25, 1.0, 0.0]), [128, 64, 255, 0]);
     }
 
     #[test]
