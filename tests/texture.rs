@@ -369,3 +369,73 @@ fn reduced_internal_formats_store_their_resolution() {
     assert_eq!(level(&gl, GL_TEXTURE_LUMINANCE_SIZE), 4);
     assert_eq!(level(&gl, GL_TEXTURE_ALPHA_SIZE), 4);
 }
+
+/// Texels that llvmpipe renders into a packed format — glCopyTexImage and
+/// GL_GENERATE_MIPMAP are blits there — are converted from 8 bits by its
+/// blend stage's `scale_bits` (5 bits truncate, 3 and 2 bits by its own
+/// formula), not rounded as uploads are; 4 bits round either way. Values
+/// measured on llvmpipe (Mesa 22.3.6) with these four pixels.
+#[test]
+fn copies_and_generated_levels_quantize_as_llvmpipe_renders() {
+    let mut gl = ctx(8, 4);
+    gl.pixel_store(GL_UNPACK_ALIGNMENT, 1.0).unwrap();
+    let px: [u8; 16] = [
+        7, 250, 239, 255, 239, 100, 64, 0, 36, 200, 128, 255, 4, 132, 250, 128,
+    ];
+    gl.window_pos(0.0, 0.0, 0.0).unwrap();
+    gl.draw_pixels(2, 2, PixelFormat::Rgba, PixelType::UnsignedByte, &px)
+        .unwrap();
+    let t2d = ImageTarget::Tex(TexTarget::T2D, 0);
+    let cases: [(u32, [u8; 16], [u8; 4]); 4] = [
+        (
+            GL_RGB5_A1,
+            [
+                0, 255, 239, 255, 239, 99, 66, 0, 33, 206, 132, 255, 0, 132, 255, 255,
+            ],
+            [66, 173, 173, 255],
+        ),
+        (
+            GL_RGB5,
+            [
+                0, 255, 239, 255, 239, 99, 66, 255, 33, 206, 132, 255, 0, 132, 255, 255,
+            ],
+            [66, 173, 173, 255],
+        ),
+        (
+            GL_R3_G3_B2,
+            [
+                0, 255, 255, 255, 219, 109, 85, 255, 36, 182, 170, 255, 0, 146, 255, 255,
+            ],
+            [73, 182, 170, 255],
+        ),
+        (
+            GL_RGBA4,
+            [
+                0, 255, 238, 255, 238, 102, 68, 0, 34, 204, 136, 255, 0, 136, 255, 136,
+            ],
+            [68, 170, 170, 170],
+        ),
+    ];
+    for (internal, copied, level1) in cases {
+        gl.copy_tex_image(t2d, 0, internal as i32, 0, 0, 2, 2, 0)
+            .unwrap();
+        assert_eq!(read_back(&mut gl, 4), copied, "copy into {internal:#x}");
+        gl.tex_parameter(TexTarget::T2D, GL_GENERATE_MIPMAP, &[1.0])
+            .unwrap();
+        upload(
+            &mut gl,
+            internal,
+            2,
+            2,
+            PixelFormat::Rgba,
+            PixelType::UnsignedByte,
+            &px,
+        );
+        let mut l1 = [0u8; 4];
+        gl.get_tex_image(t2d, 1, PixelFormat::Rgba, PixelType::UnsignedByte, &mut l1)
+            .unwrap();
+        assert_eq!(l1, level1, "level 1 of {internal:#x}");
+        gl.tex_parameter(TexTarget::T2D, GL_GENERATE_MIPMAP, &[0.0])
+            .unwrap();
+    }
+}

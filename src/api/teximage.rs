@@ -701,7 +701,7 @@ impl Context {
         self.transfer_texels(&mut t);
         if let Texels::Rgba8(v) = &mut t {
             for c in v.iter_mut() {
-                *c = storage.store(*c);
+                *c = storage.store_rendered(*c);
             }
         }
         Ok(t)
@@ -830,7 +830,7 @@ fn generate_mipmaps(o: &mut TexObject, face: usize) {
                             };
                             // Each level is stored at the image's resolution
                             // (llvmpipe renders it into a texture of that format).
-                            d[dst] = storage.store(if dims > 2 {
+                            d[dst] = storage.store_rendered(if dims > 2 {
                                 avg2(slice(k0), slice(k1))
                             } else {
                                 slice(k0)

@@ -179,6 +179,26 @@ impl Storage {
         self.base.texel_of(q, 0, 255)
     }
 
+    /// [`Storage::store`] for texels that llvmpipe *renders* into the
+    /// texture: glCopyTexImage/glCopyTexSubImage and GL_GENERATE_MIPMAP
+    /// are blits, and its blend stage converts the 8-bit colour to the
+    /// packed formats (B5G5R5A1, B5G5R5X1, R3G3B2) by `scale_bits` rather
+    /// than by rounding (measured: every component of 16384 copied pixels
+    /// and of 4096 generated texels, each format, bit-identical). The other
+    /// formats, B4G4R4A4 (4 bits round as floats there) and RGB10_A2
+    /// included, store as an upload does.
+    #[inline]
+    pub fn store_rendered(self, c: [u8; 4]) -> [u8; 4] {
+        if self.bits[..3].iter().any(|&b| b >= 8) {
+            return self.store(c);
+        }
+        let q = [0, 1, 2, 3].map(|k| match self.bits[k] {
+            b @ (4 | 8..) => requantize(c[k], b),
+            b => expand(scale_down(c[k], b), b),
+        });
+        self.base.texel_of(q, 0, 255)
+    }
+
     /// Whether a component keeps fewer than 8 bits.
     #[inline]
     pub fn reduced(self) -> bool {
@@ -209,6 +229,21 @@ fn requantize(v: u8, bits: u8) -> u8 {
     }
     let m = (1u32 << bits) - 1;
     expand((2 * u32::from(v) * m + 255) / 510, bits)
+}
+
+/// llvmpipe's 8-bit to `bits`-bit conversion for packed render targets
+/// (`scale_bits` in lp_state_fs.c): 5 to 7 bits drop the low bits (it
+/// truncates: 7 is 0 of 31, where rounding gives 1); below that
+/// `((v >> n)·(2^n − 1) + 2^(7−n)) >> (8 − n)` (3 bits: 239 is 6 of 7).
+#[inline]
+fn scale_down(v: u8, bits: u8) -> u32 {
+    let (v, n) = (u32::from(v), u32::from(bits));
+    let d = 8 - n;
+    if d <= n {
+        v >> d
+    } else {
+        ((v >> n) * ((1 << n) - 1) + (1 << (d - 1))) >> d
+    }
 }
 
 /// The `bits`-bit value `q` as 8 bits, its bits replicated.
