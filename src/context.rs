@@ -6,7 +6,7 @@ use crate::buffer::{BufferNamespace, SharedBuffers};
 use crate::dlist::{ListState, Lists, SharedLists};
 use crate::enums::Primitive;
 use crate::error::{Error, GlResult};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{pack_rgba, Framebuffer};
 use crate::light::{Lighter, LitColor, MaterialRun};
 use crate::prim::PrimState;
 use crate::raster::fragment::FragState;
@@ -60,6 +60,20 @@ impl Default for ShareGroup {
     }
 }
 
+/// `fb` with every alpha set to 1 when the colour buffer has no alpha
+/// bits. Such a buffer then reads alpha 1 everywhere, as GL 1.5 §4.3.2
+/// and §4.1.8 say (and the blend factors DST_ALPHA are 1), because no
+/// write changes it: [`Context::frag_state`] leaves alpha out of every
+/// colour mask.
+fn opaque(fb: Framebuffer, alpha_bits: u32) -> Framebuffer {
+    if alpha_bits == 0 {
+        for t in &fb.tiles {
+            t.lock().color.fill(pack_rgba([0, 0, 0, 255]));
+        }
+    }
+    fb
+}
+
 /// Configuration of a context's buffers and rasterizer.
 #[derive(Clone, Debug)]
 pub struct ContextBuilder {
@@ -68,6 +82,7 @@ pub struct ContextBuilder {
     depth_bits: u32,
     stencil_bits: u32,
     accum_bits: u32,
+    alpha_bits: u32,
     threads: Option<usize>,
     tile_size: i32,
     scene_prims: Option<usize>,
@@ -105,6 +120,15 @@ impl ContextBuilder {
     /// gives the 16-bit signed buffer Mesa's OSMesa gives.
     pub fn accum_bits(mut self, bits: u32) -> Self {
         self.accum_bits = bits;
+        self
+    }
+    /// Alpha bits of the colour buffer: 8 (the default), or 0 for a buffer
+    /// without alpha, as OSMesa's OSMESA_RGB, OSMESA_BGR and OSMESA_RGB_565
+    /// buffers are: the destination alpha is then 1 wherever it is read
+    /// (blending, glReadPixels, glCopyPixels, glAccum; GL 1.5 §4.1.8,
+    /// §4.3.2) and GL_ALPHA_BITS is 0.
+    pub fn alpha_bits(mut self, bits: u32) -> Self {
+        self.alpha_bits = if bits > 0 { 8 } else { 0 };
         self
     }
     /// Rasterizer threads (default: `SOFTGL_THREADS`, else all cores).
@@ -148,9 +172,10 @@ impl ContextBuilder {
             st: State::new(self.width, self.height),
             error: None,
             scene: Scene::new(&fb).with_prim_limit(self.scene_prims),
-            fb: std::sync::Arc::new(fb),
+            fb: std::sync::Arc::new(opaque(fb, self.alpha_bits)),
             pool: raster::pool::Pool::new(threads),
             accum_bits: self.accum_bits,
+            alpha_bits: self.alpha_bits,
             accum,
             begin: None,
             vert_room: 0,
@@ -224,6 +249,8 @@ pub struct Context {
     /// The worker threads and the scene they rasterize.
     pub(crate) pool: raster::pool::Pool,
     pub(crate) accum_bits: u32,
+    /// Alpha bits of the colour buffer (8, or 0: [`ContextBuilder::alpha_bits`]).
+    pub(crate) alpha_bits: u32,
     /// The accumulation buffer (§4.2.4), empty without one.
     pub(crate) accum: crate::api::AccumBuffer,
     /// The open glBegin, if any.
@@ -298,6 +325,7 @@ impl Context {
             depth_bits: 24,
             stencil_bits: 8,
             accum_bits: 0,
+            alpha_bits: 8,
             threads: None,
             tile_size: 64,
             scene_prims: None,
@@ -337,6 +365,11 @@ impl Context {
     /// Stencil bits of the framebuffer (0 or 8).
     pub fn stencil_bits(&self) -> u32 {
         self.fb.stencil_bits
+    }
+
+    /// Alpha bits of the colour buffer (0 or 8).
+    pub fn alpha_bits(&self) -> u32 {
+        self.alpha_bits
     }
 
     /// Accumulation bits per channel of the buffer (0 or 16).
@@ -393,7 +426,7 @@ impl Context {
         let accum = crate::api::AccumBuffer::new(w, h, self.accum_bits)?;
         let limit = self.scene.prim_limit;
         self.scene = Scene::new(&fb).with_prim_limit(Some(limit));
-        self.fb = std::sync::Arc::new(fb);
+        self.fb = std::sync::Arc::new(opaque(fb, self.alpha_bits));
         self.accum = accum;
         Ok(())
     }
@@ -448,6 +481,10 @@ impl Context {
             0u32,
             |m, i| if c.mask[i] { m | (0xff << (8 * i)) } else { m },
         );
+        // Without alpha bitplanes the stored alpha stays 1 (see `opaque`).
+        if self.alpha_bits == 0 {
+            mask &= 0x00ff_ffff;
+        }
         // glDrawBuffer(GL_NONE): no colour is written (§4.2.1).
         if self.st.pixel_rect.draw_buffer == crate::gl::GL_NONE {
             mask = 0;

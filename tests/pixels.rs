@@ -241,3 +241,80 @@ fn push_pop_attrib_restores_the_pixel_rectangle_state() {
     assert_eq!(c.get_integers(GL_READ_BUFFER).unwrap(), [GL_FRONT as i32]);
     assert_eq!(c.get_floats(GL_ACCUM_CLEAR_VALUE).unwrap(), [0.5; 4]);
 }
+
+/// A colour buffer without alpha bitplanes (OSMesa's OSMESA_RGB, BGR and
+/// RGB_565): GL_ALPHA_BITS is 0, the destination alpha reads 1 in
+/// glReadPixels, blending, glCopyPixels, glCopyTexImage and glAccum
+/// (GL 1.5 §4.3.2, §4.1.8), whatever was cleared or drawn; as on Mesa's
+/// OSMesa with an OSMESA_RGB buffer.
+#[test]
+fn a_buffer_without_alpha_reads_alpha_one() {
+    let mut c = Context::builder(4, 2)
+        .alpha_bits(0)
+        .accum_bits(16)
+        .threads(1)
+        .build()
+        .unwrap();
+    assert_eq!(c.get_integers(GL_ALPHA_BITS).unwrap(), [0]);
+    assert_eq!(c.get_integers(GL_RED_BITS).unwrap(), [8]);
+    let read = |c: &mut Context, x: i32| {
+        let mut p = [0u8; 4];
+        c.read_pixels(
+            x,
+            0,
+            1,
+            1,
+            PixelFormat::Rgba,
+            PixelType::UnsignedByte,
+            &mut p,
+        )
+        .unwrap();
+        p
+    };
+    assert_eq!(read(&mut c, 0)[3], 255, "before any clear");
+    c.clear_color(0.3, 0.6, 0.9, 0.45);
+    c.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    assert_eq!(read(&mut c, 0), [76, 153, 230, 255]);
+    // DST_ALPHA is 1: the source replaces the destination.
+    c.enable(Cap::Blend).unwrap();
+    c.blend_func(BlendFactor::DstAlpha, BlendFactor::OneMinusDstAlpha)
+        .unwrap();
+    c.color(1.0, 0.2, 0.1, 0.7);
+    c.begin(Primitive::Triangles).unwrap();
+    c.vertex(-1.0, -1.0, 0.0, 1.0);
+    c.vertex(3.0, -1.0, 0.0, 1.0);
+    c.vertex(-1.0, 3.0, 0.0, 1.0);
+    c.end().unwrap();
+    c.disable(Cap::Blend).unwrap();
+    assert_eq!(read(&mut c, 0), [255, 51, 26, 255]);
+    let mut a = [0u8; 1];
+    c.read_pixels(
+        0,
+        0,
+        1,
+        1,
+        PixelFormat::Alpha,
+        PixelType::UnsignedByte,
+        &mut a,
+    )
+    .unwrap();
+    assert_eq!(a, [255]);
+    c.accum(AccumOp::Load, 0.5).unwrap();
+    c.accum(AccumOp::Return, 1.0).unwrap();
+    assert_eq!(read(&mut c, 0), [127, 25, 13, 255]);
+    // Copies carry alpha 1; the colour mask query keeps the caller's mask.
+    c.window_pos(1.0, 0.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 1, 1, GL_COLOR).unwrap();
+    assert_eq!(read(&mut c, 1), [127, 25, 13, 255]);
+    let t2d = ImageTarget::Tex(TexTarget::T2D, 0);
+    c.copy_tex_image(t2d, 0, GL_RGBA as i32, 0, 0, 1, 1, 0)
+        .unwrap();
+    let mut t = [0u8; 4];
+    c.get_tex_image(t2d, 0, PixelFormat::Rgba, PixelType::UnsignedByte, &mut t)
+        .unwrap();
+    assert_eq!(t, [127, 25, 13, 255]);
+    assert_eq!(c.get_integers(GL_COLOR_WRITEMASK).unwrap(), [1; 4]);
+    // The same after a resize (new buffers).
+    c.resize(8, 8).unwrap();
+    assert_eq!(read(&mut c, 5)[3], 255);
+}

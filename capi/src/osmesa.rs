@@ -328,6 +328,11 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                     .depth_bits(c.depth_bits)
                     .stencil_bits(c.stencil_bits)
                     .accum_bits(c.accum_bits)
+                    // OSMESA_RGB, BGR and RGB_565 buffers have no alpha.
+                    .alpha_bits(match c.format {
+                        BufferFormat::Rgb | BufferFormat::Bgr | BufferFormat::Rgb565 => 0,
+                        _ => 8,
+                    })
                     .share_group(&c.share)
                     .build();
                 match built {

@@ -267,7 +267,8 @@ impl Context {
             GL_FOG_HINT => (Enum, vec![hint(st.hints.fog)]),
             GL_GENERATE_MIPMAP_HINT => (Enum, vec![hint(st.hints.generate_mipmap)]),
             GL_TEXTURE_COMPRESSION_HINT => (Enum, vec![hint(st.hints.texture_compression)]),
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => (Int, vec![8.0]),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS => (Int, vec![8.0]),
+            GL_ALPHA_BITS => (Int, vec![self.alpha_bits as f64]),
             GL_DEPTH_BITS => (Int, vec![self.fb.depth_bits as f64]),
             GL_STENCIL_BITS => (Int, vec![self.fb.stencil_bits as f64]),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
