@@ -33,7 +33,7 @@ mod texture;
 mod tnl;
 
 pub use api::render_mode::{ModeValues, RenderModeResult};
-pub use api::{AccumOp, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
+pub use api::{AccumOp, BufferChannel, BufferFormat, Elements, GetKind, PixelRect, RasterPos};
 pub use api::{ImageTarget, PixelData, PointParam};
 pub use api::{QueryObjectParam, QueryParam, QueryTarget};
 pub use array::{

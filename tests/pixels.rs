@@ -318,3 +318,37 @@ fn a_buffer_without_alpha_reads_alpha_one() {
     c.resize(8, 8).unwrap();
     assert_eq!(read(&mut c, 5)[3], 255);
 }
+
+/// OSMesa buffers of 16-bit and float channels (OSMesaMakeCurrent with
+/// GL_UNSIGNED_SHORT or GL_FLOAT, which Mesa's OSMesa accepts): the 8-bit
+/// image widened exactly (v·257, v/255) in the format's channel order, and
+/// read back in (rounded to 8 bits) when a buffer is bound again.
+#[test]
+fn wide_channel_buffers_receive_the_image_widened() {
+    let mut c = gl(2, 1);
+    c.clear_color(1.0, 0.2, 0.0, 0.7);
+    c.clear(GL_COLOR_BUFFER_BIT).unwrap();
+    let mut u16s = vec![0u8; 2 * 4 * 2];
+    c.copy_color_out_channels(&mut u16s, BufferFormat::Rgba, BufferChannel::U16, 2, true);
+    let v: Vec<u16> = u16s
+        .chunks_exact(2)
+        .map(|p| u16::from_ne_bytes([p[0], p[1]]))
+        .collect();
+    assert_eq!(v, [65535, 13107, 0, 178 * 257, 65535, 13107, 0, 178 * 257]);
+    let mut f32s = vec![0u8; 2 * 3 * 4];
+    c.copy_color_out_channels(&mut f32s, BufferFormat::Bgr, BufferChannel::F32, 2, true);
+    let f: Vec<f32> = f32s
+        .chunks_exact(4)
+        .map(|p| f32::from_ne_bytes([p[0], p[1], p[2], p[3]]))
+        .collect();
+    assert_eq!(f, [0.0, 0.2, 1.0, 0.0, 0.2, 1.0]);
+    // Back in: floats rounded to 8 bits, clamped.
+    let src: Vec<u8> = [0.5f32, -1.0, 2.0, 0.25, 0.0, 0.0, 0.0, 1.0]
+        .iter()
+        .flat_map(|x| x.to_ne_bytes())
+        .collect();
+    c.copy_color_in_channels(&src, BufferFormat::Rgba, BufferChannel::F32, 2, true);
+    let img = c.read_image();
+    assert_eq!(px(&img, 0, 0), [128, 0, 255, 64]);
+    assert_eq!(px(&img, 1, 0), [0, 0, 0, 255]);
+}

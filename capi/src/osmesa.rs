@@ -10,7 +10,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::boundary::{current_ptr, set_current};
 use crate::types::*;
 use sgl::gl::*;
-use sgl::{BufferFormat, Context, ShareGroup};
+use sgl::{BufferChannel, BufferFormat, Context, ShareGroup};
 
 pub const OSMESA_BGRA: GLenum = 0x1;
 pub const OSMESA_ARGB: GLenum = 0x2;
@@ -64,43 +64,63 @@ impl OsmesaContext {
         }
     }
 
+    /// The buffer's channel type (OSMesaMakeCurrent's `type`).
+    fn channel(&self) -> BufferChannel {
+        match self.buf_type {
+            GL_UNSIGNED_SHORT => BufferChannel::U16,
+            GL_FLOAT => BufferChannel::F32,
+            _ => BufferChannel::U8,
+        }
+    }
+
     fn buffer_len(&self) -> usize {
         let rows = self.height.max(0) as usize;
         let rp = self.row_pixels();
+        let bpp = self.format.bytes_per_pixel() * self.channel().bytes();
         if rows == 0 {
             0
         } else {
-            (rows - 1) * rp * self.format.bytes_per_pixel()
-                + self.width as usize * self.format.bytes_per_pixel()
+            (rows - 1) * rp * bpp + self.width as usize * bpp
         }
     }
 
     /// The caller's buffer as a byte slice, with its layout, and the GL
     /// context; None while no buffer is bound.
-    fn bound(&mut self) -> Option<(&mut Context, &mut [u8], BufferFormat, usize, bool)> {
+    #[allow(clippy::type_complexity)]
+    fn bound(
+        &mut self,
+    ) -> Option<(
+        &mut Context,
+        &mut [u8],
+        BufferFormat,
+        BufferChannel,
+        usize,
+        bool,
+    )> {
         if self.buffer.is_null() {
             return None;
         }
-        let (len, fmt, rp, y_up) = (self.buffer_len(), self.format, self.row_pixels(), self.y_up);
+        let (len, fmt, ch) = (self.buffer_len(), self.format, self.channel());
+        let (rp, y_up) = (self.row_pixels(), self.y_up);
         let gl = self.gl.as_mut()?;
         // SAFETY: OSMesaMakeCurrent's caller promised a buffer of
         // width × height pixels (rows of row_length) in this format, valid
         // while it is bound.
         let buf = unsafe { std::slice::from_raw_parts_mut(self.buffer, len) };
-        Some((gl, buf, fmt, rp, y_up))
+        Some((gl, buf, fmt, ch, rp, y_up))
     }
 
     /// Copies the rendered image into the caller's buffer.
     pub(crate) fn publish(&mut self) {
-        if let Some((gl, buf, fmt, rp, y_up)) = self.bound() {
-            gl.copy_color_out(buf, fmt, rp, y_up);
+        if let Some((gl, buf, fmt, ch, rp, y_up)) = self.bound() {
+            gl.copy_color_out_channels(buf, fmt, ch, rp, y_up);
         }
     }
 
     /// Loads the caller's buffer into the colour buffer.
     fn import(&mut self) {
-        if let Some((gl, buf, fmt, rp, y_up)) = self.bound() {
-            gl.copy_color_in(buf, fmt, rp, y_up);
+        if let Some((gl, buf, fmt, ch, rp, y_up)) = self.bound() {
+            gl.copy_color_in_channels(buf, fmt, ch, rp, y_up);
         }
     }
 }
@@ -308,7 +328,9 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         let c = unsafe { &mut *ctx };
         let ty_ok = match c.format {
             BufferFormat::Rgb565 => ty == GL_UNSIGNED_SHORT_5_6_5 || ty == GL_UNSIGNED_BYTE,
-            _ => ty == GL_UNSIGNED_BYTE,
+            // 16-bit and float channels, as Mesa's OSMesa takes them
+            // (rendered at 8 bits: see `BufferChannel`).
+            _ => matches!(ty, GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_FLOAT),
         };
         if buffer.is_null()
             || !ty_ok

@@ -29,7 +29,7 @@ pub use begin_end::convert;
 pub use draw_pixels::PixelRect;
 pub use get::GetKind;
 pub use lines_points::{PointParam, MAX_LINE_WIDTH};
-pub use pixels::BufferFormat;
+pub use pixels::{BufferChannel, BufferFormat};
 pub use query::{QueryObjectParam, QueryParam, QueryTarget};
 pub use raster_pos::RasterPos;
 pub use teximage::{ImageTarget, PixelData};

@@ -36,7 +36,91 @@ impl BufferFormat {
     }
 }
 
+/// The channel type of an OSMesa colour buffer (OSMesaMakeCurrent's
+/// `type`): GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT (0..65535) or GL_FLOAT
+/// (0..1) per channel, in native byte order. softgl renders 8 bits per
+/// channel whatever the buffer holds (GL_RED_BITS says 8): the wider
+/// buffers receive the 8-bit values exactly widened (v·257, v/255).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BufferChannel {
+    U8,
+    U16,
+    F32,
+}
+
+impl BufferChannel {
+    /// Bytes of one channel.
+    pub fn bytes(self) -> usize {
+        match self {
+            BufferChannel::U8 => 1,
+            BufferChannel::U16 => 2,
+            BufferChannel::F32 => 4,
+        }
+    }
+
+    /// The 8-bit channel value `v` in this type, native byte order.
+    fn widen(self, v: u8, out: &mut [u8]) {
+        match self {
+            BufferChannel::U8 => out[0] = v,
+            BufferChannel::U16 => out.copy_from_slice(&(u16::from(v) * 257).to_ne_bytes()),
+            BufferChannel::F32 => out.copy_from_slice(&(f32::from(v) / 255.0).to_ne_bytes()),
+        }
+    }
+
+    /// The channel at `p` to 8 bits, rounded to nearest (floats clamped).
+    fn narrow(self, p: &[u8]) -> u8 {
+        match self {
+            BufferChannel::U8 => p[0],
+            BufferChannel::U16 => {
+                let v = u32::from(u16::from_ne_bytes([p[0], p[1]]));
+                ((v * 255 + 32767) / 65535) as u8
+            }
+            BufferChannel::F32 => crate::math::unorm8(f32::from_ne_bytes([p[0], p[1], p[2], p[3]])),
+        }
+    }
+}
+
 impl Context {
+    /// [`Context::copy_color_out`] into a buffer of `ch` channels: rows of
+    /// `row_pixels` pixels of `fmt`'s channel order, each channel `ch`.
+    /// `fmt` must have 8-bit channels (not [`BufferFormat::Rgb565`], which
+    /// is only written as U8 words here).
+    pub fn copy_color_out_channels(
+        &mut self,
+        dst: &mut [u8],
+        fmt: BufferFormat,
+        ch: BufferChannel,
+        row_pixels: usize,
+        y_up: bool,
+    ) {
+        if ch == BufferChannel::U8 || fmt == BufferFormat::Rgb565 {
+            return self.copy_color_out(dst, fmt, row_pixels, y_up);
+        }
+        let n = dst.len() / ch.bytes();
+        let mut narrow = vec![0u8; n];
+        self.copy_color_out(&mut narrow, fmt, row_pixels, y_up);
+        for (v, out) in narrow.iter().zip(dst.chunks_exact_mut(ch.bytes())) {
+            ch.widen(*v, out);
+        }
+    }
+
+    /// [`Context::copy_color_in`] from a buffer of `ch` channels (the
+    /// inverse of [`Context::copy_color_out_channels`]).
+    pub fn copy_color_in_channels(
+        &mut self,
+        src: &[u8],
+        fmt: BufferFormat,
+        ch: BufferChannel,
+        row_pixels: usize,
+        y_up: bool,
+    ) {
+        if ch == BufferChannel::U8 || fmt == BufferFormat::Rgb565 {
+            return self.copy_color_in(src, fmt, row_pixels, y_up);
+        }
+        let narrow: Vec<u8> = src.chunks_exact(ch.bytes()).map(|p| ch.narrow(p)).collect();
+        self.copy_color_in(&narrow, fmt, row_pixels, y_up);
+    }
+
     /// glPixelStore{i,f}. Booleans: non-zero is true; integers are rounded.
     /// GL_INVALID_VALUE for negative sizes and skips, or an alignment other
     /// than 1, 2, 4 or 8.
