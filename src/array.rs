@@ -164,11 +164,12 @@ impl ClientArray {
             ClientArray::TexCoord => (&[1, 2, 3, 4], &[Short, Int, Float, Double]),
             ClientArray::EdgeFlag => (&[1], &[UnsignedByte]),
         };
-        if !sizes.contains(&size) {
-            return Err(Error::InvalidValue);
-        }
+        // The type before the size (§2.8 gives no order; Mesa's).
         if !types.contains(&ty) {
             return Err(Error::InvalidEnum);
+        }
+        if !sizes.contains(&size) {
+            return Err(Error::InvalidValue);
         }
         Ok(())
     }

@@ -354,6 +354,21 @@ impl Context {
         Ok(())
     }
 
+    /// glNewList with an undecoded `mode`, Mesa's order: begin/end, a list
+    /// already being defined (GL_INVALID_OPERATION), name 0
+    /// (GL_INVALID_VALUE), then the mode (GL_INVALID_ENUM). §5.4 names the
+    /// errors but no order.
+    pub fn new_list_enum(&mut self, name: u32, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        if self.dl.building.is_some() {
+            return Err(Error::InvalidOperation);
+        }
+        if name == 0 {
+            return Err(Error::InvalidValue);
+        }
+        self.new_list(name, ListMode::try_from(mode)?)
+    }
+
     /// glEndList: the list is defined under its name only now (§5.4).
     pub fn end_list(&mut self) -> GlResult {
         self.outside_begin_end()?;

@@ -50,6 +50,7 @@ pub use query::COUNTER_BITS as QUERY_COUNTER_BITS;
 pub use select::MAX_NAME_STACK_DEPTH;
 pub use texture::object::TexTarget;
 
+pub use pixel::layout::decode_format_type;
 pub use pixel::transfer::{
     is_color_map as pixel_map_is_color, map_index as pixel_map_index, MAX_MAP as MAX_PIXEL_MAP,
 };

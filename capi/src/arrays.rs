@@ -66,19 +66,29 @@ pub extern "C" fn glDisableClientState(array: GLenum) {
     run_outside_now(|c| c.disable_client_state(ClientArray::try_from(array)?))
 }
 
+/// Decodes a pointer call's type after its stride: a negative stride is
+/// GL_INVALID_VALUE before a bad type is GL_INVALID_ENUM (§2.8 gives no
+/// order; Mesa's).
+fn arr_type(ty: GLenum, stride: GLsizei) -> Result<ArrayType, Error> {
+    if stride < 0 {
+        return Err(Error::InvalidValue);
+    }
+    ArrayType::try_from(ty)
+}
+
 #[no_mangle]
 pub extern "C" fn glVertexPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.vertex_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.vertex_pointer(size, arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glNormalPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.normal_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.normal_pointer(arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.color_pointer(size, arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
@@ -88,24 +98,22 @@ pub extern "C" fn glSecondaryColorPointer(
     stride: GLsizei,
     p: *const GLvoid,
 ) {
-    run_outside_now(|c| {
-        c.secondary_color_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p))
-    })
+    run_outside_now(|c| c.secondary_color_pointer(size, arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glIndexPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.index_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.index_pointer(arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogCoordPointer(ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.fog_coord_pointer(ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.fog_coord_pointer(arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
 pub extern "C" fn glTexCoordPointer(size: GLint, ty: GLenum, stride: GLsizei, p: *const GLvoid) {
-    run_outside_now(|c| c.tex_coord_pointer(size, ArrayType::try_from(ty)?, stride, pointer(p)))
+    run_outside_now(|c| c.tex_coord_pointer(size, arr_type(ty, stride)?, stride, pointer(p)))
 }
 
 #[no_mangle]
@@ -116,6 +124,9 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, p: *const GLvoid) {
 #[no_mangle]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, p: *const GLvoid) {
     run_outside_now(|c| {
+        if stride < 0 {
+            return Err(Error::InvalidValue);
+        }
         c.interleaved_arrays(InterleavedFormat::try_from(format)?, stride, pointer(p))
     })
 }
@@ -127,7 +138,13 @@ pub extern "C" fn glArrayElement(i: GLint) {
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    run_outside(|c| c.draw_arrays(Primitive::try_from(mode)?, first, count))
+    run_outside(|c| {
+        // A negative count before a bad mode (§2.8 gives no order; Mesa's).
+        if count < 0 {
+            return Err(Error::InvalidValue);
+        }
+        c.draw_arrays(Primitive::try_from(mode)?, first, count)
+    })
 }
 
 /// Reads `count` indices of `ty` at `p` (client memory) into u32s.
@@ -191,10 +208,11 @@ pub unsafe extern "C" fn glDrawElements(
     p: *const GLvoid,
 ) {
     run_outside(|c| {
-        let mode = Primitive::try_from(mode)?;
+        // The count, then the mode, then the type (Mesa's order).
         if count < 0 {
             return Err(Error::InvalidValue);
         }
+        let mode = Primitive::try_from(mode)?;
         let ty = IndexType::try_from(ty)?;
         c.check_draw_unmapped()?;
         // SAFETY: forwarded caller contract.
@@ -217,10 +235,10 @@ pub unsafe extern "C" fn glDrawRangeElements(
     p: *const GLvoid,
 ) {
     run_outside(|c| {
-        let mode = Primitive::try_from(mode)?;
         if count < 0 || end < start {
             return Err(Error::InvalidValue);
         }
+        let mode = Primitive::try_from(mode)?;
         let ty = IndexType::try_from(ty)?;
         c.check_draw_unmapped()?;
         // SAFETY: forwarded caller contract.
@@ -241,10 +259,10 @@ pub unsafe extern "C" fn glMultiDrawArrays(
     primcount: GLsizei,
 ) {
     run_outside(|c| {
-        let mode = Primitive::try_from(mode)?;
         if primcount < 0 {
             return Err(Error::InvalidValue);
         }
+        let mode = Primitive::try_from(mode)?;
         let n = primcount as usize;
         // SAFETY: caller contract.
         let (Some(f), Some(k)) = (unsafe { crate::boundary::read_vec(first, n) }, unsafe {
@@ -268,10 +286,10 @@ pub unsafe extern "C" fn glMultiDrawElements(
     primcount: GLsizei,
 ) {
     run_outside(|c| {
-        let mode = Primitive::try_from(mode)?;
         if primcount < 0 {
             return Err(Error::InvalidValue);
         }
+        let mode = Primitive::try_from(mode)?;
         let n = primcount as usize;
         // SAFETY: caller contract.
         let Some(k) = (unsafe { crate::boundary::read_vec(count, n) }) else {

@@ -61,10 +61,12 @@ pub unsafe extern "C" fn glBufferData(
 ) {
     run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
-        let usage = BufferUsage::try_from(usage)?;
+        // Mesa's order: the bound buffer, the size, then the usage.
+        c.require_bound_buffer(target)?;
         if size < 0 {
             return Err(Error::InvalidValue);
         }
+        let usage = BufferUsage::try_from(usage)?;
         // SAFETY: caller contract (size is non-negative).
         let bytes = unsafe { read_vec(data as *const u8, size as usize) };
         c.buffer_data(target, size, bytes.as_deref(), usage)
@@ -82,6 +84,7 @@ pub unsafe extern "C" fn glBufferSubData(
 ) {
     run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
+        c.require_bound_buffer(target)?;
         if offset < 0 || size < 0 {
             return Err(Error::InvalidValue);
         }
@@ -104,6 +107,7 @@ pub unsafe extern "C" fn glGetBufferSubData(
 ) {
     run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
+        c.require_bound_buffer(target)?;
         let v = c.get_buffer_sub_data(target, offset, size)?;
         // SAFETY: caller contract.
         if let Some(out) = unsafe { slice_mut(data as *mut u8, v.len()) } {
@@ -141,6 +145,7 @@ pub extern "C" fn glUnmapBuffer(target: GLenum) -> GLboolean {
 pub unsafe extern "C" fn glGetBufferParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
     run_outside_now(|c| {
         let target = BufferTarget::try_from(target)?;
+        c.require_bound_buffer(target)?;
         let v = c.get_buffer_parameter(target, BufferParam::try_from(pname)?)?;
         // SAFETY: caller contract.
         if let Some(out) = unsafe { slice_mut(params, 1) } {

@@ -426,7 +426,11 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut GLvoid,
 ) {
     run_outside_now(|c| {
-        let (f, t) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+        // Mesa's order: the size, then the format and type.
+        if w < 0 || h < 0 {
+            return Err(Error::InvalidValue);
+        }
+        let (f, t) = decode_format_type(format, ty)?;
         let n = c.read_pixels_size(w, h, f, t);
         // SAFETY: the C caller provides a buffer for this image.
         match unsafe { slice_mut(pixels as *mut u8, n) } {
@@ -461,10 +465,11 @@ unsafe fn pixel_map<T: Copy>(
     conv: impl Fn(T, bool) -> f32,
 ) {
     run_outside(|c| {
-        let i = sgl::pixel_map_index(map)?;
+        // The size before the map (§3.6.3 gives no order; Mesa's).
         if !(1..=sgl::MAX_PIXEL_MAP as GLsizei).contains(&size) {
             return Err(Error::InvalidValue);
         }
+        let i = sgl::pixel_map_index(map)?;
         if values.is_null() {
             return Ok(());
         }

@@ -7,11 +7,20 @@ use crate::boundary::{query_into, read_vec, run_outside, with_ctx};
 use crate::types::*;
 use sgl::*;
 
-/// Decodes a glMap1 (`two` false) or glMap2 target.
-fn kind_of(target: GLenum, two: bool) -> Result<MapKind, Error> {
+/// Decodes a glMap1 (`two` false) or glMap2 target. A map target of the
+/// other dimension is GL_INVALID_ENUM only after the strides (`strides`,
+/// GL_INVALID_VALUE when below k) and the active texture unit
+/// (GL_INVALID_OPERATION): Mesa's order.
+fn kind_of(c: &Context, target: GLenum, two: bool, strides: &[GLint]) -> Result<MapKind, Error> {
     match (MapTarget::try_from(target)?, two) {
         (MapTarget::Map1(k), false) | (MapTarget::Map2(k), true) => Ok(k),
-        _ => Err(Error::InvalidEnum),
+        (MapTarget::Map1(k) | MapTarget::Map2(k), _) => {
+            if strides.iter().any(|&s| s < k.k() as GLint) {
+                return Err(Error::InvalidValue);
+            }
+            c.check_eval_unit()?;
+            Err(Error::InvalidEnum)
+        }
     }
 }
 
@@ -47,20 +56,37 @@ unsafe fn gather<T: Copy>(
     Some(out)
 }
 
-/// glMap1 of either type: invalid orders or strides reach the core with
-/// no points (it reports them); valid ones are packed first.
+/// What glMap checks before it decodes the target (§5.1 names the errors
+/// but no order; Mesa's order): equal domain ends, then orders outside
+/// 1..=GL_MAX_EVAL_ORDER, both GL_INVALID_VALUE. Domains compare as the
+/// floats the maps keep.
+fn check_domains(domains: &[(f32, f32)], orders: &[GLint]) -> Result<(), Error> {
+    let bad_domain = domains.iter().any(|&(a, b)| a == b);
+    let bad_order = orders.iter().any(|o| !(1..=MAX_EVAL_ORDER).contains(o));
+    if bad_domain || bad_order {
+        Err(Error::InvalidValue)
+    } else {
+        Ok(())
+    }
+}
+
+/// glMap1 of either type: `pre` ([`check_domains`]) first, then the
+/// target; invalid strides reach the core with no points (it reports
+/// them); valid ones are packed first.
 ///
 /// # Safety
 /// As [`gather`].
 unsafe fn map1<T: Copy>(
     target: GLenum,
+    pre: Result<(), Error>,
     stride: GLint,
     order: GLint,
     points: *const T,
     f: impl FnOnce(&mut Context, MapKind, GLint, &[T]) -> Result<(), Error>,
 ) {
     run_outside(|c| {
-        let kind = kind_of(target, false)?;
+        pre?;
+        let kind = kind_of(c, target, false, &[stride])?;
         let k = kind.k();
         if !readable(k, stride, order) {
             return f(c, kind, stride, &[]);
@@ -85,7 +111,8 @@ pub unsafe extern "C" fn glMap1f(
 ) {
     // SAFETY: forwarded caller contract.
     unsafe {
-        map1(target, stride, order, points, |c, k, s, p| {
+        let pre = check_domains(&[(u1, u2)], &[order]);
+        map1(target, pre, stride, order, points, |c, k, s, p| {
             c.map1f(k, u1, u2, s, order, p)
         })
     }
@@ -104,7 +131,8 @@ pub unsafe extern "C" fn glMap1d(
 ) {
     // SAFETY: forwarded caller contract.
     unsafe {
-        map1(target, stride, order, points, |c, k, s, p| {
+        let pre = check_domains(&[(u1 as f32, u2 as f32)], &[order]);
+        map1(target, pre, stride, order, points, |c, k, s, p| {
             c.map1d(k, u1, u2, s, order, p)
         })
     }
@@ -120,13 +148,15 @@ type Map2Call<'a, T> = (MapKind, (GLint, GLint), (GLint, GLint), &'a [T]);
 /// As [`gather`].
 unsafe fn map2<T: Copy>(
     target: GLenum,
+    pre: Result<(), Error>,
     u: (GLint, GLint),
     v: (GLint, GLint),
     points: *const T,
     f: impl FnOnce(&mut Context, Map2Call<T>) -> Result<(), Error>,
 ) {
     run_outside(|c| {
-        let kind = kind_of(target, true)?;
+        pre?;
+        let kind = kind_of(c, target, true, &[u.0, v.0])?;
         let k = kind.k();
         if !readable(k, u.0, u.1) || !readable(k, v.0, v.1) {
             return f(c, (kind, u, v, &[]));
@@ -157,7 +187,8 @@ pub unsafe extern "C" fn glMap2f(
     let (u, v) = ((ustride, uorder), (vstride, vorder));
     // SAFETY: forwarded caller contract.
     unsafe {
-        map2(target, u, v, points, |c, (k, u, v, p)| {
+        let pre = check_domains(&[(u1, u2), (v1, v2)], &[uorder, vorder]);
+        map2(target, pre, u, v, points, |c, (k, u, v, p)| {
             c.map2f(k, u1, u2, u.0, u.1, v1, v2, v.0, v.1, p)
         })
     }
@@ -182,7 +213,9 @@ pub unsafe extern "C" fn glMap2d(
     let (u, v) = ((ustride, uorder), (vstride, vorder));
     // SAFETY: forwarded caller contract.
     unsafe {
-        map2(target, u, v, points, |c, (k, u, v, p)| {
+        let domains = [(u1 as f32, u2 as f32), (v1 as f32, v2 as f32)];
+        let pre = check_domains(&domains, &[uorder, vorder]);
+        map2(target, pre, u, v, points, |c, (k, u, v, p)| {
             c.map2d(k, u1, u2, u.0, u.1, v1, v2, v.0, v.1, p)
         })
     }

@@ -6,17 +6,11 @@
 use crate::boundary::{run, run_outside_now, run_ret};
 use crate::types::*;
 use sgl::gl::*;
-use sgl::{Error, ListMode};
+use sgl::Error;
 
 #[no_mangle]
 pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
-    // Mesa's order: begin/end, then the name, then the mode.
-    run_outside_now(|c| {
-        if list == 0 {
-            return Err(Error::InvalidValue);
-        }
-        c.new_list(list, ListMode::try_from(mode)?)
-    })
+    run_outside_now(|c| c.new_list_enum(list, mode))
 }
 
 #[no_mangle]

@@ -347,7 +347,11 @@ pub unsafe extern "C" fn glDrawPixels(
     pixels: *const GLvoid,
 ) {
     run_outside(|c| {
-        let (f, t) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+        // Mesa's order: the size, then the format and type.
+        if w < 0 || h < 0 {
+            return Err(Error::InvalidValue);
+        }
+        let (f, t) = decode_format_type(format, ty)?;
         let n = c.draw_pixels_size(w, h, f, t);
         if pixels.is_null() {
             // Still validate; then draw nothing.

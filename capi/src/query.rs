@@ -80,12 +80,7 @@ unsafe fn get_object<T>(id: GLuint, pname: GLenum, params: *mut T, conv: impl Fn
     unsafe {
         query_into(
             params,
-            |c| {
-                Ok(vec![c.get_query_object(
-                    id,
-                    QueryObjectParam::try_from(pname)?,
-                )?])
-            },
+            |c| Ok(vec![c.get_query_object_enum(id, pname)?]),
             conv,
         )
     }

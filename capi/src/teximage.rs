@@ -22,7 +22,7 @@ unsafe fn client_image<'a>(
     dims: usize,
     pixels: *const GLvoid,
 ) -> Result<PixelData<'a>, Error> {
-    let (format, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+    let (format, ty) = decode_format_type(format, ty)?;
     let data = if pixels.is_null() {
         None
     } else {
@@ -50,6 +50,8 @@ unsafe fn tex_image(
 ) {
     run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
+        // The level, border and sizes before the format (Mesa's order).
+        c.tex_image_precheck(t, level, size, border)?;
         // SAFETY: forwarded caller contract.
         let p = unsafe { client_image(c, format, ty, size, dims, pixels) }?;
         c.tex_image(t, level, internal, size, border, &p)
@@ -160,6 +162,8 @@ unsafe fn tex_sub_image(
 ) {
     run_outside(|c| {
         let t = ImageTarget::decode(target, dims)?;
+        // The level, sizes and the image before the format (Mesa's order).
+        c.tex_sub_image_precheck(t, level, size)?;
         // SAFETY: forwarded caller contract.
         let p = unsafe { client_image(c, format, ty, size, dims, pixels) }?;
         // NULL: nothing to read; validate only (GL leaves it undefined).
@@ -357,7 +361,12 @@ pub unsafe extern "C" fn glGetTexImage(
 ) {
     run_outside_now(|c| {
         let t = any_target(target)?;
-        let (f, ty) = (PixelFormat::try_from(format)?, PixelType::try_from(ty)?);
+        // The level before the format and type (Mesa's order).
+        if let ImageTarget::Proxy(_) = t {
+            return Err(Error::InvalidEnum);
+        }
+        c.tex_level_precheck(t, level)?;
+        let (f, ty) = decode_format_type(format, ty)?;
         let n = c.tex_image_size(t, level, f, ty);
         // SAFETY: the caller provides room for the image.
         match unsafe { slice_mut(pixels as *mut u8, n) } {

@@ -1162,8 +1162,11 @@ static void section_fuzz(void)
                 /* No array is enabled: nothing is drawn, only errors. */
                 int first = rnd_size(), count = rnd_size();
                 glDrawArrays(e1, first, count);
-                want = !(e1 <= GL_POLYGON)     ? GL_INVALID_ENUM
-                       : count < 0 || first < 0 ? GL_INVALID_VALUE
+                /* A negative count before a bad mode (Mesa's order, see
+                 * errorder.c), a negative first after it. */
+                want = count < 0                ? GL_INVALID_VALUE
+                       : !(e1 <= GL_POLYGON)   ? GL_INVALID_ENUM
+                       : first < 0             ? GL_INVALID_VALUE
                                                 : GL_NO_ERROR;
                 snprintf(what, sizeof what, "glDrawArrays(0x%x, %d, %d)", e1, first, count);
             }

@@ -1,4 +1,6 @@
-//! C-level robustness and error tests: `harness/c-tests/fuzz.c` (no current
+//! C-level robustness and error tests: `harness/c-tests/errorder.c` (which
+//! error a call records when several apply, Mesa's order; colour-index
+//! textures; per-level size limits), `harness/c-tests/fuzz.c` (no current
 //! context, OSMesa misuse, the exact error of each implemented entry point
 //! through the C ABI, a destroyed current context, a pseudo-random sequence
 //! of thousands of calls) and `harness/c-tests/threads.c` (two threads with
@@ -33,6 +35,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("lines_points", true),
     ("arrays", true),
     ("dlist_fuzz", false),
+    ("errorder", true),
 ];
 
 struct Built {
@@ -299,4 +302,21 @@ fn two_threads_render_concurrently() {
 fn display_lists_replay_what_direct_calls_do() {
     let out = run(exe("dlist_fuzz"), &["300", "600"], 300 * 6 + 2);
     assert!(out.contains("seeds drew a non-uniform image"));
+}
+
+/// When several errors apply, the one Mesa records (the spec names no
+/// order); the argument checks differential fuzzing found (per-level
+/// texture sizes, 3D levels, colour-index texture images).
+#[test]
+fn the_first_of_several_errors_is_mesas() {
+    let out = run(exe("errorder"), &[], 91);
+    assert!(out.contains("ok glGetQueryObjectiv(no query, bad pname)"));
+    assert!(out.contains("ok glTexImage1D(level 14, width 2)"));
+    assert!(out.contains("ok index 1 → map entry 1"));
+}
+
+/// The same expectations hold on Mesa (minus the marked ones).
+#[test]
+fn error_order_expectations_hold_on_mesa() {
+    run_on_mesa("errorder", 88);
 }

@@ -21,6 +21,13 @@ impl Context {
         self.binding(target).clone().ok_or(Error::InvalidOperation)
     }
 
+    /// GL_INVALID_OPERATION when no buffer object is bound to `target`.
+    /// The C entry points check this before their other arguments (the
+    /// spec gives no order; Mesa looks the buffer up first).
+    pub fn require_bound_buffer(&self, target: BufferTarget) -> GlResult {
+        self.bound(target).map(|_| ())
+    }
+
     /// glGenBuffers: GL_INVALID_VALUE for a negative n.
     pub fn gen_buffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
         self.outside_begin_end()?;

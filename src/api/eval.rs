@@ -53,6 +53,16 @@ impl Context {
         Ok(())
     }
 
+    /// GL_INVALID_OPERATION when the active texture unit is not
+    /// GL_TEXTURE0 (glMap1/glMap2, §5.1). Not checked while a list is
+    /// being compiled: the compiled command checks it when it runs.
+    pub fn check_eval_unit(&self) -> GlResult {
+        if !self.dl.compiling() && self.st.texture.active != 0 {
+            return Err(Error::InvalidOperation);
+        }
+        Ok(())
+    }
+
     fn map1_any<T: Copy>(
         &mut self,
         kind: MapKind,

@@ -127,6 +127,18 @@ impl Context {
     /// the queued drawing (§6.1.12 lets it take that long).
     /// GL_INVALID_OPERATION if `id` is no query object or is active.
     pub fn get_query_object(&mut self, id: u32, pname: QueryObjectParam) -> GlResult<u64> {
+        let pname = match pname {
+            QueryObjectParam::Result => GL_QUERY_RESULT,
+            QueryObjectParam::ResultAvailable => GL_QUERY_RESULT_AVAILABLE,
+        };
+        self.get_query_object_enum(id, pname)
+    }
+
+    /// glGetQueryObject with an undecoded `pname`: an id that names no
+    /// query object, or the active one, is GL_INVALID_OPERATION before a
+    /// bad pname is GL_INVALID_ENUM (§6.1.12 gives no order; Mesa checks
+    /// the id first).
+    pub fn get_query_object_enum(&mut self, id: u32, pname: u32) -> GlResult<u64> {
         self.outside_begin_end()?;
         let Some(c) = self.queries.counter(id).cloned() else {
             return Err(Error::InvalidOperation);
@@ -134,6 +146,7 @@ impl Context {
         if self.queries.active.as_ref().is_some_and(|a| a.0 == id) {
             return Err(Error::InvalidOperation);
         }
+        let pname = QueryObjectParam::try_from(pname)?;
         self.flush_scene();
         Ok(match pname {
             QueryObjectParam::Result => c.get(),

@@ -15,7 +15,7 @@ use crate::gl::*;
 use crate::pixel::{layout, pack, unpack, ClientImage};
 use crate::texture::format::{storage_of, BaseFormat, Storage};
 use crate::texture::object::{
-    check_level, TexImage, TexObject, TexTarget, Texels, MAX_LEVELS, MAX_SIZE, MAX_SIZE_3D,
+    check_level_for, TexImage, TexObject, TexTarget, Texels, MAX_LEVELS, MAX_SIZE, MAX_SIZE_3D,
 };
 
 /// The image a texture image command names: a level array of a texture
@@ -69,13 +69,22 @@ pub struct PixelData<'a> {
     pub data: Option<&'a [u8]>,
 }
 
-/// Formats a texture image may be specified with (colour or depth; no
-/// index formats, §3.8.1).
+/// Formats a texture image may be specified with (§3.8.1): colour and
+/// depth data, and colour indices (GL_BITMAP too), which become RGBA
+/// through the index maps as glDrawPixels' do (§3.6.5); GL_STENCIL_INDEX
+/// is not allowed (GL_INVALID_ENUM, as the reference page says).
 fn check_format(format: PixelFormat, ty: PixelType) -> GlResult {
-    if matches!(format, PixelFormat::ColorIndex | PixelFormat::StencilIndex) {
+    if format == PixelFormat::StencilIndex {
         return Err(Error::InvalidEnum);
     }
-    if ty == PixelType::Bitmap {
+    layout::validate(format, ty)
+}
+
+/// Formats glGetTexImage returns (§6.1.4: colour or depth, no indices).
+fn check_get_format(format: PixelFormat, ty: PixelType) -> GlResult {
+    if matches!(format, PixelFormat::ColorIndex | PixelFormat::StencilIndex)
+        || ty == PixelType::Bitmap
+    {
         return Err(Error::InvalidEnum);
     }
     layout::validate(format, ty)
@@ -93,25 +102,37 @@ fn check_depth(base: BaseFormat, format: PixelFormat, target: TexTarget) -> GlRe
     Ok(())
 }
 
-/// Width/height/depth and border checks of §3.8.1 (non-power-of-two sizes
-/// accepted, as with ARB_texture_non_power_of_two).
-fn check_size(t: TexTarget, size: [i32; 3], border: i32) -> GlResult {
-    if !(0..=1).contains(&border) {
+/// The border and the signs of the sizes (§3.8.1), checked before the
+/// format and type, as Mesa does; errors for proxies too.
+fn check_border_dims(t: TexTarget, size: [i32; 3], border: i32) -> GlResult {
+    if !(0..=1).contains(&border) || size.iter().take(t.dims()).any(|&s| s < 0) {
         return Err(Error::InvalidValue);
     }
+    Ok(())
+}
+
+/// Whether an image of `size` is one `level` of `t` may hold (§3.8.1: at
+/// most 2^(k−level) + 2·border texels per dimension, k = log2 of the
+/// largest size; non-power-of-two sizes accepted, as with
+/// ARB_texture_non_power_of_two; cube faces square). A proxy of an image
+/// that is not becomes empty; a real target gets GL_INVALID_VALUE.
+fn legal_size(t: TexTarget, level: usize, size: [i32; 3], border: i32) -> bool {
     let max = if t == TexTarget::T3D {
         MAX_SIZE_3D
     } else {
         MAX_SIZE
-    } + 2 * border;
-    let dims = t.dims();
-    for (d, &s) in size.iter().enumerate().take(dims) {
-        if s < 0 || s > max || (s > 0 && s - 2 * border < 0) {
-            return Err(Error::InvalidValue);
-        }
-        let _ = d;
-    }
-    if t == TexTarget::CubeMap && size[0] != size[1] {
+    } >> level;
+    let fits = size
+        .iter()
+        .take(t.dims())
+        .all(|&s| s <= max + 2 * border && !(s > 0 && s - 2 * border < 0));
+    fits && (t != TexTarget::CubeMap || size[0] == size[1])
+}
+
+/// Width/height/depth and border checks of §3.8.1 for a level.
+fn check_size(t: TexTarget, level: usize, size: [i32; 3], border: i32) -> GlResult {
+    check_border_dims(t, size, border)?;
+    if !legal_size(t, level, size, border) {
         return Err(Error::InvalidValue);
     }
     Ok(())
@@ -135,6 +156,53 @@ fn alloc<T: Clone>(n: usize, v: T) -> GlResult<Vec<T>> {
 }
 
 impl Context {
+    /// What glTexImage checks before its format and type (Mesa's order):
+    /// the level (a 3D texture has fewer), the border, negative sizes
+    /// (unused dimensions ignored). Returns the level.
+    pub fn tex_image_precheck(
+        &self,
+        target: ImageTarget,
+        level: i32,
+        size: [i32; 3],
+        border: i32,
+    ) -> GlResult<usize> {
+        let t = target.target();
+        let level = check_level_for(t, level)?;
+        check_border_dims(t, size, border)?;
+        Ok(level)
+    }
+
+    /// What glTexSubImage checks before its format and type (Mesa's
+    /// order): a proxy target (GL_INVALID_ENUM), the level, negative
+    /// sizes, then a missing level image (GL_INVALID_OPERATION). While a
+    /// display list is being compiled only the arguments are checked:
+    /// the image is looked up when the list runs.
+    pub fn tex_sub_image_precheck(
+        &self,
+        target: ImageTarget,
+        level: i32,
+        size: [i32; 3],
+    ) -> GlResult<usize> {
+        if let ImageTarget::Proxy(_) = target {
+            return Err(Error::InvalidEnum);
+        }
+        let t = target.target();
+        let level = check_level_for(t, level)?;
+        if size.iter().take(t.dims()).any(|&s| s < 0) {
+            return Err(Error::InvalidValue);
+        }
+        if !self.dl.compiling() && self.bound_texture(t).image(target.face(), level).is_none() {
+            return Err(Error::InvalidOperation);
+        }
+        Ok(level)
+    }
+
+    /// The level checks of glGetTexImage and glGetTexLevelParameter (a
+    /// 3D texture has fewer levels), before their other arguments.
+    pub fn tex_level_precheck(&self, target: ImageTarget, level: i32) -> GlResult<usize> {
+        check_level_for(target.target(), level)
+    }
+
     fn unpack_texels(
         &self,
         storage: Storage,
@@ -154,6 +222,19 @@ impl Context {
                 Texels::Depth(v.into_iter().map(|z| tr.depth(z).clamp(0.0, 1.0)).collect())
             }
             (_, None) => Texels::Rgba8(alloc(n, storage.store([0, 0, 0, 255]))?),
+            (_, Some(src)) if p.format == PixelFormat::ColorIndex => {
+                // Indices through INDEX_SHIFT/OFFSET and the I_TO_RGBA maps
+                // (§3.6.5 "Color Index Lookup"), as glDrawPixels does.
+                let mut ix = Vec::new();
+                ix.try_reserve_exact(n).map_err(|_| Error::OutOfMemory)?;
+                unpack::unpack_index(&self.st.unpack, &img, src, &mut ix)?;
+                let tr = &self.st.transfer;
+                Texels::Rgba8(
+                    ix.into_iter()
+                        .map(|i| storage.store_float(tr.index_to_rgba(i)))
+                        .collect(),
+                )
+            }
             (_, Some(src))
                 if !self.st.transfer.color_identity()
                     || (storage.reduced() && p.ty == PixelType::Float) =>
@@ -236,19 +317,22 @@ impl Context {
         }
         self.outside_begin_end()?;
         let t = target.target();
-        let level = check_level(level)?;
-        let storage = storage_of(internal_format)?;
-        let base = storage.base;
-        check_format(p.format, p.ty)?;
         let dims = t.dims();
         let size = [
             size[0],
             if dims > 1 { size[1] } else { 1 },
             if dims > 2 { size[2] } else { 1 },
         ];
+        // Mesa's order (the spec gives none): level, border and sizes,
+        // format and type, internal format, their agreement, then whether
+        // the size fits the level.
+        let level = self.tex_image_precheck(target, level, size, border)?;
+        check_format(p.format, p.ty)?;
+        let storage = storage_of(internal_format)?;
+        let base = storage.base;
+        check_depth(base, p.format, t)?;
         if let ImageTarget::Proxy(_) = target {
-            check_depth(base, p.format, t)?;
-            let ok = check_size(t, size, border).is_ok();
+            let ok = legal_size(t, level, size, border);
             let img = TexImage {
                 size: if ok { size } else { [0, 0, 0] },
                 border: if ok { border } else { 0 },
@@ -262,8 +346,7 @@ impl Context {
             }
             return Ok(());
         }
-        check_size(t, size, border)?;
-        check_depth(base, p.format, t)?;
+        check_size(t, level, size, border)?;
         let texels = self.unpack_texels(storage, p, size, dims)?;
         let img = TexImage {
             size,
@@ -315,12 +398,7 @@ impl Context {
             ))
         );
         self.outside_begin_end()?;
-        if let ImageTarget::Proxy(_) = target {
-            return Err(Error::InvalidEnum);
-        }
         let t = target.target();
-        let level = check_level(level)?;
-        check_format(p.format, p.ty)?;
         let dims = t.dims();
         let size = [
             size[0],
@@ -332,19 +410,20 @@ impl Context {
             if dims > 1 { offset[1] } else { 0 },
             if dims > 2 { offset[2] } else { 0 },
         ];
-        if size.iter().any(|&s| s < 0) {
-            return Err(Error::InvalidValue);
-        }
+        // Mesa's order: level, sizes, a level to replace, format and
+        // type, their agreement with the image, then the region.
+        let level = self.tex_sub_image_precheck(target, level, size)?;
+        check_format(p.format, p.ty)?;
         let face = target.face();
         let obj = self.bound_texture(t);
         let img = obj.image(face, level).ok_or(Error::InvalidOperation)?;
+        check_depth(img.base, p.format, t)?;
         let b = img.border;
         for d in 0..dims {
             if offset[d] < -b || offset[d] + size[d] > img.size[d] - b {
                 return Err(Error::InvalidValue);
             }
         }
-        check_depth(img.base, p.format, t)?;
         if size.iter().take(dims).any(|&s| s == 0) {
             return Ok(());
         }
@@ -463,12 +542,13 @@ impl Context {
             return Err(Error::InvalidEnum);
         }
         let t = target.target();
-        let level = check_level(level)?;
-        let storage = storage_of(internal_format)?;
-        let base = storage.base;
+        let level = check_level_for(t, level)?;
         let dims = t.dims();
         let size = [w, if dims > 1 { h } else { 1 }, 1];
-        check_size(t, size, border)?;
+        check_border_dims(t, size, border)?;
+        let storage = storage_of(internal_format)?;
+        let base = storage.base;
+        check_size(t, level, size, border)?;
         if base == BaseFormat::Depth && self.fb.depth_bits == 0 {
             return Err(Error::InvalidOperation);
         }
@@ -508,7 +588,7 @@ impl Context {
             return Err(Error::InvalidEnum);
         }
         let t = target.target();
-        let level = check_level(level)?;
+        let level = check_level_for(t, level)?;
         if w < 0 || h < 0 {
             return Err(Error::InvalidValue);
         }
@@ -549,9 +629,9 @@ impl Context {
         if let ImageTarget::Proxy(_) = target {
             return Err(Error::InvalidEnum);
         }
-        let level = check_level(level)?;
-        check_format(format, ty)?;
         let t = target.target();
+        let level = check_level_for(t, level)?;
+        check_get_format(format, ty)?;
         let obj = self.bound_texture(t);
         let Some(img) = obj.image(target.face(), level) else {
             return Ok(());
@@ -593,7 +673,7 @@ impl Context {
     ) -> usize {
         let t = target.target();
         let obj = self.bound_texture(t);
-        let Some(img) = check_level(level)
+        let Some(img) = check_level_for(t, level)
             .ok()
             .and_then(|l| obj.image(target.face(), l))
         else {
@@ -616,8 +696,8 @@ impl Context {
         pname: u32,
     ) -> GlResult<(GetKind, Vec<f64>)> {
         self.outside_begin_end()?;
-        let level = check_level(level)?;
         let t = target.target();
+        let level = check_level_for(t, level)?;
         let obj = match target {
             ImageTarget::Tex(t, _) => self.bound_texture(t),
             ImageTarget::Proxy(t) => Arc::new(self.tex_proxies[t.index()].clone()),
@@ -682,7 +762,7 @@ impl Context {
         if let ImageTarget::Proxy(_) = t {
             return Err(Error::InvalidEnum);
         }
-        check_level(level)?;
+        check_level_for(t.target(), level)?;
         Err(Error::InvalidOperation)
     }
 

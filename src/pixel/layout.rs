@@ -152,6 +152,32 @@ pub fn validate(f: PixelFormat, t: PixelType) -> GlResult {
     Ok(())
 }
 
+/// Decodes and checks the `format` and `type` of a pixel command in Mesa's
+/// order (the spec names the errors, not their order): the type first
+/// (GL_INVALID_ENUM), then what the type demands of the format — GL_BITMAP
+/// an index format (GL_INVALID_ENUM), a packed type its own component
+/// count (GL_INVALID_OPERATION, even when the format is no format at
+/// all) — and only then the format itself (GL_INVALID_ENUM).
+pub fn decode_format_type(format: u32, ty: u32) -> GlResult<(PixelFormat, PixelType)> {
+    use crate::gl::*;
+    let t = PixelType::try_from(ty)?;
+    if t == PixelType::Bitmap && !matches!(format, GL_COLOR_INDEX | GL_STENCIL_INDEX) {
+        return Err(Error::InvalidEnum);
+    }
+    if let Some(p) = packed(t) {
+        let ok = match p.n {
+            3 => format == GL_RGB,
+            _ => matches!(format, GL_RGBA | GL_BGRA),
+        };
+        if !ok {
+            return Err(Error::InvalidOperation);
+        }
+    }
+    let f = PixelFormat::try_from(format)?;
+    validate(f, t)?;
+    Ok((f, t))
+}
+
 /// The placement of a client image in memory under one set of pixel-store
 /// parameters. Offsets are in bytes from the pointer the client passes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

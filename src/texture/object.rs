@@ -237,6 +237,9 @@ pub const MAX_SIZE: i32 = 16384;
 /// GL_MAX_3D_TEXTURE_SIZE (as llvmpipe).
 pub const MAX_SIZE_3D: i32 = 2048;
 
+/// Levels of a 3D texture (log2(2048) + 1).
+pub const MAX_LEVELS_3D: usize = 12;
+
 /// A texture object: images per face and level, and parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexObject {
@@ -334,6 +337,21 @@ impl TexObject {
 /// beyond log2 of the largest size, §3.8.1).
 pub fn check_level(level: i32) -> GlResult<usize> {
     if level < 0 || level as usize >= MAX_LEVELS {
+        Err(Error::InvalidValue)
+    } else {
+        Ok(level as usize)
+    }
+}
+
+/// [`check_level`] for a target: a 3D texture has fewer levels
+/// (log2(GL_MAX_3D_TEXTURE_SIZE) + 1, §3.8.1; as Mesa).
+pub fn check_level_for(t: TexTarget, level: i32) -> GlResult<usize> {
+    let max = if t == TexTarget::T3D {
+        MAX_LEVELS_3D
+    } else {
+        MAX_LEVELS
+    };
+    if level < 0 || level as usize >= max {
         Err(Error::InvalidValue)
     } else {
         Ok(level as usize)
