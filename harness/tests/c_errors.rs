@@ -36,6 +36,7 @@ const PROGRAMS: &[(&str, bool)] = &[
     ("arrays", true),
     ("dlist_fuzz", false),
     ("errorder", true),
+    ("osmesa_buffers", true),
 ];
 
 struct Built {
@@ -319,4 +320,19 @@ fn the_first_of_several_errors_is_mesas() {
 #[test]
 fn error_order_expectations_hold_on_mesa() {
     run_on_mesa("errorder", 88);
+}
+
+/// OSMesa buffers without alpha (OSMESA_RGB, RGB_565) and of 16-bit and
+/// float channels (`harness/c-tests/osmesa_buffers.c`).
+#[test]
+fn osmesa_buffers_without_alpha_and_of_wide_channels() {
+    let out = run(exe("osmesa_buffers"), &[], 33);
+    assert!(out.contains("ok OSMESA_RGB: DST_ALPHA blends as 1"));
+    assert!(out.contains("ok RGBA/GL_FLOAT: first pixel"));
+}
+
+/// The same on Mesa (minus the marked differences).
+#[test]
+fn osmesa_buffer_expectations_hold_on_mesa() {
+    run_on_mesa("osmesa_buffers", 19);
 }
