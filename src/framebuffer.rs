@@ -19,9 +19,57 @@ pub struct Tile {
     pub depth: Vec<u32>,
     /// 8-bit stencil (empty without a stencil buffer).
     pub stencil: Vec<u8>,
+    /// Whole-tile clears not yet written into the buffers above. Whoever
+    /// reads or writes `color`, `depth` or `stencil` calls
+    /// [`Tile::materialize`] first (`for_each_span`, the rasterizer's
+    /// commands); the copy-out reads a pending colour directly.
+    pub pending: Pending,
+}
+
+/// A tile's pending whole-tile clear: per buffer, the value every pixel
+/// holds, not yet stored (None: the buffer's memory is current). A
+/// glClear per frame then costs no fill where nothing is drawn, and the
+/// depth of such a tile is never written at all.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Pending {
+    pub color: Option<u32>,
+    pub depth: Option<u32>,
+    pub stencil: Option<u8>,
+}
+
+impl Pending {
+    #[inline]
+    pub fn is_none(&self) -> bool {
+        self.color.is_none() && self.depth.is_none() && self.stencil.is_none()
+    }
 }
 
 impl Tile {
+    /// Stores the pending clear values, so that the buffers hold every
+    /// pixel's value.
+    // Inlined, so that in the rasterizer (`run_tile_fma`) the fills are
+    // compiled as AVX2 stores, as the clears' own were.
+    #[inline(always)]
+    pub fn materialize(&mut self) {
+        if !self.pending.is_none() {
+            self.fill_pending();
+        }
+    }
+
+    #[inline(always)]
+    fn fill_pending(&mut self) {
+        let p = std::mem::take(&mut self.pending);
+        if let Some(v) = p.color {
+            self.color.fill(v);
+        }
+        if let Some(z) = p.depth {
+            self.depth.fill(z);
+        }
+        if let Some(s) = p.stencil {
+            self.stencil.fill(s);
+        }
+    }
+
     #[inline]
     pub fn index(&self, x: i32, y: i32) -> usize {
         ((y - self.y0) * self.w + (x - self.x0)) as usize
@@ -94,6 +142,7 @@ impl Framebuffer {
                     color,
                     depth,
                     stencil,
+                    pending: Pending::default(),
                 }));
             }
         }
@@ -112,7 +161,9 @@ impl Framebuffer {
     /// Calls `f(tile, raster_row, x0, n, index)` for every tile row segment
     /// of `n` pixels starting at `x0` (tile index `index`) that intersects
     /// the rectangle [x, x+w) × [y, y+h) (raster coordinates). Each tile is
-    /// locked while its segments are visited.
+    /// locked while its segments are visited, its pending clear stored
+    /// first. Every access to the buffers outside the rasterizer goes
+    /// through here.
     pub fn for_each_span(
         &self,
         x: i32,
@@ -130,6 +181,7 @@ impl Framebuffer {
         for ty in (y / ts)..=((y1 - 1) / ts) {
             for tx in (x / ts)..=((x1 - 1) / ts) {
                 let mut tile = self.tiles[(ty * self.tiles_x + tx) as usize].lock();
+                tile.materialize();
                 let sx0 = x.max(tile.x0);
                 let sx1 = x1.min(tile.x0 + tile.w);
                 for row in y.max(tile.y0)..y1.min(tile.y0 + tile.h) {

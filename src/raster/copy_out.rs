@@ -61,22 +61,40 @@ impl OutBuffer {
         let fmt = self.layout.fmt;
         let bpp = fmt.bytes_per_pixel();
         let n = tile.w as usize;
+        // A tile left cleared: its rows are the clear colour, packed once
+        // (its own memory is not current, and need not be read).
+        let mut packed = [0u8; FILL_PIXELS * 4];
+        let pending = tile.pending.color.map(|v| {
+            pack_span(fmt, &[v; FILL_PIXELS], &mut packed[..FILL_PIXELS * bpp]);
+            &packed[..FILL_PIXELS * bpp]
+        });
         for row in tile.y0..tile.y0 + tile.h {
             let o = self.layout.offset(tile.x0, row);
             if o + n * bpp > self.len || tile.x0 as usize + n > self.layout.row_pixels {
                 continue;
             }
-            let i = tile.index(tile.x0, row);
             // SAFETY: o + n·bpp ≤ len, so the bytes are inside the caller's
             // buffer, which outlives the job (`OutBuffer::new`); they are
             // this tile's pixels of one buffer row (x0 + n ≤ row_pixels),
             // which no other tile writes, and each tile is written by one
             // thread.
             let d = unsafe { std::slice::from_raw_parts_mut(self.ptr.add(o), n * bpp) };
-            pack_span(fmt, &tile.color[i..i + n], d);
+            match pending {
+                Some(px) => d
+                    .chunks_mut(px.len())
+                    .for_each(|c| c.copy_from_slice(&px[..c.len()])),
+                None => {
+                    let i = tile.index(tile.x0, row);
+                    pack_span(fmt, &tile.color[i..i + n], d)
+                }
+            }
         }
     }
 }
+
+/// Pixels of clear colour packed for [`OutBuffer::write_tile`]: a row
+/// of the widest tile, copied in one piece.
+const FILL_PIXELS: usize = 256;
 
 /// Converts tile colour words to `fmt`, `dst.len() / bpp` of them.
 pub(crate) fn pack_span(fmt: BufferFormat, src: &[u32], dst: &mut [u8]) {

@@ -310,6 +310,11 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 prefetch(pl, 4 * std::mem::size_of::<Plane>());
             }
         }
+        if !matches!(cmd, Cmd::Clear(_)) {
+            // Drawing reads and writes the buffers: a pending clear is
+            // stored first.
+            tile.materialize();
+        }
         match *cmd {
             Cmd::Clear(i) => clear_tile(&scene.clears[i as usize], tile),
             Cmd::Tri(i) => {
@@ -390,13 +395,49 @@ fn clear_tile(c: &Clear, tile: &mut Tile) {
         return;
     }
     if r == tile_rect(tile) {
-        // The usual glClear: whole buffers, one span each.
-        clear_span(c, tile, 0..tile.color.len());
+        // The usual glClear, of whole buffers: left pending where the
+        // result is one value per buffer (`Pending`).
+        clear_whole(c, tile);
         return;
     }
+    tile.materialize();
     for y in r.y0..r.y1 {
         let i0 = tile.index(r.x0, y);
         clear_span(c, tile, i0..i0 + (r.x1 - r.x0) as usize);
+    }
+}
+
+/// [`clear_tile`] of the whole tile. A buffer whose every pixel holds one
+/// value afterwards (an unmasked clear, or a masked one of a pending
+/// clear: the masked combination of two uniform values) is only recorded
+/// as pending; the others are filled now, as before.
+#[inline(always)]
+fn clear_whole(c: &Clear, tile: &mut Tile) {
+    let p = &mut tile.pending;
+    if let Some((v, m)) = c.color {
+        match p.color {
+            Some(old) => p.color = Some((v & m) | (old & !m)),
+            None if m == !0 => p.color = Some(v),
+            None => {
+                for px in &mut tile.color {
+                    *px = (v & m) | (*px & !m);
+                }
+            }
+        }
+    }
+    if let (Some(z), false) = (c.depth, tile.depth.is_empty()) {
+        p.depth = Some(z);
+    }
+    if let (Some((s, m)), false) = (c.stencil, tile.stencil.is_empty()) {
+        match p.stencil {
+            Some(old) => p.stencil = Some((s & m) | (old & !m)),
+            None if m == !0 => p.stencil = Some(s),
+            None => {
+                for px in &mut tile.stencil {
+                    *px = (s & m) | (*px & !m);
+                }
+            }
+        }
     }
 }
 
