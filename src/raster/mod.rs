@@ -11,6 +11,7 @@ pub mod lines;
 pub mod points;
 pub mod pool;
 pub mod setup;
+mod small;
 pub mod stipple;
 pub mod textured;
 
@@ -288,9 +289,10 @@ fn prefetch<T>(p: &T, len: usize) {
 #[inline(always)]
 fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
     // Whether the untextured fast kernel takes the triangles of the state
-    // with this index (`fast::fits`), kept while the state stays the same:
+    // with this index (`fast::fits`), and the small-triangle path
+    // (`small::takes`), kept while the state stays the same:
     // the checks, once per state rather than per triangle and tile.
-    let mut fits: Option<(u32, bool)> = None;
+    let mut fits: Option<(u32, bool, bool)> = None;
     for (k, cmd) in bin.iter().enumerate() {
         // A tile's triangles are scattered over the scene (each is binned
         // where it lies): many small ones spend more time waiting for
@@ -317,18 +319,21 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 let st = &scene.states[t.state as usize];
                 let planes = &scene.planes[t.planes as usize..][..st.varyings.count()];
                 let aa = scene.aa_of(t);
-                let fast = match fits {
-                    Some((s, f)) if s == t.state => f,
+                let (fast, small) = match fits {
+                    Some((s, f, sm)) if s == t.state => (f, sm),
                     _ => {
                         let f = fast::fits(st);
-                        fits = Some((t.state, f));
-                        f
+                        let sm = f && small::takes(st, tile);
+                        fits = Some((t.state, f, sm));
+                        (f, sm)
                     }
                 };
                 if fast && aa.is_none() {
                     // What `raster_tri` would do, without its checks.
                     let r = t.bbox.intersect(&tile_rect(tile));
-                    if !r.is_empty() {
+                    if !r.is_empty()
+                        && !(small && small::raster_tri(t, planes, st, tile, r, t.flat))
+                    {
                         fast::raster_tri(t, planes, st, tile, r, t.flat);
                     }
                     continue;
