@@ -331,10 +331,11 @@ fn run_tile(scene: &Scene, tile: &mut Tile, bin: &[Cmd]) {
                 if fast && aa.is_none() {
                     // What `raster_tri` would do, without its checks.
                     let r = t.bbox.intersect(&tile_rect(tile));
-                    if !r.is_empty()
-                        && !(small && small::raster_tri(t, planes, st, tile, r, t.flat))
-                    {
-                        fast::raster_tri(t, planes, st, tile, r, t.flat);
+                    if !r.is_empty() {
+                        let done = small && small::raster_tri(t, planes, st, tile, r, t.flat);
+                        if !done {
+                            fast::raster_tri(t, planes, st, tile, r, t.flat);
+                        }
                     }
                     continue;
                 }
