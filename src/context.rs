@@ -715,6 +715,14 @@ impl Context {
             if let Some(b) = back {
                 asm = asm.with_back_colors(b);
             }
+            // Feedback and selection see the primitives that would be
+            // rasterized (§5.2, §5.3): LINE/POINT polygons drop the edges
+            // and vertices whose edge flag is clear (§3.5.4), as in render
+            // mode. (Mesa 22.3 feeds back nothing at all for a LINE/POINT
+            // polygon once any edge flag was given, even all true.)
+            if unfilled && self.edge_flag_capture && self.edge_flag_verts.len() >= cv.len() {
+                asm = asm.with_edge_flags(&self.edge_flag_verts);
+            }
             if let Some(s) = sizes {
                 asm = asm.with_point_sizes(s);
             }

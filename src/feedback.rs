@@ -23,6 +23,8 @@ pub struct Feedback {
     values: Vec<f32>,
     /// Values that would have been written; more than `size` = overflow.
     count: usize,
+    /// A stipple restart no line has reported yet (`ModeSink::line`).
+    reset_pending: bool,
 }
 
 impl Default for Feedback {
@@ -33,6 +35,7 @@ impl Default for Feedback {
             pointer: 0,
             values: Vec::new(),
             count: 0,
+            reset_pending: false,
         }
     }
 }
@@ -46,6 +49,7 @@ impl Feedback {
             pointer,
             values: Vec::new(),
             count: 0,
+            reset_pending: false,
         };
     }
 
@@ -153,13 +157,23 @@ impl PrimSink for ModeSink<'_> {
     /// pair and polygon; whether or not stippling is enabled), never for
     /// line primitives.
     fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2], reset: bool) {
-        self.token(if reset {
+        let pending = std::mem::take(&mut self.modes.feedback.reset_pending);
+        self.token(if reset || pending {
             GL_LINE_RESET_TOKEN
         } else {
             GL_LINE_TOKEN
         });
         self.vertex(w[0], a[0]);
         self.vertex(w[1], a[1]);
+    }
+
+    /// A LINE-mode triangle that restarts the stipple drew no edge: the
+    /// next line reports GL_LINE_RESET_TOKEN (Mesa's draw_pipe_feedback
+    /// keeps the flag until a line passes, whatever primitive it is).
+    fn reset_pending(&mut self) {
+        if self.modes.mode == RenderMode::Feedback {
+            self.modes.feedback.reset_pending = true;
+        }
     }
 
     /// Polygons arrive as the triangles assembly splits them into (§5.3

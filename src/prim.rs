@@ -261,6 +261,9 @@ pub trait PrimSink {
     /// `reset`: the line stipple restarts with this line (GL_LINE_RESET_TOKEN).
     fn line(&mut self, w: [&WinVert; 2], a: [&[f32]; 2], reset: bool);
     fn triangle(&mut self, w: [&WinVert; 3], a: [&[f32]; 3]);
+    /// A LINE-mode polygon asked for a stipple restart but drew no edge:
+    /// the restart carries over to the next line (draw_pipe_feedback).
+    fn reset_pending(&mut self) {}
 }
 
 /// An assembler's per-vertex working arrays (window positions, clip
@@ -779,7 +782,17 @@ impl<'a> Assembler<'a> {
         reset: bool,
     ) {
         if let Some(s) = self.sink.as_deref_mut() {
-            s.line([wa, wb], attrs, reset);
+            match flat {
+                Some(f) => {
+                    let (pa, pb) = (with_flat(attrs[0], f), with_flat(attrs[1], f));
+                    s.line(
+                        [wa, wb],
+                        [&pa[..attrs[0].len()], &pb[..attrs[1].len()]],
+                        reset,
+                    );
+                }
+                None => s.line([wa, wb], attrs, reset),
+            }
             return;
         }
         use crate::raster::lines::{draw_line, LineCtx, LineEnd};
@@ -1042,8 +1055,16 @@ impl<'a> Assembler<'a> {
             }
         }
         if let Some(s) = self.sink.as_deref_mut() {
-            // Feedback colours are per vertex even when flat shading (Mesa).
-            s.triangle([&w[0], &w[1], &w[2]], a);
+            match flat {
+                Some(f) => {
+                    let p = a.map(|x| with_flat(x, f));
+                    s.triangle(
+                        [&w[0], &w[1], &w[2]],
+                        std::array::from_fn(|k| &p[k][..a[k].len()]),
+                    );
+                }
+                None => s.triangle([&w[0], &w[1], &w[2]], a),
+            }
             return;
         }
         let var = self.ps.frag.varyings;
@@ -1063,6 +1084,23 @@ impl<'a> Assembler<'a> {
             self.scene.add_tri(t);
         }
     }
+}
+
+/// A vertex's attributes with the flat-shaded colours `f` in place, for
+/// the selection/feedback sink: GL 1.5 §2.14.8 clips colours after
+/// flatshading and §5.3 feeds back those clipped colours, so every vertex
+/// of a flat-shaded primitive (clipper-made ones too) reports the
+/// provoking vertex's colour. Mesa 22.3's draw module departs from this
+/// for filled triangles and line primitives (each vertex's own colour;
+/// a clipper-made vertex gets the provoking colour, or zeros), but not for
+/// LINE/POINT polygons; classic Mesa's swrast feedback followed §2.14.8.
+fn with_flat(a: &[f32], f: &[f32]) -> [f32; setup::NV] {
+    let mut p = [0.0f32; setup::NV];
+    let n = a.len().min(setup::NV);
+    p[..n].copy_from_slice(&a[..n]);
+    let c = setup::slot::FOG.min(f.len()).min(n);
+    p[..c].copy_from_slice(&f[..c]);
+    p
 }
 
 /// `out + t·(in − out)` for every component (Mesa's LINTERP).

@@ -82,6 +82,14 @@ impl Assembler<'_> {
                         first = false;
                     }
                 }
+                // No edge drawn (clipped away, or edge flags clear): Mesa's
+                // feedback stage keeps the restart for the next line, so a
+                // clipped quad's second triangle reports it on its own edge.
+                if first {
+                    if let Some(s) = self.sink.as_deref_mut() {
+                        s.reset_pending();
+                    }
+                }
             }
             PolygonMode::Point => {
                 for k in 0..3 {

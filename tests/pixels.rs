@@ -241,3 +241,44 @@ fn push_pop_attrib_restores_the_pixel_rectangle_state() {
     assert_eq!(c.get_integers(GL_READ_BUFFER).unwrap(), [GL_FRONT as i32]);
     assert_eq!(c.get_floats(GL_ACCUM_CLEAR_VALUE).unwrap(), [0.5; 4]);
 }
+
+/// §2.13 computes the raster colour "just as is done for a vertex", and
+/// §2.14.6 clamps a vertex's colours after lighting, enabled or not: an
+/// unlit glRasterPos with the current colour (1.5, −0.5, 0.5, 2) reads
+/// back (1, 0, 0.5, 1), the colour a point fed back with. (Mesa 22.3's
+/// glRasterPos keeps 1.5, −0.5, 0.5, 2 there.)
+#[test]
+fn raster_colour_is_clamped_like_a_vertex_colour() {
+    let mut gl = common::ctx(8, 8);
+    gl.color(1.5, -0.5, 0.5, 2.0);
+    gl.raster_pos(0.0, 0.0, 0.0, 1.0).unwrap();
+    assert_eq!(
+        gl.get_floats(GL_CURRENT_RASTER_COLOR).unwrap(),
+        [1.0, 0.0, 0.5, 1.0]
+    );
+}
+
+/// The raster position is lit in eye coordinates like a vertex (§2.13):
+/// a positional light at eye (0, 5, −5) above a raster position at eye
+/// (0, 0, −5) with normal (0, 1, 0) gives n·L = 1, colour 0.04 + 0.8 =
+/// 0.84, what a point there feeds back on Mesa too. (Mesa 22.3's
+/// glRasterPos lights with the object coordinates (0, 0, 0) against the
+/// eye-space light and reads 0.6057.)
+#[test]
+fn raster_position_is_lit_in_eye_coordinates() {
+    let mut gl = common::ctx(8, 8);
+    gl.enable(Cap::Lighting).unwrap();
+    gl.enable(Cap::Light(0)).unwrap();
+    gl.light(Light(0), LightParam::Position, &[0.0, 5.0, -5.0, 1.0])
+        .unwrap();
+    gl.matrix_mode(MatrixMode::Projection).unwrap();
+    gl.ortho(-1.0, 1.0, -1.0, 1.0, -10.0, 10.0).unwrap();
+    gl.matrix_mode(MatrixMode::Modelview).unwrap();
+    gl.translate(0.0, 0.0, -5.0).unwrap();
+    gl.normal(0.0, 1.0, 0.0);
+    gl.raster_pos(0.0, 0.0, 0.0, 1.0).unwrap();
+    let c = gl.get_floats(GL_CURRENT_RASTER_COLOR).unwrap();
+    for k in 0..3 {
+        assert!((c[k] - 0.84).abs() < 1e-6, "{c:?}");
+    }
+}

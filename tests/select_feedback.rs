@@ -534,3 +534,124 @@ fn outline_edges_report_the_stipple_restart() {
     assert_eq!(tokens(Primitive::LineStrip, 4, false), [l, l, l]);
     assert_eq!(tokens(Primitive::Lines, 4, false), [l, l]);
 }
+
+/// Feedback of LINE and POINT polygons honours the edge flags (§3.5.4,
+/// §5.3: feedback reports the primitives that would be rasterized): an
+/// edge whose first vertex's flag is clear is not fed back, as it is not
+/// drawn. (Mesa 22.3 feeds back nothing at all once any edge flag was
+/// given, even all true; it draws the right edges in render mode.)
+#[test]
+fn unfilled_feedback_honours_edge_flags() {
+    let run = |mode: PolygonMode, flags: [bool; 3]| -> Vec<f32> {
+        let mut gl = ctx(64, 48);
+        gl.polygon_mode(Face::FrontAndBack, mode).unwrap();
+        gl.feedback_buffer(1000, FeedbackType::D2, 1).unwrap();
+        gl.render_mode(RenderMode::Feedback).unwrap();
+        gl.begin(Primitive::Triangles).unwrap();
+        for (k, p) in [[0.0, 0.0], [0.5, 0.0], [0.0, 0.5]].iter().enumerate() {
+            gl.edge_flag(flags[k]);
+            gl.vertex(p[0], p[1], 0.0, 1.0);
+        }
+        gl.end().unwrap();
+        feedback_values(gl.render_mode(RenderMode::Render).unwrap()).1
+    };
+    let (r, l, p) = (
+        GL_LINE_RESET_TOKEN as f32,
+        GL_LINE_TOKEN as f32,
+        GL_POINT_TOKEN as f32,
+    );
+    // Edges 2→0 and 0→1 (flags of vertices 2 and 0); 1→2 is not drawn.
+    assert_eq!(
+        run(PolygonMode::Line, [true, false, true]),
+        [r, 32.0, 36.0, 32.0, 24.0, l, 32.0, 24.0, 48.0, 24.0]
+    );
+    assert_eq!(run(PolygonMode::Line, [false; 3]), Vec::<f32>::new());
+    assert_eq!(
+        run(PolygonMode::Point, [false, true, false]),
+        [p, 48.0, 24.0]
+    );
+    assert_eq!(run(PolygonMode::Line, [true; 3]).len(), 15);
+}
+
+/// Under GL_FLAT every fed-back vertex carries the provoking vertex's
+/// colour (§2.14.8 clips colours after flatshading; §5.3 returns those):
+/// a filled triangle, a line, and the vertices the clipper makes. Mesa
+/// 22.3 does so for LINE/POINT polygons only; classic Mesa's swrast
+/// feedback did so for all primitives.
+#[test]
+fn flat_shaded_feedback_reports_the_provoking_colour() {
+    let mut gl = ctx(64, 48);
+    gl.shade_model(ShadeModel::Flat).unwrap();
+    gl.feedback_buffer(1000, FeedbackType::D3Color, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    let tri = |gl: &mut Context, x0: f32| {
+        gl.begin(Primitive::Triangles).unwrap();
+        gl.color(1.0, 0.0, 0.0, 1.0);
+        gl.vertex(x0, 0.0, 0.0, 1.0);
+        gl.color(0.0, 1.0, 0.0, 1.0);
+        gl.vertex(0.5, 0.0, 0.0, 1.0);
+        gl.color(0.0, 0.0, 1.0, 1.0);
+        gl.vertex(0.0, 0.5, 0.0, 1.0);
+        gl.end().unwrap();
+    };
+    tri(&mut gl, 0.0); // inside
+    tri(&mut gl, -1.5); // clipped on the left: two triangles
+    gl.begin(Primitive::Lines).unwrap();
+    gl.color(1.0, 0.0, 0.0, 1.0);
+    gl.vertex(-1.5, 0.0, 0.0, 1.0); // clipped
+    gl.color(0.0, 1.0, 0.0, 1.0);
+    gl.vertex(0.5, 0.0, 0.0, 1.0);
+    gl.end().unwrap();
+    let (_, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let mut i = 0;
+    let mut colours = Vec::new();
+    while i < v.len() {
+        let n = if v[i] == GL_POLYGON_TOKEN as f32 {
+            i += 1;
+            v[i] as usize
+        } else {
+            assert_eq!(v[i], GL_LINE_TOKEN as f32);
+            2
+        };
+        i += 1;
+        for _ in 0..n {
+            colours.push([v[i + 3], v[i + 4], v[i + 5], v[i + 6]]);
+            i += 7;
+        }
+    }
+    let blue = [0.0, 0.0, 1.0, 1.0];
+    let green = [0.0, 1.0, 0.0, 1.0];
+    assert_eq!(colours.len(), 3 + 6 + 2, "{v:?}");
+    assert!(colours[..9].iter().all(|c| *c == blue), "{colours:?}");
+    assert_eq!(&colours[9..], [green, green]);
+}
+
+/// A LINE-mode quad clipped at the top and bottom: each of its triangles
+/// is clipped on its own, and Mesa's clipper restarts the stipple on the
+/// first piece of each; a piece that draws no edge hands the restart on
+/// to the next line. Measured on Mesa 22.3: GL_LINE_RESET_TOKEN on both
+/// the left and the right edge (then a plain line primitive keeps
+/// GL_LINE_TOKEN).
+#[test]
+fn clipped_outline_restarts_carry_over_to_the_next_edge() {
+    let mut gl = ctx(64, 48);
+    gl.polygon_mode(Face::FrontAndBack, PolygonMode::Line)
+        .unwrap();
+    gl.feedback_buffer(1000, FeedbackType::D2, 1).unwrap();
+    gl.render_mode(RenderMode::Feedback).unwrap();
+    gl.begin(Primitive::Quads).unwrap();
+    for p in [[-0.5, -1.5], [0.5, -1.5], [0.5, 1.5], [-0.5, 1.5]] {
+        gl.vertex(p[0], p[1], 0.0, 1.0);
+    }
+    gl.end().unwrap();
+    gl.begin(Primitive::Lines).unwrap();
+    gl.vertex(0.0, 0.0, 0.0, 1.0);
+    gl.vertex(0.5, 0.5, 0.0, 1.0);
+    gl.end().unwrap();
+    let (_, v) = feedback_values(gl.render_mode(RenderMode::Render).unwrap());
+    let (r, l) = (GL_LINE_RESET_TOKEN as f32, GL_LINE_TOKEN as f32);
+    assert_eq!(
+        v,
+        [r, 16.0, 48.0, 16.0, 0.0, r, 48.0, 0.0, 48.0, 48.0, l, 32.0, 24.0, 48.0, 36.0]
+    );
+}

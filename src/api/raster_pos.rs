@@ -18,8 +18,8 @@ pub struct RasterPos {
     pub pos: [f32; 4],
     /// GL_CURRENT_RASTER_DISTANCE: the eye distance (or fog coordinate).
     pub distance: f32,
-    /// Primary colour as computed (lit, or the current colour as it is;
-    /// fragments clamp it).
+    /// Primary colour as computed (lit, or the current colour), clamped
+    /// to [0, 1] (§2.14.6).
     pub color: [f32; 4],
     /// Secondary colour (lit specular under GL_SEPARATE_SPECULAR_COLOR).
     pub secondary: [f32; 4],
@@ -98,6 +98,12 @@ impl Context {
         } else {
             (cur.color, [0.0, 0.0, 0.0, 1.0])
         };
+        // §2.13 generates the colours "just as is done for a vertex", and
+        // §2.14.6 clamps a vertex's colours to [0, 1] after lighting,
+        // whether lighting is enabled or not. (Mesa 22.3's glRasterPos
+        // keeps the current colour unclamped when lighting is off: 1.5
+        // reads back as 1.5 there, while its vertices feed back 1.)
+        let color = color.map(|c| c.clamp(0.0, 1.0));
         let texcoord = self.raster_texcoords(obj, eye, &mv);
         // Mesa: the fog coordinate when it is the fog source, else the
         // Euclidean eye distance (measured: eye (3, 4, −12) → 13).
