@@ -497,6 +497,7 @@ mod tests {
                     })
                     .collect(),
                 stencil: Vec::new(),
+                pending: Default::default(),
             };
             let mut b = Tile {
                 color: a.color.clone(),
