@@ -668,7 +668,7 @@ fn smooth(
 /// second operand map NaN to it as `f32::max`/`min` do, and rounding is to
 /// nearest even; so the results are identical.
 #[cfg(target_arch = "x86_64")]
-mod avx2 {
+pub(super) mod avx2 {
     use super::{
         Blender, CompareFunc, Cover, FragState, Plane, Rect, Shade, StencilBlock, StencilOp,
         StencilState, Tile, Tri, BLOCK,
@@ -1025,7 +1025,14 @@ mod avx2 {
     #[inline]
     fn zvals(dadx: __m256, a0: __m256, dady: __m256, x: __m256, y: __m256) -> __m256i {
         let v = _mm256_fmadd_ps(dadx, x, a0);
-        let v = _mm256_fmadd_ps(dady, y, v);
+        unorm24_lanes(_mm256_fmadd_ps(dady, y, v))
+    }
+
+    /// `unorm24_v` of each lane: z clamped to [0, 1], scaled and rounded
+    /// to nearest even.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub(in crate::raster) fn unorm24_lanes(v: __m256) -> __m256i {
         let v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
         let v = _mm256_mul_ps(v, _mm256_set1_ps(16_777_215.0));
         let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
@@ -1035,7 +1042,7 @@ mod avx2 {
     /// `super::compare` (a incoming, b stored; values below 2^31).
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn compare(f: CompareFunc, a: __m256i, b: __m256i) -> __m256i {
+    pub(in crate::raster) fn compare(f: CompareFunc, a: __m256i, b: __m256i) -> __m256i {
         let ones = _mm256_set1_epi32(-1);
         match f {
             CompareFunc::Never => _mm256_setzero_si256(),

@@ -80,9 +80,9 @@ pub(super) fn raster_tri(
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
+    use super::super::fast::avx2::{compare, unorm24_lanes};
     use super::super::{unorm8_v, Rect};
     use super::{FragState, Plane, Tile, Tri};
-    use crate::enums::CompareFunc;
     use std::arch::x86_64::*;
 
     /// [`super::raster_tri`] on AVX2 with `C` lanes per row (4 or 8) and
@@ -265,29 +265,7 @@ mod avx2 {
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     fn zvals(zp: &Plane, x: __m256, y: __m256) -> __m256i {
-        let v = eval(zp, x, y);
-        let v = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
-        let v = _mm256_mul_ps(v, _mm256_set1_ps(16_777_215.0));
-        let v = _mm256_round_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(v);
-        _mm256_cvtps_epi32(v)
-    }
-
-    /// Lane masks of `f(a, b)` (a incoming, b stored): 24-bit depth
-    /// values, so the signed compare gives the unsigned result.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn compare(f: CompareFunc, a: __m256i, b: __m256i) -> __m256i {
-        let ones = _mm256_set1_epi32(-1);
-        match f {
-            CompareFunc::Never => _mm256_setzero_si256(),
-            CompareFunc::Less => _mm256_cmpgt_epi32(b, a),
-            CompareFunc::Equal => _mm256_cmpeq_epi32(a, b),
-            CompareFunc::Lequal => _mm256_xor_si256(_mm256_cmpgt_epi32(a, b), ones),
-            CompareFunc::Greater => _mm256_cmpgt_epi32(a, b),
-            CompareFunc::Notequal => _mm256_xor_si256(_mm256_cmpeq_epi32(a, b), ones),
-            CompareFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(b, a), ones),
-            CompareFunc::Always => ones,
-        }
+        unorm24_lanes(eval(zp, x, y))
     }
 
     /// Whether no lane of the mask `m` is set.
