@@ -1016,7 +1016,7 @@ pub(super) mod avx2 {
     /// into a longer reduction.
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn none(m: __m256i) -> bool {
+    pub(in crate::raster) fn none(m: __m256i) -> bool {
         _mm256_movemask_ps(_mm256_castsi256_ps(m)) == 0
     }
 
@@ -1060,7 +1060,7 @@ pub(super) mod avx2 {
     /// zeros (lane masks, and those ANDed with the colour mask, whose
     /// bytes are 0 or 0xFF): one byte blend by the bytes' top bits.
     #[inline(always)]
-    fn select_lanes(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
+    pub(in crate::raster) fn select_lanes(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
         // SAFETY: only called from functions compiled with AVX2.
         unsafe { _mm256_blendv_epi8(y, x, m) }
     }

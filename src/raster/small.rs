@@ -80,7 +80,7 @@ pub(super) fn raster_tri(
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::super::fast::avx2::{compare, unorm24_lanes};
+    use super::super::fast::avx2::{compare, none, select_lanes as sel, unorm24_lanes};
     use super::super::{unorm8_v, Rect};
     use super::{FragState, Plane, Tile, Tri};
     use std::arch::x86_64::*;
@@ -266,22 +266,6 @@ mod avx2 {
     #[inline]
     fn zvals(zp: &Plane, x: __m256, y: __m256) -> __m256i {
         unorm24_lanes(eval(zp, x, y))
-    }
-
-    /// Whether no lane of the mask `m` is set.
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn none(m: __m256i) -> bool {
-        _mm256_movemask_ps(_mm256_castsi256_ps(m)) == 0
-    }
-
-    /// Per byte, `x` where `m`'s byte is all ones, else `y` (lane masks,
-    /// and lane masks ANDed with the colour mask, whose bytes are 0 or
-    /// 0xFF).
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn sel(m: __m256i, x: __m256i, y: __m256i) -> __m256i {
-        _mm256_blendv_epi8(y, x, m)
     }
 
     /// The step's pixels from `p`: 8 in a row, or two rows of 4 (`tw`
